@@ -1,0 +1,61 @@
+"""python -m theory: table, hcs, derive."""
+import json
+import subprocess
+import sys
+
+import pandas as pd
+import pytest
+
+from theory.cli import main
+from theory.coefficients import TABLE_KEYS, table
+
+REQUIRED = {"C1", "omega0", "omega1", "omega2", "q0", "a21", "a22", "eta1", "eta2",
+            "kappa1", "kappa2", "mu1", "mu2", "zeta1", "zeta2"}
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_table_json_as_subprocess(dim):
+    out = subprocess.run([sys.executable, "-m", "theory", "table", "--dim", str(dim), "--json"],
+                         check=True, capture_output=True, text=True).stdout
+    values = json.loads(out)
+    assert REQUIRED <= set(values)
+    assert values == pytest.approx(table(dim))
+
+
+def test_table_text_shows_printed_decimals_and_errata(capsys):
+    assert main(["table", "--dim", "2"]) == 0
+    out = capsys.readouterr().out
+    assert "5.246" in out and "NO (see ERRATA.md)" in out  # omega2 (2D), erratum E3
+    assert "0.308; 0.309" in out
+
+
+def test_hcs_csv(tmp_path):
+    path = tmp_path / "hcs.csv"
+    assert main(["hcs", "--delta", "0.1", "--t-max", "100", "--points", "11", "--csv", str(path)]) == 0
+    df = pd.read_csv(path)
+    assert list(df.columns) == ["t_over_tauc0", "T_over_T0_numerical", "a2_numerical",
+                                "T_over_T0_adiabatic", "a2_adiabatic", "T_over_T0_linear", "a2_linear"]
+    assert df["t_over_tauc0"].iloc[-1] == 100 and len(df) == 11
+    assert df["T_over_T0_numerical"].iloc[0] == 1.0
+
+
+def test_hcs_bad_input_is_reported(capsys):
+    assert main(["hcs", "--delta", "-1", "--t-max", "10"]) == 2
+    assert "delta must be >= 0, got -1.0" in capsys.readouterr().err
+
+
+def test_derive_json(capsys):
+    pytest.importorskip("sympy")
+    assert main(["derive", "--dim", "3", "--json"]) == 0
+    values = json.loads(capsys.readouterr().out)
+    assert set(TABLE_KEYS) | {"A", "B", "w", "u", "exact"} <= set(values)
+    assert values["mu2"] == pytest.approx(table(3)["mu2"], rel=1e-10)
+    assert values["exact"]["a21"] == "-3*sqrt(2)*omega0/(40*sqrt(pi))"
+
+
+def test_derive_table_flags_errata(capsys):
+    pytest.importorskip("sympy")
+    assert main(["derive", "--dim", "3"]) == 0
+    out = capsys.readouterr().out
+    flagged = {line.split()[0] for line in out.splitlines() if "NO (see" in line}
+    assert flagged == {"omega0", "mu2"}  # errata E1 and E2

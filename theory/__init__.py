@@ -1,0 +1,34 @@
+"""Kinetic theory of granular gases of viscoelastic particles.
+
+An implementation of N. V. Brilliantov and T. Pöschel, "Hydrodynamics and
+transport coefficients for granular gases": the impact-speed dependent
+restitution coefficient, the homogeneous cooling state (numerical, adiabatic
+and linear theory) and the Navier-Stokes transport coefficients in 3D and 2D.
+
+Modules
+-------
+collision     material constants, restitution coefficient, collision times, delta
+coefficients  C1, omega0, omega1, omega2, q0, a21, a22 and Table I, from closed forms
+moments       collision moments mu2, mu4 (Eqs. mu2A, eq:A)
+hcs           homogeneous cooling state T(t), a2(t)
+transport     eta, kappa, mu, zeta
+printed       the paper's printed decimals, for comparison
+derivation    every coefficient re-derived from its defining integrals (needs sympy)
+
+The discrepancies found in the paper are listed in ``theory/ERRATA.md``.
+All quantities are SI; temperature is an energy (k_B = 1).
+"""
+from .coefficients import table
+from .collision import (Material, delta, delta_prime, dissipation_for_delta, epsilon_exact,
+                        epsilon_series, hertz_collision_time, temperature_from_thermal_speed,
+                        thermal_speed)
+from .hcs import a2_adiabatic, collision_time, contact_value, hcs, hcs_reduced, tau0
+from .moments import mu2, mu4
+from .transport import (cooling_coefficient, eta0, kappa0, mu_coefficient, thermal_conductivity,
+                        viscosity)
+
+__all__ = ["table", "Material", "delta", "delta_prime", "dissipation_for_delta", "epsilon_exact",
+           "epsilon_series", "hertz_collision_time", "temperature_from_thermal_speed", "thermal_speed",
+           "a2_adiabatic", "collision_time", "contact_value", "hcs", "hcs_reduced", "tau0",
+           "mu2", "mu4", "cooling_coefficient", "eta0", "kappa0", "mu_coefficient",
+           "thermal_conductivity", "viscosity"]

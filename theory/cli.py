@@ -1,0 +1,125 @@
+"""Command line: ``python -m theory {table,hcs,derive}``."""
+import argparse
+import json
+import sys
+
+import numpy as np
+import pandas as pd
+
+from .coefficients import TABLE_KEYS, table
+from .hcs import VARIANTS, hcs_reduced
+from .printed import PRINTED_CLOSED_FORM, agrees, printed_values
+
+
+def _printed_column(dim, key, value):
+    entries = printed_values(dim, key)
+    text = "; ".join(p for p, _ in entries)
+    ok = all(agrees(value, p) for p, _ in entries) if entries else None
+    return text, ok
+
+
+def _verdict(ok):
+    return {True: "yes", False: "NO (see ERRATA.md)", None: "-"}[ok]
+
+
+def _cmd_table(args):
+    values = table(args.dim)
+    if args.json:
+        print(json.dumps(values, indent=2))
+        return
+    rows = []
+    for key in TABLE_KEYS:
+        text, ok = _printed_column(args.dim, key, values[key])
+        rows.append({"quantity": key, "value": f"{values[key]:.6f}", "paper": text or "-",
+                     "agree": _verdict(ok)})
+    print(f"Coefficients for d = {args.dim} (closed forms, corrected where the paper errs)")
+    print(pd.DataFrame(rows).to_string(index=False))
+
+
+def _cmd_hcs(args):
+    s = np.linspace(0.0, args.t_max, args.points)
+    columns = {"t_over_tauc0": s}
+    for variant in VARIANTS:
+        if variant == "linear" and args.dim != 3:
+            continue
+        df = hcs_reduced(args.delta, s, variant, args.a2_0, args.dim)
+        columns[f"T_over_T0_{variant}"] = df["T_over_T0"].to_numpy()
+        columns[f"a2_{variant}"] = df["a2"].to_numpy()
+    out = pd.DataFrame(columns)
+    if args.csv:
+        out.to_csv(args.csv, index=False)
+    else:
+        print(out.to_string(index=False, float_format=lambda v: f"{v:.6g}"))
+
+
+def _cmd_derive(args):
+    from . import derivation
+
+    result = derivation.derive(args.dim)
+    values = {key: derivation.evaluate(result[key]) for key in TABLE_KEYS if key in result}
+    values["C1"] = derivation.evaluate(derivation.C1)
+    matrices = derivation.derive(3)["A"]  # omega0, omega1 are defined by the 3D moments
+    values["omega0"] = derivation.evaluate(matrices[1][0])
+    values["omega1"] = -derivation.evaluate(matrices[2][0])
+    values = {key: values[key] for key in TABLE_KEYS}
+    if args.json:
+        payload = dict(values)
+        for key in ("A", "B", "w", "u"):
+            payload[key] = derivation.evaluate(result[key])
+        payload["exact"] = {key: str(derivation.paper_form(result[key]))
+                            for key in ("a21", "a22", "eta1", "eta2", "kappa1", "kappa2", "mu1", "mu2",
+                                        "zeta1", "zeta2", "omega2", "q0")}
+        print(json.dumps(payload, indent=2))
+        return
+    closed = table(args.dim)
+    rows = []
+    for key in TABLE_KEYS:
+        printed_form = PRINTED_CLOSED_FORM.get((args.dim, key), closed[key])
+        text, ok_decimal = _printed_column(args.dim, key, values[key])
+        ok_form = abs(printed_form - values[key]) <= 1e-10 * max(1.0, abs(values[key]))
+        ok = ok_form and ok_decimal is not False
+        label = "C1 (input: Eq. epsc12)" if key == "C1" else key
+        rows.append({"quantity": label, "paper decimal": text or "-",
+                     "paper closed form": f"{printed_form:.6f}", "derived": f"{values[key]:.6f}",
+                     "agree": "yes" if ok else "NO (see ERRATA.md)"})
+    print(f"Derived from the defining integrals, d = {args.dim}")
+    print(pd.DataFrame(rows).to_string(index=False))
+
+
+def build_parser():
+    parser = argparse.ArgumentParser(prog="python -m theory",
+                                     description="Kinetic theory of granular gases of viscoelastic particles")
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("table", help="the coefficients of the paper (Table I and constants)")
+    p.add_argument("--dim", type=int, choices=(2, 3), default=3)
+    p.add_argument("--json", action="store_true", help="print a JSON object")
+    p.set_defaults(func=_cmd_table)
+
+    p = sub.add_parser("hcs", help="T/T0 and a2 in the homogeneous cooling state")
+    p.add_argument("--delta", type=float, required=True, help="dissipative parameter delta")
+    p.add_argument("--t-max", type=float, required=True, help="last time in units of tau_c(0)")
+    p.add_argument("--points", type=int, default=101, help="number of output times (default 101)")
+    p.add_argument("--a2-0", type=float, default=0.0, help="initial a2 (default 0)")
+    p.add_argument("--dim", type=int, choices=(2, 3), default=3)
+    p.add_argument("--csv", metavar="FILE", help="write CSV to FILE instead of printing")
+    p.set_defaults(func=_cmd_hcs)
+
+    p = sub.add_parser("derive", help="re-derive the coefficients from their integrals (sympy)")
+    p.add_argument("--dim", type=int, choices=(2, 3), default=3)
+    p.add_argument("--json", action="store_true", help="print a JSON object")
+    p.set_defaults(func=_cmd_derive)
+    return parser
+
+
+def main(argv=None):
+    args = build_parser().parse_args(argv)
+    if getattr(args, "points", 2) < 2:
+        print("error: --points must be >= 2", file=sys.stderr)
+        return 2
+    try:
+        args.func(args)
+    except ValueError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    return 0

@@ -1,0 +1,277 @@
+r"""Collisions of viscoelastic spheres: material constants, restitution, contact time.
+
+The force between two viscoelastic spheres pressed together by :math:`\xi` is
+:math:`F = \rho_H\,(\xi^{3/2} + \tfrac32 A\,\xi^{1/2}\dot\xi)` with
+:math:`\rho_H = \tfrac23 Y\sqrt{R^{\rm eff}}/(1-\nu^2)`.  Its restitution
+coefficient depends on the normal impact speed :math:`g` only through
+:math:`x = A\alpha^{2/5}g^{1/5}`, with :math:`\alpha = (3/2)^{3/2} Y
+\sqrt{R^{\rm eff}}/(m^{\rm eff}(1-\nu^2)) = (3/2)^{5/2}\rho_H/m^{\rm eff}`.
+
+All functions take SI values: Y [Pa], density [kg/m^3], diameter [m],
+A [s], speeds [m/s], temperatures as energies [J] (:math:`k_B = 1`).
+"""
+from dataclasses import dataclass
+from functools import cached_property
+from math import gamma, pi, sqrt
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from ._checks import finite, non_negative, open_interval, positive
+from .coefficients import C1
+
+__all__ = ["Material", "epsilon_series", "epsilon_exact", "hertz_collision_time",
+           "collision_duration", "delta", "delta_prime", "dissipation_for_delta",
+           "thermal_speed", "temperature_from_thermal_speed"]
+
+
+@dataclass(frozen=True)
+class Material:
+    r"""Identical viscoelastic spheres.
+
+    Parameters
+    ----------
+    youngs_modulus : float
+        Y [Pa], > 0.
+    poisson_ratio : float
+        :math:`\nu` [-], in (-1, 0.5).
+    density : float
+        [kg/m^3], > 0.
+    diameter : float
+        :math:`\sigma = 2R` [m], > 0.
+    A : float
+        Dissipative constant [s], >= 0 (Eq. ``epsilon``; A = 0 is elastic).
+
+    Examples
+    --------
+    >>> glass = Material(63e9, 0.23, 2500.0, 1e-3, 1e-7)
+    >>> round(glass.mass * 1e6, 4)  # mg
+    1.309
+    """
+
+    youngs_modulus: float
+    poisson_ratio: float
+    density: float
+    diameter: float
+    A: float = 0.0
+
+    def __post_init__(self):
+        positive("youngs_modulus", self.youngs_modulus)
+        open_interval("poisson_ratio", self.poisson_ratio, -1.0, 0.5)
+        positive("density", self.density)
+        positive("diameter", self.diameter)
+        non_negative("A", self.A)
+
+    @property
+    def radius(self):
+        return self.diameter / 2
+
+    @property
+    def mass(self):
+        """Particle mass m [kg]."""
+        return self.density * pi * self.diameter ** 3 / 6
+
+    @property
+    def effective_mass(self):
+        """:math:`m^{\\rm eff} = m/2` [kg]."""
+        return self.mass / 2
+
+    @property
+    def effective_radius(self):
+        """:math:`R^{\\rm eff} = R/2` [m]."""
+        return self.radius / 2
+
+    @property
+    def rho_hertz(self):
+        r""":math:`\rho_H = \frac23 Y\sqrt{R^{\rm eff}}/(1-\nu^2)` [N/m^{3/2}]."""
+        return 2 / 3 * self.youngs_modulus * sqrt(self.effective_radius) / (1 - self.poisson_ratio ** 2)
+
+    @cached_property
+    def alpha(self):
+        r""":math:`\alpha = (3/2)^{3/2} Y\sqrt{R^{\rm eff}}/(m^{\rm eff}(1-\nu^2))` [m^{-1/2} s^{-2}], Eq. after ``eq:gdef``."""
+        return (1.5 ** 1.5 * self.youngs_modulus * sqrt(self.effective_radius)
+                / (self.effective_mass * (1 - self.poisson_ratio ** 2)))
+
+    def with_A(self, A):
+        """The same material with another dissipative constant."""
+        return Material(self.youngs_modulus, self.poisson_ratio, self.density, self.diameter, A)
+
+
+def _impact_parameter(material, g):
+    return material.A * material.alpha ** 0.4 * np.asarray(g, dtype=float) ** 0.2
+
+
+def epsilon_series(g, material):
+    r"""Restitution coefficient to second order, Eq. ``epsilon``.
+
+    .. math:: \varepsilon = 1 - C_1 A\alpha^{2/5} g^{1/5} + \tfrac35 C_1^2 A^2\alpha^{4/5} g^{2/5}
+
+    Parameters
+    ----------
+    g : float or array
+        Normal impact speed [m/s], > 0.
+    material : Material
+
+    Examples
+    --------
+    >>> m = Material(1e9, 0.3, 2500.0, 0.01, 1e-6)
+    >>> round(float(epsilon_series(1.0, m)), 4)
+    0.9663
+    """
+    g = positive("g", g)
+    x = _impact_parameter(material, g)
+    return 1 - C1 * x + 0.6 * (C1 * x) ** 2
+
+
+def _epsilon_reduced(b):
+    """Exact restitution of x'' = -(x^1.5 + 1.5 b x^0.5 x'), x(0)=0, x'(0)=1 (b = (2/3) A alpha^0.4 g^0.2)."""
+    def rhs(_, y):
+        x = max(y[0], 0.0)
+        return [y[1], -(x ** 1.5 + 1.5 * b * np.sqrt(x) * y[1])]
+
+    def separated(_, y):
+        return y[0]
+    separated.terminal, separated.direction = True, -1
+    sol = solve_ivp(rhs, (0.0, 50.0), [0.0, 1.0], method="DOP853", events=separated,
+                    rtol=1e-12, atol=1e-14)
+    if not sol.t_events[0].size:
+        raise RuntimeError(f"collision did not end (reduced damping b={b})")
+    return -sol.y_events[0][0][1], sol.t_events[0][0]
+
+
+def _reduced_damping(material, g):
+    # in units xi* = (m_eff g^2 / rho_H)^(2/5), t* = xi*/g the damping is b = A (rho_H/m_eff)^(2/5) g^(1/5)
+    return material.A * (material.rho_hertz / material.effective_mass) ** 0.4 * np.asarray(g, dtype=float) ** 0.2
+
+
+def epsilon_exact(g, material):
+    r"""Exact restitution coefficient of the viscoelastic force law.
+
+    Integrates one head-on collision
+    :math:`m^{\rm eff}\ddot\xi = -\rho_H(\xi^{3/2} + \tfrac32 A\xi^{1/2}\dot\xi)`
+    from :math:`\xi=0, \dot\xi=g` until :math:`\xi` returns to 0 (the force may
+    turn slightly attractive at the end, as in LIGGGHTS with ``limitForce off``),
+    and returns :math:`-\dot\xi/g` there.  Its expansion in
+    :math:`A\alpha^{2/5}g^{1/5}` is Eq. ``epsilon``.
+
+    Parameters
+    ----------
+    g : float or array
+        Normal impact speed [m/s], > 0.
+    material : Material
+
+    Returns
+    -------
+    float or ndarray
+        Restitution coefficient [-].
+
+    Examples
+    --------
+    >>> m = Material(1e9, 0.3, 2500.0, 0.01, 1e-6)
+    >>> round(float(epsilon_exact(1.0, m)), 4)
+    0.9662
+    """
+    g = positive("g", g)
+    b = np.atleast_1d(_reduced_damping(material, g))
+    unique, inverse = np.unique(b, return_inverse=True)
+    eps = np.array([_epsilon_reduced(value)[0] for value in unique])[inverse].reshape(b.shape)
+    return float(eps[0]) if np.ndim(g) == 0 else eps.reshape(np.shape(g))
+
+
+def collision_duration(g, material):
+    """Exact duration of a viscoelastic head-on collision at normal speed ``g`` [s] (same ODE as :func:`epsilon_exact`)."""
+    g = positive("g", g)
+    b = np.atleast_1d(_reduced_damping(material, g))
+    scale = (material.effective_mass / material.rho_hertz) ** 0.4 * np.atleast_1d(g) ** -0.2
+    t = np.array([_epsilon_reduced(value)[1] for value in b]) * scale
+    return float(t[0]) if np.ndim(g) == 0 else t.reshape(np.shape(g))
+
+
+def hertz_collision_time(g, material):
+    r"""Duration of an elastic Hertz collision at normal impact speed ``g``.
+
+    .. math:: t_H = \frac45 B\!\left(\tfrac25,\tfrac12\right)
+              \left(\frac{5 m^{\rm eff}}{4\rho_H}\right)^{2/5} g^{-1/5}
+              \approx 3.218\,(m^{\rm eff}/\rho_H)^{2/5} g^{-1/5}
+
+    Parameters
+    ----------
+    g : float or array
+        Impact speed [m/s], > 0.
+    material : Material
+
+    Returns
+    -------
+    float or ndarray
+        [s]
+
+    Examples
+    --------
+    >>> m = Material(1e9, 0.3, 2500.0, 0.01)
+    >>> round(hertz_collision_time(1.0, m) * 1e6, 2)  # microseconds
+    161.59
+    """
+    g = positive("g", g)
+    beta = gamma(0.4) * gamma(0.5) / gamma(0.9)
+    return 0.8 * beta * (1.25 * material.effective_mass / material.rho_hertz) ** 0.4 * g ** -0.2
+
+
+def thermal_speed(T, mass):
+    r""":math:`v_T = \sqrt{2T/m}` [m/s] for temperature T [J], Eq. ``deftemp1``."""
+    return np.sqrt(2 * positive("T", T) / positive("mass", mass))
+
+
+def temperature_from_thermal_speed(v_T, mass):
+    """Temperature T = m v_T^2 / 2 [J] for thermal speed v_T [m/s]."""
+    return positive("mass", mass) * positive("v_T", v_T) ** 2 / 2
+
+
+def delta(material, T0):
+    r"""Dissipative parameter :math:`\delta = A\alpha^{2/5}(T_0/m)^{1/10}`, Eq. ``deltaprime``.
+
+    The paper writes :math:`T_0^{1/10}` with m = 1; in SI units the temperature
+    enters as :math:`T_0/m` (erratum E8).  Note :math:`\delta'(t=0) = 2^{1/10}\delta`.
+
+    Parameters
+    ----------
+    material : Material
+    T0 : float
+        Initial temperature [J], > 0.
+
+    Examples
+    --------
+    >>> m = Material(1e9, 0.3, 2500.0, 0.01, 1e-6)
+    >>> T0 = temperature_from_thermal_speed(1.0, m.mass)
+    >>> round(delta(m, T0), 4)
+    0.0279
+    """
+    T0 = positive("T0", T0)
+    return material.A * material.alpha ** 0.4 * (T0 / material.mass) ** 0.1
+
+
+def delta_prime(material, T):
+    r"""Time-dependent dissipative parameter :math:`\delta' = A\alpha^{2/5}(2T/m)^{1/10}`, Eq. ``deltaprime``.
+
+    Equal to :math:`\delta\,(2T/T_0)^{1/10}`, i.e. :math:`A\alpha^{2/5}v_T^{1/5}`.
+    """
+    T = positive("T", T)
+    return material.A * material.alpha ** 0.4 * (2 * T / material.mass) ** 0.1
+
+
+def dissipation_for_delta(target_delta, material, T0):
+    r"""The constant A [s] that gives dissipative parameter ``target_delta`` at temperature ``T0``.
+
+    Inverts :math:`\delta = A\alpha^{2/5}(T_0/m)^{1/10}` (Eq. ``deltaprime``);
+    the A already in ``material`` is ignored.
+
+    Examples
+    --------
+    >>> m = Material(1e9, 0.3, 2500.0, 0.01)
+    >>> T0 = temperature_from_thermal_speed(1.0, m.mass)
+    >>> A = dissipation_for_delta(0.1, m, T0)
+    >>> round(delta(m.with_A(A), T0), 12)
+    0.1
+    """
+    target_delta = non_negative("delta", target_delta)
+    T0 = positive("T0", T0)
+    return target_delta / (material.alpha ** 0.4 * (T0 / material.mass) ** 0.1)

@@ -1,0 +1,319 @@
+r"""Homogeneous cooling state: temperature and second Sonine coefficient in time.
+
+Three descriptions of the paper, all in reduced time :math:`s = t/\tau_c(0)`:
+
+* ``numerical``: the coupled ODEs (Eqs. ``dTdt``, ``eqa2``) with the moments of
+  Eqs. ``mu2A``/``eq:A``, solved with scipy;
+* ``adiabatic``: :math:`a_2 = a_{21}\delta' + a_{22}\delta'^2` (Eq. ``a2adiab``)
+  and the cooling rate of Eq. ``zetavisco``;
+* ``linear``: the first-order theory (Eqs. ``T(t)del1``, ``tau0``,
+  ``a21gensolLi``, ``eq:defwt``), 3D only as in the paper.
+
+In d dimensions, with :math:`B = v_T\sigma^{d-1}g_2 n` and
+:math:`\theta = T/T_0`,
+
+.. math::
+    \frac{d\theta}{dt} = -\frac2d B\theta\mu_2, \qquad
+    \frac{da_2}{dt} = \frac4d B\mu_2(1+a_2) - \frac{4}{d(d+2)}B\mu_4,
+
+which for d = 3 are Eqs. ``dTdt`` and ``eqa2``.  The collision frequency is
+:math:`\tau_c^{-1} = \frac{\Omega_d}{\sqrt\pi} g_2 n\sigma^{d-1}\sqrt{T/m}`
+(:math:`4\sqrt\pi g_2 n\sigma^2\sqrt{T/m}` in 3D), so
+:math:`B(0)\tau_c(0) = \sqrt{2\pi}/\Omega_d`.
+"""
+from math import gamma, pi, sqrt
+
+import numpy as np
+import pandas as pd
+from scipy.integrate import solve_ivp
+from scipy.special import expi
+
+from ._checks import dimension, finite, non_negative, open_interval, positive
+from .coefficients import OMEGA2, OMEGA2_2D, Q0, A21, A22, A21_2D, A22_2D
+from .collision import delta as delta_of, thermal_speed
+from .moments import moment_matrices, mu2, mu4
+
+__all__ = ["carnahan_starling", "henderson", "contact_value", "packing_fraction",
+           "collision_time", "tau0", "a2_adiabatic", "T_da2_dT", "T_dzeta_dT",
+           "cooling_rate", "hcs_reduced", "hcs", "VARIANTS"]
+
+VARIANTS = ("numerical", "adiabatic", "linear")
+
+
+def carnahan_starling(phi):
+    r"""Contact value :math:`g_2(\sigma) = (1-\phi/2)/(1-\phi)^3` of hard spheres (3D).
+
+    Parameters
+    ----------
+    phi : float or array
+        Packing fraction, in [0, 1).
+    """
+    phi = _packing("phi", phi)
+    return (1 - phi / 2) / (1 - phi) ** 3
+
+
+def henderson(phi):
+    r"""Contact value :math:`g_2(\sigma) = (1-7\phi/16)/(1-\phi)^2` of hard disks (2D)."""
+    phi = _packing("phi", phi)
+    return (1 - 7 * phi / 16) / (1 - phi) ** 2
+
+
+def _packing(name, phi):
+    phi = non_negative(name, phi)
+    if np.any(np.asarray(phi) >= 1):
+        raise ValueError(f"{name} must be < 1, got {phi!r}")
+    return phi
+
+
+def packing_fraction(n, diameter, dim=3):
+    r"""Packing fraction :math:`\phi = n\pi\sigma^3/6` (3D) or :math:`n\pi\sigma^2/4` (2D)."""
+    n, diameter, dim = positive("n", n), positive("diameter", diameter), dimension(dim)
+    return n * pi * diameter ** 3 / 6 if dim == 3 else n * pi * diameter ** 2 / 4
+
+
+def contact_value(n, diameter, dim=3):
+    """Default :math:`g_2(\\sigma)`: Carnahan-Starling in 3D, Henderson in 2D."""
+    phi = packing_fraction(n, diameter, dim)
+    return carnahan_starling(phi) if dim == 3 else henderson(phi)
+
+
+def _surface(dim):
+    return 2 * pi ** (dim / 2) / gamma(dim / 2)
+
+
+def _collision_units(dim):
+    """B(0) tau_c(0) = sqrt(2 pi)/Omega_d."""
+    return sqrt(2 * pi) / _surface(dim)
+
+
+def collision_time(n, diameter, mass, T, g2=None, dim=3):
+    r"""Mean time between collisions of one particle, :math:`\tau_c`, [s].
+
+    :math:`\tau_c^{-1} = 4\sqrt\pi g_2 n\sigma^2\sqrt{T/m}` in 3D (the
+    :math:`\tau_c(0)` of Eq. ``tau0``), :math:`2\sqrt\pi g_2 n\sigma\sqrt{T/m}` in 2D.
+
+    Parameters
+    ----------
+    n : float
+        Number density [m^-3] (3D) or [m^-2] (2D).
+    diameter, mass : float
+        [m], [kg].
+    T : float or array
+        Temperature [J].
+    g2 : float, optional
+        Contact value; default :func:`contact_value`.
+    dim : int
+    """
+    dim = dimension(dim)
+    g2 = contact_value(n, diameter, dim) if g2 is None else positive("g2", g2)
+    B = thermal_speed(T, mass) * diameter ** (dim - 1) * g2 * positive("n", n)
+    return _collision_units(dim) / B
+
+
+def tau0(delta):
+    r"""Cooling time of the linear theory in units of :math:`\tau_c(0)`, Eq. ``tau0``.
+
+    :math:`\tau_0/\tau_c(0) = 5/(16 q_0\delta)` (3D).  The second expression of
+    Eq. ``tau0`` carries a spurious factor 3 (erratum E5).
+    """
+    return 5 / (16 * Q0 * positive("delta", delta))
+
+
+def _adiabatic_coefficients(dim):
+    return (A21, A22) if dim == 3 else (A21_2D, A22_2D)
+
+
+def a2_adiabatic(delta_prime, dim=3):
+    r"""Adiabatic second Sonine coefficient :math:`a_{21}\delta' + a_{22}\delta'^2`, Eq. ``a2adiab``.
+
+    Examples
+    --------
+    >>> round(float(a2_adiabatic(0.1)), 4)
+    -0.0113
+    """
+    dp = non_negative("delta_prime", delta_prime)
+    a21, a22 = _adiabatic_coefficients(dimension(dim))
+    return a21 * dp + a22 * dp ** 2
+
+
+def T_da2_dT(delta_prime, dim=3):
+    r""":math:`T\,\partial a_2/\partial T = \frac{1}{10}a_{21}\delta' + \frac15 a_{22}\delta'^2`, Eq. ``eq:Tda2dT``."""
+    dp = non_negative("delta_prime", delta_prime)
+    a21, a22 = _adiabatic_coefficients(dimension(dim))
+    return a21 * dp / 10 + a22 * dp ** 2 / 5
+
+
+def _zeta_series(delta_prime, dim):
+    """omega0' delta' - omega2 delta'^2: mu2 at the adiabatic a2 to second order (Eqs. zetavisco, eq:zeta0_2D_visco)."""
+    omega0_d = moment_matrices(dim)[0][1, 0]
+    omega2_d = OMEGA2 if dim == 3 else OMEGA2_2D
+    return omega0_d * delta_prime - omega2_d * delta_prime ** 2
+
+
+def cooling_rate(B, delta_prime, dim=3):
+    r"""Adiabatic cooling rate :math:`\zeta = \frac2d B(\omega_0\delta' - \omega_2\delta'^2)` [1/s].
+
+    Eq. ``zetavisco`` (3D) and Eq. ``eq:zeta0_2D_visco`` (2D, where the bracket
+    is :math:`\frac12\omega_0\delta' - \tilde\omega_2\delta'^2`).
+
+    Parameters
+    ----------
+    B : float or array
+        :math:`v_T\sigma^{d-1}g_2 n` [1/s].
+    delta_prime : float or array
+    dim : int
+    """
+    dim = dimension(dim)
+    return 2 / dim * positive("B", B) * _zeta_series(non_negative("delta_prime", delta_prime), dim)
+
+
+def T_dzeta_dT(B, delta_prime, dim=3):
+    r""":math:`T\,\partial\zeta/\partial T`, Eq. ``eq:TdzetdT`` (B at the same temperature).
+
+    :math:`\frac2d B(\frac35\omega_0\delta' - \frac{7}{10}\omega_2\delta'^2)`.
+    """
+    dim = dimension(dim)
+    dp = non_negative("delta_prime", delta_prime)
+    omega0_d = moment_matrices(dim)[0][1, 0]
+    omega2_d = OMEGA2 if dim == 3 else OMEGA2_2D
+    return 2 / dim * positive("B", B) * (0.6 * omega0_d * dp - 0.7 * omega2_d * dp ** 2)
+
+
+def _exp_scaled_ei(x):
+    r""":math:`e^{-x}\,\mathrm{Ei}(x)` for x > 0 without overflow (asymptotic series above x = 50)."""
+    x = np.asarray(x, dtype=float)
+    out = np.empty_like(x)
+    small = x <= 50
+    out[small] = np.exp(-x[small]) * expi(x[small])
+    xl = x[~small]
+    term, total = 1 / xl, 1 / xl
+    for k in range(1, 40):  # truncation error < 40!/50^41 ~ 1e-22
+        term = term * k / xl
+        total = total + term
+    out[~small] = total
+    return out
+
+
+def _linear(delta, s, a2_0):
+    s0 = tau0(delta)
+    theta = (1 + s / s0) ** (-5 / 3)
+    x = (1 + s / s0) ** (1 / 6) / (Q0 * delta)
+    x0 = 1 / (Q0 * delta)
+    decay = np.exp(x0 - x)  # w(0)/w(t)
+    # -(12/5) w^-1 [Li(w) - Li(w0)], Li(e^x) = Ei(x); plus the relaxation of a2(0)
+    a2 = -12 / 5 * (_exp_scaled_ei(x) - decay * _exp_scaled_ei(np.full_like(x, x0))) + a2_0 * decay
+    return theta, a2
+
+
+def _integrate(rhs, y0, s):
+    sol = solve_ivp(rhs, (0.0, float(s[-1])), y0, method="LSODA", t_eval=s, rtol=1e-9, atol=1e-12)
+    if not sol.success:
+        raise RuntimeError(f"HCS integration failed: {sol.message}")
+    return sol.y
+
+
+def _numerical(delta, s, a2_0, dim):
+    k = _collision_units(dim)
+
+    def rhs(_, y):
+        theta, a2 = max(y[0], 1e-300), y[1]
+        dp = delta * (2 * theta) ** 0.1
+        m2, m4 = mu2(dp, a2, dim), mu4(dp, a2, dim)
+        return [-2 / dim * k * theta ** 1.5 * m2,
+                k * np.sqrt(theta) * (4 / dim * m2 * (1 + a2) - 4 / (dim * (dim + 2)) * m4)]
+    theta, a2 = _integrate(rhs, [1.0, a2_0], s)
+    return theta, a2
+
+
+def _adiabatic(delta, s, dim):
+    k = _collision_units(dim)
+
+    def rhs(_, y):
+        theta = max(y[0], 1e-300)
+        return [-2 / dim * k * theta ** 1.5 * _zeta_series(delta * (2 * theta) ** 0.1, dim)]
+    theta = _integrate(rhs, [1.0], s)[0]
+    return theta, a2_adiabatic(delta * (2 * theta) ** 0.1, dim)
+
+
+def hcs_reduced(delta, t_over_tauc0, variant="numerical", a2_0=0.0, dim=3):
+    r"""T/T0 and a2 in the homogeneous cooling state on a grid of :math:`t/\tau_c(0)`.
+
+    Parameters
+    ----------
+    delta : float
+        Dissipative parameter :math:`\delta = A\alpha^{2/5}(T_0/m)^{1/10}`, >= 0.
+    t_over_tauc0 : array
+        Increasing times in units of :math:`\tau_c(0)`, starting at 0 or later.
+    variant : {"numerical", "adiabatic", "linear"}
+    a2_0 : float
+        :math:`a_2(0)`; the adiabatic variant ignores it (it has no memory).
+    dim : int
+        2 or 3 ("linear" is 3D only).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``t_over_tauc0``, ``T_over_T0``, ``a2``.
+
+    Examples
+    --------
+    >>> df = hcs_reduced(0.1, [0.0, 10.0, 100.0])
+    >>> [round(v, 3) for v in df["T_over_T0"]]
+    [1.0, 0.525, 0.053]
+    """
+    delta = non_negative("delta", delta)
+    a2_0 = open_interval("a2_0", a2_0, -1.0, 1.0)
+    dim = dimension(dim)
+    s = np.asarray(finite("t_over_tauc0", t_over_tauc0), dtype=float).ravel()
+    if s.size == 0 or s[0] < 0 or np.any(np.diff(s) <= 0):
+        raise ValueError(f"t_over_tauc0 must be increasing and >= 0, got {t_over_tauc0!r}")
+    grid = s if s[0] == 0 else np.concatenate([[0.0], s])
+    if variant == "numerical":
+        theta, a2 = _numerical(delta, grid, a2_0, dim)
+    elif variant == "adiabatic":
+        theta, a2 = _adiabatic(delta, grid, dim)
+    elif variant == "linear":
+        if dim != 3:
+            raise ValueError("variant 'linear' exists in 3D only (Eqs. T(t)del1-eq:defwt), got dim=2")
+        if delta == 0:
+            raise ValueError("variant 'linear' needs delta > 0, got 0")
+        theta, a2 = _linear(delta, grid, a2_0)
+    else:
+        raise ValueError(f"variant must be one of {VARIANTS}, got {variant!r}")
+    keep = slice(grid.size - s.size, None)
+    return pd.DataFrame({"t_over_tauc0": s, "T_over_T0": theta[keep], "a2": a2[keep]})
+
+
+def hcs(material, n, T0, t, variant="numerical", a2_0=0.0, g2=None, dim=3):
+    r"""Homogeneous cooling state in physical time.
+
+    Parameters
+    ----------
+    material : theory.collision.Material
+        Particles, including the dissipative constant A.
+    n : float
+        Number density [m^-3] (3D) or [m^-2] (2D).
+    T0 : float
+        Initial temperature [J].
+    t : array
+        Times [s], increasing, >= 0.
+    variant : {"numerical", "adiabatic", "linear"}
+    a2_0 : float
+        Initial second Sonine coefficient.
+    g2 : float, optional
+        Contact value of the pair correlation; default Carnahan-Starling (3D)
+        or Henderson (2D) at the packing fraction of n and the diameter.
+    dim : int
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``t`` [s], ``t_over_tauc0``, ``T`` [J], ``T_over_T0``, ``a2``.
+    """
+    T0 = positive("T0", T0)
+    tauc0 = collision_time(n, material.diameter, material.mass, T0, g2, dim)
+    t = np.asarray(finite("t", t), dtype=float)
+    df = hcs_reduced(delta_of(material, T0), t / tauc0, variant, a2_0, dim)
+    df.insert(0, "t", t)
+    df.insert(3, "T", df["T_over_T0"] * T0)
+    return df

@@ -1,0 +1,93 @@
+r"""Navier-Stokes transport coefficients of a dilute granular gas of viscoelastic particles.
+
+.. math::
+    \eta = \eta_0(1 + \tilde\eta_1\delta' + \tilde\eta_2\delta'^2), \quad
+    \kappa = \kappa_0(1 + \tilde\kappa_1\delta' + \tilde\kappa_2\delta'^2), \\
+    \mu = \frac{\kappa_0 T}{n}(\tilde\mu_1\delta' + \tilde\mu_2\delta'^2), \quad
+    \zeta^{(0)} = \frac{nT}{\eta_0}(\tilde\zeta_1\delta' + \tilde\zeta_2\delta'^2)
+
+(Eqs. ``etexpvisco1``-``eq:zetax``; 3D: ``eq:eta_fin``, ``eq:kappa_fin``,
+``eq:mu_fin1``; 2D: ``eq:eta_2D_visco``-``eq:zeta0_2D_visco``), with
+:math:`\delta' = A\alpha^{2/5}(2T/m)^{1/10}` (Eq. ``deltaprime``).  The paper
+takes :math:`g_2(\sigma) = 1`; the cooling rate accepts a contact value.
+
+Units: T [J], n [m^-3] (3D) or [m^-2] (2D); :math:`\eta` [Pa s] (3D) or
+[Pa s m] (2D); :math:`\kappa` [1/(m s)] (3D, heat flux per temperature
+gradient in J/m, :math:`k_B = 1`); :math:`\mu` [J m^2/s] (3D); :math:`\zeta` [1/s].
+"""
+from math import pi, sqrt
+
+import numpy as np
+
+from ._checks import dimension, positive
+from .coefficients import table
+from .collision import delta_prime
+
+__all__ = ["eta0", "kappa0", "viscosity", "thermal_conductivity", "mu_coefficient", "cooling_coefficient"]
+
+_TABLES = {d: table(d) for d in (2, 3)}
+
+
+def eta0(T, material, dim=3):
+    r"""Elastic (Enskog, dilute) viscosity: :math:`\frac{5}{16\sigma^2}\sqrt{mT/\pi}` (3D, Eq. ``etaelastic``),
+    :math:`\frac{1}{2\sigma}\sqrt{mT/\pi}` (2D, Eq. ``eq:eta012_2D_visco``)."""
+    T, dim = positive("T", T), dimension(dim)
+    sigma, m = material.diameter, material.mass
+    return (5 / (16 * sigma ** 2) if dim == 3 else 1 / (2 * sigma)) * np.sqrt(m * T / pi)
+
+
+def kappa0(T, material, dim=3):
+    r"""Elastic thermal conductivity: :math:`\frac{75}{64\sigma^2}\sqrt{T/(\pi m)}` (3D, Eq. ``kapelastic``),
+    :math:`\frac{2}{\sigma}\sqrt{T/(\pi m)}` (2D, Eq. ``eq:kappa012_2D_visco``)."""
+    T, dim = positive("T", T), dimension(dim)
+    sigma, m = material.diameter, material.mass
+    return (75 / (64 * sigma ** 2) if dim == 3 else 2 / sigma) * np.sqrt(T / (pi * m))
+
+
+def _series(T, material, dim, first, second, constant=1.0):
+    dp = delta_prime(material, T)
+    c = _TABLES[dimension(dim)]
+    return constant + c[first] * dp + c[second] * dp ** 2
+
+
+def viscosity(T, material, dim=3):
+    r"""Shear viscosity :math:`\eta(T)`, Eqs. ``eq:eta_fin`` (3D), ``eq:eta_2D_visco`` (2D).
+
+    Parameters
+    ----------
+    T : float or array
+        Temperature [J], > 0.
+    material : theory.collision.Material
+    dim : int
+
+    Examples
+    --------
+    >>> from theory.collision import Material
+    >>> m = Material(1e9, 0.3, 2500.0, 0.01, 1e-6)
+    >>> round(float(viscosity(1e-3, m) / eta0(1e-3, m)), 4)
+    1.0152
+    """
+    return eta0(T, material, dim) * _series(T, material, dim, "eta1", "eta2")
+
+
+def thermal_conductivity(T, material, dim=3):
+    r"""Thermal conductivity :math:`\kappa(T)`, Eqs. ``eq:kappa_fin`` (3D), ``eq:kappa_2D_visco`` (2D)."""
+    return kappa0(T, material, dim) * _series(T, material, dim, "kappa1", "kappa2")
+
+
+def mu_coefficient(T, n, material, dim=3):
+    r"""Coefficient :math:`\mu` of the heat flux along the density gradient, Eqs. ``eq:mu_fin1``, ``eq:MU12_2D_visco``.
+
+    Uses :math:`\tilde\mu_2` with the corrected sign of its :math:`\omega_1` term in 3D (erratum E2).
+    """
+    n = positive("n", n)
+    return kappa0(T, material, dim) * T / n * _series(T, material, dim, "mu1", "mu2", constant=0.0)
+
+
+def cooling_coefficient(T, n, material, dim=3, g2=1.0):
+    r"""Cooling coefficient :math:`\zeta^{(0)}(T)` [1/s], Eq. ``eq:zetax`` (times ``g2``, 1 in the paper).
+
+    Equal to :math:`\frac2d v_T n\sigma^{d-1}g_2(\omega_0\delta' - \omega_2\delta'^2)` of Eq. ``zetavisco``.
+    """
+    n, g2 = positive("n", n), positive("g2", g2)
+    return g2 * n * T / eta0(T, material, dim) * _series(T, material, dim, "zeta1", "zeta2", constant=0.0)

@@ -1,0 +1,1 @@
+"""Logic of the Snakemake workflow (imported by workflow/scripts)."""
