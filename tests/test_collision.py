@@ -7,7 +7,7 @@ import pytest
 from theory import Material, delta, delta_prime, dissipation_for_delta, epsilon_exact, epsilon_series
 from theory import hertz_collision_time, temperature_from_thermal_speed, thermal_speed
 from theory.coefficients import C1
-from theory.collision import collision_duration
+from theory import collision_duration_exact
 
 GLASS = Material(63e9, 0.23, 2500.0, 1e-3, 2e-8)
 
@@ -52,7 +52,7 @@ def test_epsilon_vectorised_and_elastic_limit():
 def test_hertz_time_matches_elastic_collision_duration():
     elastic = GLASS.with_A(0.0)
     for g in (0.01, 1.0, 30.0):
-        assert collision_duration(g, elastic) == pytest.approx(hertz_collision_time(g, elastic), rel=1e-8)
+        assert collision_duration_exact(g, elastic) == pytest.approx(hertz_collision_time(g, elastic), rel=1e-8)
     # t_H ~ 3.218 (m_eff / rho_H)^(2/5) g^(-1/5)
     assert hertz_collision_time(1.0, elastic) == pytest.approx(
         3.2181 * (elastic.effective_mass / elastic.rho_hertz) ** 0.4, rel=1e-4)

@@ -19,7 +19,7 @@ The discrepancies found in the paper are listed in ``theory/ERRATA.md``.
 All quantities are SI; temperature is an energy (k_B = 1).
 """
 from .coefficients import table
-from .collision import (Material, delta, delta_prime, dissipation_for_delta, epsilon_exact,
+from .collision import (Material, collision_duration_exact, delta, delta_prime, dissipation_for_delta, epsilon_exact,
                         epsilon_series, hertz_collision_time, temperature_from_thermal_speed,
                         thermal_speed)
 from .hcs import a2_adiabatic, collision_time, contact_value, hcs, hcs_reduced, tau0
@@ -27,7 +27,7 @@ from .moments import mu2, mu4
 from .transport import (cooling_coefficient, eta0, kappa0, mu_coefficient, thermal_conductivity,
                         viscosity)
 
-__all__ = ["table", "Material", "delta", "delta_prime", "dissipation_for_delta", "epsilon_exact",
+__all__ = ["table", "Material", "collision_duration_exact", "delta", "delta_prime", "dissipation_for_delta", "epsilon_exact",
            "epsilon_series", "hertz_collision_time", "temperature_from_thermal_speed", "thermal_speed",
            "a2_adiabatic", "collision_time", "contact_value", "hcs", "hcs_reduced", "tau0",
            "mu2", "mu4", "cooling_coefficient", "eta0", "kappa0", "mu_coefficient",

@@ -21,7 +21,7 @@ from ._checks import finite, non_negative, open_interval, positive
 from .coefficients import C1
 
 __all__ = ["Material", "epsilon_series", "epsilon_exact", "hertz_collision_time",
-           "collision_duration", "delta", "delta_prime", "dissipation_for_delta",
+           "collision_duration_exact", "delta", "delta_prime", "dissipation_for_delta",
            "thermal_speed", "temperature_from_thermal_speed"]
 
 
@@ -178,7 +178,7 @@ def epsilon_exact(g, material):
     return float(eps[0]) if np.ndim(g) == 0 else eps.reshape(np.shape(g))
 
 
-def collision_duration(g, material):
+def collision_duration_exact(g, material):
     """Exact duration of a viscoelastic head-on collision at normal speed ``g`` [s] (same ODE as :func:`epsilon_exact`)."""
     g = positive("g", g)
     b = np.atleast_1d(_reduced_damping(material, g))

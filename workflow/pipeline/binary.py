@@ -1,0 +1,71 @@
+"""Binary collisions in LIGGGHTS: set-up, restitution from the final state, and the sweep table."""
+import math
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from theory import Material, collision_duration_exact, epsilon_exact, epsilon_series
+from .contact import contact_parameters, time_step
+from .liggghts import LiggghtsError, loop_timing, run_liggghts
+
+__all__ = ["binary_variables", "restitution_from_final_state", "run_binary", "sweep"]
+
+_GAP_STEPS = 5       # steps of free flight before contact
+_AFTER_CONTACT = 2.0  # run this many collision durations past first contact
+
+
+def binary_variables(material: Material, g, offset=0.0, steps_per_collision=50):
+    """-var values of in.binary for normal impact speed g [m/s] at lateral offset (fraction of the diameter)."""
+    if not 0.0 <= offset < 0.9:
+        raise ValueError(f"offset must lie in [0, 0.9), got {offset!r}")
+    dt = time_step(material, g, steps_per_collision)
+    speed = g / math.sqrt(1 - offset ** 2)
+    gap = _GAP_STEPS * speed * dt
+    steps = _GAP_STEPS + math.ceil(_AFTER_CONTACT * collision_duration_exact(g, material) / dt) + 10
+    return {**contact_parameters(material).liggghts_variables(),
+            "diameter": material.diameter, "density": material.density,
+            "speed": speed, "offset": float(offset), "gap": gap, "dt": dt, "steps": steps}
+
+
+def restitution_from_final_state(values, diameter, g):
+    """Normal restitution from the final positions and velocities of the two spheres.
+
+    The spheres fly freely after they separate, so the contact normal at separation is found by
+    tracing them back to distance = diameter.  Raises LiggghtsError if they have not separated.
+    """
+    r1, r2, v1, v2 = (np.asarray(values[i:i + 3], dtype=float) for i in (0, 3, 6, 9))
+    r, v = r2 - r1, v2 - v1
+    distance = np.linalg.norm(r)
+    if not (distance > diameter and r @ v > 0):
+        raise LiggghtsError(f"the pair did not separate within the run (distance {distance:.6g} m, "
+                            f"diameter {diameter:.6g} m, r.v = {r @ v:.3g})")
+    a, b, c = v @ v, 2 * r @ v, r @ r - diameter ** 2
+    tau = (-b + math.sqrt(b * b - 4 * a * c)) / (2 * a)  # latest time at contact distance (<= 0)
+    normal = (r + v * tau) / diameter
+    return float(v @ normal) / g
+
+
+def run_binary(material, g, workdir, offset=0.0, steps_per_collision=50, log=None):
+    """Run one collision; returns (epsilon, LIGGGHTS wall time [s])."""
+    variables = binary_variables(material, g, offset, steps_per_collision)
+    workdir = Path(workdir)
+    (workdir / "binary_result.txt").unlink(missing_ok=True)
+    text = run_liggghts("in.binary", variables, workdir, log=log)
+    values = (workdir / "binary_result.txt").read_text().split()
+    if len(values) != 12:
+        raise LiggghtsError(f"binary_result.txt has {len(values)} values, expected 12")
+    return restitution_from_final_state(values, material.diameter, g), loop_timing(text)[0]
+
+
+def sweep(material, speeds, workdir, steps_per_collision=50, log=None):
+    """Restitution over impact speeds: columns g, eps_liggghts, eps_exact, eps_series, rel_err, wall_s."""
+    rows = []
+    for i, g in enumerate(speeds):
+        eps, wall = run_binary(material, float(g), Path(workdir) / f"g{i:02d}", 0.0, steps_per_collision, log)
+        rows.append({"g": float(g), "eps_liggghts": eps, "wall_s": wall})
+    df = pd.DataFrame(rows)
+    df["eps_exact"] = epsilon_exact(df["g"].to_numpy(), material)
+    df["eps_series"] = epsilon_series(df["g"].to_numpy(), material)
+    df["rel_err"] = df["eps_liggghts"] / df["eps_exact"] - 1
+    return df[["g", "eps_liggghts", "eps_exact", "eps_series", "rel_err", "wall_s"]]

@@ -1,0 +1,56 @@
+"""Homogeneous-cooling runs: the initial state and one LIGGGHTS run, with all-or-nothing outputs."""
+import json
+import shutil
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from .config import CaseSetup
+from .contact import contact_parameters
+from .initial_state import a2_standard_error, random_positions, sonine_a2, velocities, write_data_file
+from .liggghts import loop_timing, run_liggghts
+
+__all__ = ["make_initial_state", "run_hcs", "velocity_sums"]
+
+
+def velocity_sums(v):
+    """The sums in.hcs reduces inside LIGGGHTS, for a velocity array (N, 3)."""
+    v2 = np.sum(v * v, axis=1)
+    return {"sum_vx": float(v[:, 0].sum()), "sum_vy": float(v[:, 1].sum()), "sum_vz": float(v[:, 2].sum()),
+            "sum_v2": float(v2.sum()), "sum_v4": float((v2 ** 2).sum()), "sum_v6": float((v2 ** 3).sum())}
+
+
+def make_initial_state(setup: CaseSetup, seed, data_path, summary_path):
+    """Write the LIGGGHTS data file and a JSON summary (seed, sums, sample a2 and its error)."""
+    rng = np.random.default_rng(seed)
+    pos, L = random_positions(setup.particles, setup.material.diameter, setup.packing_fraction, rng)
+    vel = velocities(setup.particles, setup.material.mass, setup.T0, rng, setup.a2_initial)
+    write_data_file(data_path, pos, vel, L, setup.material.diameter, setup.material.density)
+    summary = {"seed": int(seed), "particles": setup.particles, "box": L, **velocity_sums(vel),
+               "a2": float(sonine_a2(vel)), "a2_err": a2_standard_error(vel)}
+    Path(summary_path).write_text(json.dumps(summary, indent=2))
+
+
+def run_hcs(setup: CaseSetup, data_path, moments_path, log_path, mpi=None, tasks=1, vtk_every=0):
+    """Run in.hcs in a scratch folder; move moments.txt and the log into place only on success."""
+    moments_path, log_path = Path(moments_path), Path(log_path)
+    moments_path.parent.mkdir(parents=True, exist_ok=True)
+    scratch = Path(tempfile.mkdtemp(prefix="run_", dir=moments_path.parent))
+    try:
+        shutil.copy(data_path, scratch / "initial.data")
+        variables = {**contact_parameters(setup.material).liggghts_variables(),
+                     "dt": setup.dt, "steps": setup.steps, "sample_every": setup.sample_every,
+                     "skin": 0.1 * setup.material.diameter, "vtk_every": int(vtk_every)}
+        text = run_liggghts("in.hcs", variables, scratch, mpi=mpi, tasks=tasks)
+        wall, steps, atoms, procs = loop_timing(text)
+        if atoms != setup.particles:
+            raise RuntimeError(f"LIGGGHTS ran with {atoms} atoms, expected {setup.particles}")
+        shutil.move(scratch / "log.liggghts", log_path)
+        shutil.move(scratch / "moments.txt", moments_path)
+        if vtk_every and (scratch / "post").exists():
+            shutil.move(scratch / "post", moments_path.parent / "vtk")
+        return {"wall_s": wall, "steps": steps, "atoms": atoms, "procs": procs,
+                "particle_steps_per_s": atoms * steps / wall if wall > 0 else float("nan")}
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)

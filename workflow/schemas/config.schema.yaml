@@ -1,0 +1,71 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >
+  Configuration of the homogeneous-cooling study (config/config.yaml). SI units; times of the
+  cooling runs in units of the initial mean collision time tau_c(0).
+type: object
+additionalProperties: false
+required: [material, cases]
+properties:
+  material:
+    type: object
+    additionalProperties: false
+    required: [youngs_modulus, poisson_ratio, density, diameter]
+    properties:
+      youngs_modulus: {type: number, exclusiveMinimum: 0, description: "Young's modulus Y [Pa]"}
+      poisson_ratio: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5}
+      density: {type: number, exclusiveMinimum: 0, description: "[kg/m^3]"}
+      diameter: {type: number, exclusiveMinimum: 0, description: "sigma [m]"}
+  initial_thermal_speed:
+    type: number
+    exclusiveMinimum: 0
+    default: 1.0
+    description: "v_T(0) = sqrt(2 T0 / m) [m/s]"
+  cases:
+    type: array
+    minItems: 1
+    items:
+      type: object
+      additionalProperties: false
+      required: [name, packing_fraction, particles, seeds, t_max]
+      properties:
+        name: {type: string, pattern: "^[A-Za-z0-9_-]+$", maxLength: 64}
+        delta: {type: number, minimum: 0, description: "dissipative parameter delta of the paper; A follows"}
+        A: {type: number, minimum: 0, description: "dissipative constant A [s], instead of delta"}
+        packing_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.3}
+        particles: {type: integer, minimum: 2, maximum: 10000000}
+        seeds:
+          type: array
+          minItems: 1
+          uniqueItems: true
+          items: {type: integer, minimum: 0, maximum: 4294967295}
+        t_max: {type: number, exclusiveMinimum: 0, description: "run length [tau_c(0)]"}
+        a2_initial: {type: number, minimum: -0.25, maximum: 0.6, default: 0.0}
+      oneOf:
+        - required: [delta]
+        - required: [A]
+  sampling_interval: {type: number, exclusiveMinimum: 0, default: 0.25, description: "[tau_c(0)]"}
+  steps_per_collision: {type: number, minimum: 10, default: 50, description: "n_dt: dt = t_col(g_max)/n_dt"}
+  g_max_over_thermal_speed:
+    type: number
+    minimum: 1
+    default: 5.0
+    description: "fastest normal impact the time step must resolve, in units of v_T(0)"
+  mpi_ranks: {type: integer, minimum: 1, default: 1, description: "MPI ranks per LIGGGHTS run"}
+  vtk_every: {type: integer, minimum: 0, default: 0, description: "VTK dump interval in steps (0: none)"}
+  comparison:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      early_window: {type: number, exclusiveMinimum: 0, default: 5.0, description: "[0, early_window] tau_c(0)"}
+      late_window_start: {type: number, exclusiveMinimum: 0, default: 20.0, description: "[tau_c(0)]"}
+  binary_collisions:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      delta: {type: number, minimum: 0, default: 0.2, description: "delta at v_T(0) of the tested contact"}
+      speed_min: {type: number, exclusiveMinimum: 0, default: 0.05, description: "[v_T(0)]"}
+      speed_max: {type: number, exclusiveMinimum: 0, default: 5.0, description: "[v_T(0)]"}
+      speeds: {type: integer, minimum: 2, default: 12}
+      timestep_study: {type: array, items: {type: number, minimum: 10}, default: [25, 50, 100]}
