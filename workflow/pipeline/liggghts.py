@@ -6,6 +6,7 @@ consist of plain path characters.  LIGGGHTS runs in its own working directory, w
 use fixed file names.
 """
 import math
+import os
 import re
 import shutil
 import subprocess
@@ -85,7 +86,10 @@ def run_liggghts(input_name, variables, workdir, mpi=None, tasks=1, log=None):
     workdir.mkdir(parents=True, exist_ok=True)
     variables = {"inputs": INPUTS, **variables}
     argv = liggghts_command(INPUTS / input_name, variables, mpi, tasks)
-    proc = subprocess.run(argv, cwd=workdir, capture_output=True, text=True, errors="replace")
+    env = dict(os.environ)
+    if tasks > 1 and os.geteuid() == 0:  # Open MPI refuses root unless told (CI and containers run as root)
+        env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    proc = subprocess.run(argv, cwd=workdir, capture_output=True, text=True, errors="replace", env=env)
     log_file = workdir / "log.liggghts"
     text = log_file.read_text(errors="replace") if log_file.exists() else ""
     if log is not None:

@@ -1,0 +1,22 @@
+# Homogeneous cooling of viscoelastic spheres: LIGGGHTS against the kinetic theory.
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+configfile: "config/config.yaml"
+
+
+report: "workflow/report/workflow.rst"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/contact.smk"
+include: "workflow/rules/hcs.smk"
+include: "workflow/rules/report.smk"
+
+
+rule all:
+    input:
+        all_outputs(),
+    default_target: True

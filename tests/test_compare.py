@@ -1,0 +1,43 @@
+"""Theory on the simulation grid, comparison statistics and verdicts."""
+import numpy as np
+import pandas as pd
+import pytest
+
+from pipeline.compare import compare, predict
+
+
+def _ensemble(theory, variant, T_shift=0.0, a2_shift=0.0, n_seeds=4):
+    return pd.DataFrame({
+        "t_over_tauc0": theory["t_over_tauc0"],
+        "T_over_T0": theory[f"T_over_T0_{variant}"] * (1 + T_shift), "T_over_T0_err": 1e-3,
+        "a2": theory[f"a2_{variant}"] + a2_shift, "a2_err": 0.005, "n_seeds": n_seeds})
+
+
+def test_predict_columns_and_initial_values():
+    theory = predict(0.1, np.linspace(0, 30, 61), a2_0=0.02)
+    for v in ("numerical", "adiabatic", "linear"):
+        assert theory[f"T_over_T0_{v}"].iloc[0] == pytest.approx(1.0)
+    assert theory["a2_numerical"].iloc[0] == pytest.approx(0.02)
+
+
+def test_theory_compared_with_itself_agrees_and_shift_deviates():
+    theory = predict(0.1, np.linspace(0, 30, 61), a2_0=0.0)
+    same = compare("c", _ensemble(theory, "numerical"), theory, 5, 20)
+    row = same[(same.variant == "numerical") & (same.window == "late")].iloc[0]
+    assert row["T_max_rel_dev"] == pytest.approx(0) and row["verdict"].startswith("agrees")
+    shifted = compare("c", _ensemble(theory, "numerical", T_shift=0.02, a2_shift=0.02), theory, 5, 20)
+    row = shifted[(shifted.variant == "numerical") & (shifted.window == "late")].iloc[0]
+    assert row["T_max_rel_dev"] == pytest.approx(0.02, rel=1e-9)
+    assert row["a2_rms_z"] == pytest.approx(4.0, rel=1e-9)
+    assert row["verdict"].startswith("deviates") and "a2 off" in row["verdict"]
+    assert set(shifted.window) == {"early", "late"} and len(shifted) == 6
+
+
+def test_windows_and_single_seed():
+    theory = predict(0.1, np.linspace(0, 10, 41), a2_0=0.0)
+    df = compare("c", _ensemble(theory, "adiabatic", n_seeds=1), theory, 5, 20)
+    late = df[df.window == "late"]
+    assert (late["verdict"].str.contains("window empty")).all()
+    early = df[df.window == "early"]
+    assert (early["n_points"] == 20).all()  # 0 < t <= 5 on a grid of 0.25
+    assert (early["verdict"] == "no error bars (one seed)").all()

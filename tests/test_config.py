@@ -1,0 +1,104 @@
+"""Configuration: schema (types, ranges, defaults) and the cross-field checks, each bad input named."""
+import copy
+
+import pytest
+import yaml
+from snakemake.utils import validate
+
+from pipeline.config import ConfigError, case_setup, check_config
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+SCHEMA = str(ROOT / "workflow" / "schemas" / "config.schema.yaml")
+
+
+def valid_config():
+    config = {
+        "material": {"youngs_modulus": 1e9, "poisson_ratio": 0.3, "density": 2500.0, "diameter": 1e-3},
+        "cases": [{"name": "a", "delta": 0.1, "packing_fraction": 0.05, "particles": 300, "seeds": [1, 2],
+                   "t_max": 5}],
+    }
+    validate(config, SCHEMA)
+    return config
+
+
+def test_defaults_filled_in():
+    config = valid_config()
+    assert config["initial_thermal_speed"] == 1.0 and config["steps_per_collision"] == 50
+    assert config["comparison"] == {"early_window": 5.0, "late_window_start": 20.0}
+    assert config["binary_collisions"]["timestep_study"] == [25, 50, 100]
+    assert config["cases"][0]["a2_initial"] == 0.0
+    assert check_config(config) == []
+
+
+@pytest.mark.parametrize("shipped", ["config.yaml", "full.yaml"])
+def test_shipped_configs_are_valid(shipped):
+    config = yaml.safe_load((ROOT / "config" / shipped).read_text())
+    validate(config, SCHEMA)
+    check_config(config)
+
+
+def _schema_error(mutate):
+    config = valid_config()
+    mutate(config)
+    with pytest.raises(Exception) as info:
+        validate(config, SCHEMA)
+    return str(info.value) + str(getattr(info.value, "args", ""))
+
+
+@pytest.mark.parametrize("mutate, fragment", [
+    (lambda c: c["material"].pop("density"), "'density' is a required property"),
+    (lambda c: c["material"].update(youngs_modulus="1.0e9"), "'1.0e9' is not of type 'number'"),
+    (lambda c: c["material"].update(poisson_ratio=0.5), "poisson_ratio"),
+    (lambda c: c["cases"][0].update(particles=1), "1 is less than the minimum of 2"),
+    (lambda c: c["cases"][0].update(packing_fraction=0.0), "packing_fraction"),
+    (lambda c: c["cases"][0].update(packing_fraction=0.45), "0.45 is greater than the maximum of 0.3"),
+    (lambda c: c["cases"][0].update(delta=-0.1), "-0.1 is less than the minimum of 0"),
+    (lambda c: c["cases"][0].update(seeds=[1, 1]), "has non-unique elements"),
+    (lambda c: c["cases"][0].update(name="a b;shell"), "does not match"),
+    (lambda c: c["cases"][0].update(A=1e-7), "is valid under each of"),
+    (lambda c: c["cases"][0].pop("delta"), "is not valid under any of the given schemas"),
+    (lambda c: c.update(steps_per_collision=5), "5 is less than the minimum of 10"),
+    (lambda c: c["cases"][0].update(tmax=3), "Additional properties are not allowed ('tmax' was unexpected)"),
+])
+def test_schema_rejects(mutate, fragment):
+    assert fragment in _schema_error(mutate)
+
+
+def test_duplicate_case_names():
+    config = valid_config()
+    config["cases"].append(copy.deepcopy(config["cases"][0]))
+    with pytest.raises(ConfigError, match="cases: duplicate name 'a'"):
+        check_config(config)
+
+
+def test_box_too_small_names_case_and_values():
+    config = valid_config()
+    config["cases"][0]["particles"] = 2
+    with pytest.raises(ConfigError, match=r"cases\[0\] \(a\): particles = 2 at packing_fraction = 0.05"):
+        check_config(config)
+
+
+def test_binary_speed_range():
+    config = valid_config()
+    config["binary_collisions"]["speed_min"] = 10.0
+    with pytest.raises(ConfigError, match="speed_min"):
+        check_config(config)
+
+
+def test_warnings_for_doubtful_cases():
+    config = valid_config()
+    config["cases"][0].update(delta=0.45, seeds=[3])
+    warnings = check_config(config)
+    assert any("initial restitution coefficient" in w and "< 0.6" in w for w in warnings)
+    assert any("one seed gives no error bars" in w for w in warnings)
+
+
+def test_case_setup_time_step_and_sampling():
+    config = valid_config()
+    setup = case_setup(config, config["cases"][0])
+    assert setup.delta == pytest.approx(0.1)
+    assert setup.steps % setup.sample_every == 0
+    assert setup.sample_every * setup.dt / setup.tauc0 == pytest.approx(0.25, rel=1e-3)
+    assert setup.steps * setup.dt / setup.tauc0 == pytest.approx(5, rel=1e-3)
+    assert setup.collision_to_free_time < 0.01

@@ -1,0 +1,74 @@
+"""Initial state: positions without overlaps, exact T0, zero momentum, requested a2(0), determinism."""
+import filecmp
+import math
+
+import numpy as np
+import pytest
+
+from pipeline.initial_state import (a2_standard_error, box_length, random_positions, sonine_a2, velocities,
+                                    write_data_file)
+
+SIGMA = 1e-3
+
+
+@pytest.mark.parametrize("phi", [0.01, 0.1, 0.3])
+def test_no_overlaps_in_periodic_box(phi):
+    pos, L = random_positions(800, SIGMA, phi, np.random.default_rng(3))
+    assert L == pytest.approx(box_length(800, SIGMA, phi))
+    assert 800 * math.pi * SIGMA ** 3 / 6 / L ** 3 == pytest.approx(phi)
+    assert np.all((pos >= 0) & (pos < L))
+    d = pos[:, None, :] - pos[None, :, :]
+    d -= L * np.round(d / L)
+    dist = np.sqrt(np.sum(d * d, axis=-1)) + np.eye(len(pos)) * 10 * L
+    assert dist.min() >= SIGMA
+
+
+def test_uniform_positions():
+    pos, L = random_positions(4000, SIGMA, 0.05, np.random.default_rng(5))
+    counts = np.histogram(pos[:, 0], bins=10, range=(0, L))[0]
+    chi2 = np.sum((counts - 400) ** 2 / 400)
+    assert chi2 < 30  # 9 degrees of freedom: P(chi2 > 30) ~ 4e-4
+
+
+@pytest.mark.parametrize("phi, message", [(0.35, "random insertion cannot reach"), (0.0, "packing_fraction"),
+                                          (-0.1, "packing_fraction")])
+def test_refuses_unreachable_packing(phi, message):
+    with pytest.raises(ValueError, match=message):
+        random_positions(100, SIGMA, phi, np.random.default_rng(0))
+
+
+def test_refuses_tiny_box():
+    with pytest.raises(ValueError, match="too small"):
+        random_positions(2, SIGMA, 0.05, np.random.default_rng(0))
+
+
+@pytest.mark.parametrize("a2", [0.0, -0.2, 0.1, 0.4])
+def test_velocities_exact_temperature_zero_momentum_and_a2(a2):
+    m, T0 = 1.3e-6, 6.5e-7
+    v = velocities(20000, m, T0, np.random.default_rng(7), a2)
+    assert np.abs(v.sum(axis=0)).max() < 1e-12 * np.abs(v).sum()
+    assert m * np.mean(np.sum(v * v, axis=1)) / 3 == pytest.approx(T0, rel=1e-12)
+    assert abs(sonine_a2(v) - a2) < 4 * a2_standard_error(v)
+
+
+def test_a2_standard_error_matches_theory_for_maxwell():
+    v = velocities(50000, 1.0, 1.0, np.random.default_rng(1))
+    assert a2_standard_error(v) == pytest.approx(math.sqrt(8 / 15 / 50000), rel=0.05)
+
+
+def test_bad_a2_initial():
+    with pytest.raises(ValueError, match="a2_initial must lie in"):
+        velocities(10, 1.0, 1.0, np.random.default_rng(0), a2=0.9)
+
+
+def test_same_seed_same_file(tmp_path):
+    paths = []
+    for name in ("a", "b"):
+        rng = np.random.default_rng(42)
+        pos, L = random_positions(300, SIGMA, 0.05, rng)
+        v = velocities(300, 1.3e-6, 6.5e-7, rng)
+        paths.append(tmp_path / f"{name}.data")
+        write_data_file(paths[-1], pos, v, L, SIGMA, 2500.0)
+    assert filecmp.cmp(*paths, shallow=False)
+    text = paths[0].read_text()
+    assert "300 atoms" in text and "np.float64" not in text

@@ -1,0 +1,75 @@
+"""Moment extraction (a2, a3 from the reduced sums) and the seed average."""
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from pipeline.config import case_setup
+from pipeline.cooling import velocity_sums
+from pipeline.moments import MomentError, ensemble, sonine_coefficient, timeseries
+from test_config import valid_config
+
+
+def _setup():
+    config = valid_config()
+    return case_setup(config, config["cases"][0])
+
+
+def test_sonine_coefficients_from_moments():
+    # a2 from Eq. eq:SonineMoments and a3 from <c^6> = (105/8)(1 + 3 a2 - a3)
+    a2, a3 = 0.03, -0.01
+    x = np.array([1.0, 1.5, 15 / 4 * (1 + a2), 105 / 8 * (1 + 3 * a2 - a3)])
+    assert sonine_coefficient(2, x) == pytest.approx(a2, abs=1e-14)
+    assert sonine_coefficient(3, x) == pytest.approx(a3, abs=1e-14)
+    assert sonine_coefficient(2, np.array([1.0, 1.5, 15 / 4])) == pytest.approx(0.0, abs=1e-15)
+
+
+def _moments_frame(v_list, setup):
+    rows = []
+    for i, v in enumerate(v_list, start=1):
+        rows.append({"step": i * setup.sample_every, **velocity_sums(v), "n_contact": 3})
+    return pd.DataFrame(rows)
+
+
+def test_timeseries_temperature_and_a2():
+    setup = _setup()
+    rng = np.random.default_rng(2)
+    scale = math.sqrt(setup.T0 / setup.material.mass)
+    v0 = rng.normal(size=(setup.particles, 3)) * scale
+    v0 -= v0.mean(axis=0)
+    v1 = v0 * math.sqrt(0.5)  # cooled to half the temperature, same shape
+    ts = timeseries(_moments_frame([v1], setup), velocity_sums(v0), setup)
+    T0_sample = setup.material.mass * np.mean(np.sum(v0 * v0, axis=1)) / 3
+    assert ts["T_over_T0"].iloc[1] / ts["T_over_T0"].iloc[0] == pytest.approx(0.5, rel=1e-12)
+    assert ts["T_over_T0"].iloc[0] == pytest.approx(T0_sample / setup.T0)
+    v2 = np.sum(v0 * v0, axis=1)
+    assert ts["a2"].iloc[0] == pytest.approx(0.6 * np.mean(v2 ** 2) / np.mean(v2) ** 2 - 1, rel=1e-10)
+    assert ts["a2"].iloc[1] == pytest.approx(ts["a2"].iloc[0], rel=1e-10)
+    assert ts["t_over_tauc0"].iloc[1] == pytest.approx(setup.sample_every * setup.dt / setup.tauc0)
+    assert ts["contact_fraction"].iloc[1] == pytest.approx(3 / setup.particles)
+
+
+def test_momentum_drift_and_nan_are_errors():
+    setup = _setup()
+    v = np.random.default_rng(0).normal(size=(setup.particles, 3))
+    v -= v.mean(axis=0)
+    drifted = v + 1e-3
+    with pytest.raises(MomentError, match="momentum drift"):
+        timeseries(_moments_frame([drifted], setup), velocity_sums(v), setup)
+    bad = _moments_frame([v], setup)
+    bad.loc[0, "sum_v4"] = float("nan")
+    with pytest.raises(MomentError, match="non-finite moments at step"):
+        timeseries(bad, velocity_sums(v), setup)
+
+
+def test_ensemble_mean_and_standard_error():
+    grid = np.linspace(0, 1, 5)
+    runs = [pd.DataFrame({"t": grid, "t_over_tauc0": grid, "T_over_T0": 1 - k * grid, "a2": k * grid,
+                          "a3": 0 * grid, "contact_fraction": 0 * grid}) for k in (0.1, 0.2, 0.3)]
+    df = ensemble(runs)
+    assert df["T_over_T0"].to_numpy() == pytest.approx(1 - 0.2 * grid)
+    assert df["a2_err"].to_numpy() == pytest.approx(0.1 * grid / math.sqrt(3))
+    assert (df["n_seeds"] == 3).all()
+    with pytest.raises(ValueError, match="share the time grid"):
+        ensemble([runs[0], runs[1].iloc[:3]])

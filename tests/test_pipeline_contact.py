@@ -1,0 +1,99 @@
+"""Contact model mapping, time step, safe LIGGGHTS invocation, and real binary collisions."""
+import math
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from pipeline.binary import restitution_from_final_state, run_binary, sweep
+from pipeline.contact import contact_parameters, time_step
+from pipeline.liggghts import LiggghtsError, check_log, liggghts_command, require_liggghts
+from theory import Material, dissipation_for_delta, hertz_collision_time, temperature_from_thermal_speed
+
+
+def _material(Y=1e9, delta=0.2):
+    m = Material(Y, 0.3, 2500.0, 1e-3)
+    return m.with_A(dissipation_for_delta(delta, m, temperature_from_thermal_speed(1.0, m.mass)))
+
+
+def test_hertz_stiffness_reproduces_viscoelastic_force():
+    # LIGGGHTS: F = kn sqrt(R* xi) xi + gamman M* sqrt(R* xi) xidot; paper: rho_H (xi^1.5 + 1.5 A xi^0.5 xidot)
+    m = _material()
+    p = contact_parameters(m)
+    R, M = m.effective_radius, m.effective_mass
+    for xi, xidot in [(1e-7, 0.3), (2e-6, -0.8), (5e-6, 0.0)]:
+        liggghts = p.kn * math.sqrt(R * xi) * xi + p.gamman * M * math.sqrt(R * xi) * xidot
+        paper = m.rho_hertz * (xi ** 1.5 + 1.5 * m.A * math.sqrt(xi) * xidot)
+        assert liggghts == pytest.approx(paper, rel=1e-13)
+
+
+def test_time_step_from_hertz_time():
+    m = _material()
+    assert time_step(m, 5.0, 50) == pytest.approx(hertz_collision_time(5.0, m) / 50)
+    for bad in (9, 0, -5, float("nan"), "50", True):
+        with pytest.raises(ValueError, match="n_dt"):
+            time_step(m, 5.0, bad)
+
+
+def test_liggghts_command_accepts_only_numbers_and_plain_paths():
+    argv = liggghts_command(Path("/x/in.hcs"), {"dt": 1e-7, "steps": 10, "inputs": Path("/a/b_c-1")})
+    assert argv[:3] == ["liggghts", "-in", "/x/in.hcs"]
+    assert ["-var", "dt", "1e-07"] == argv[7:10] and ["-var", "steps", "10"] == argv[10:13]
+    for name, value in [("dt", "1e-7; shell rm -rf /"), ("dt", float("inf")), ("dt", None), ("bad name", 1.0),
+                        ("inputs", Path("/tmp/x y")), ("inputs", Path("/tmp/$(x)"))]:
+        with pytest.raises(ValueError):
+            liggghts_command(Path("in.hcs"), {name: value})
+    assert liggghts_command(Path("in"), {}, mpi="mpirun", tasks=4)[:3] == ["mpirun", "-n", "4"]
+
+
+def test_check_log_quotes_the_offending_line():
+    with pytest.raises(LiggghtsError, match=r"ERROR: Lost atoms: original 200 current 199"):
+        check_log("Setting up run\nERROR: Lost atoms: original 200 current 199 (src/thermo.cpp:389)\n")
+    with pytest.raises(LiggghtsError, match="no 'Loop time' line"):
+        check_log("Setting up run\n")
+    check_log("Loop time of 0.1 on 1 procs for 10 steps with 2 atoms\n")
+
+
+def test_missing_liggghts_says_how_to_install(monkeypatch):
+    monkeypatch.setenv("PATH", "/nonexistent")
+    with pytest.raises(LiggghtsError, match="apt-get install liggghts"):
+        require_liggghts()
+
+
+def test_restitution_from_final_state_traces_back_to_contact():
+    # spheres separated along a tilted normal: back-tracing must recover the normal speed
+    sigma, g_in, eps = 1e-3, 2.0, 0.8
+    n = np.array([math.cos(0.3), math.sin(0.3), 0.0])
+    t = np.array([-math.sin(0.3), math.cos(0.3), 0.0])
+    v12 = eps * g_in * n + 0.7 * t
+    r12 = sigma * n + v12 * 3e-4
+    values = [0, 0, 0, *r12, 0, 0, 0, *v12]
+    assert restitution_from_final_state(values, sigma, g_in) == pytest.approx(eps, rel=1e-12)
+    with pytest.raises(LiggghtsError, match="did not separate"):
+        restitution_from_final_state([0, 0, 0, 0.9 * sigma, 0, 0, 0, 0, 0, -1, 0, 0], sigma, g_in)
+
+
+@pytest.mark.liggghts
+def test_liggghts_restitution_matches_exact(tmp_path):
+    # CI's reduced sweep: 3 speeds over two decades at the default time step
+    df = sweep(_material(), [0.05, 0.5, 5.0], tmp_path)
+    assert np.all(np.abs(df["rel_err"]) <= 1e-3), df
+    # the series misses the exact law by more than LIGGGHTS does at high speed (third-order terms)
+    assert abs(df["eps_series"].iloc[-1] / df["eps_exact"].iloc[-1] - 1) > 10 * abs(df["rel_err"].iloc[-1])
+
+
+@pytest.mark.liggghts
+def test_oblique_impact_gives_head_on_restitution(tmp_path):
+    # An oblique collision of frictionless spheres of finite stiffness differs from a head-on one by a
+    # geometric term ~ (v_t/g)^2 xi_max/sigma (the contact normal turns during the contact). It must
+    # vanish in the hard-sphere limit: the relative gap shrinks like xi_max ~ Y^(-2/5).
+    gaps = []
+    for Y in (1e9, 1e11):
+        m = _material(Y)
+        head_on = run_binary(m, 1.0, tmp_path / f"h{Y:g}")[0]
+        oblique = run_binary(m, 1.0, tmp_path / f"o{Y:g}", offset=0.5)[0]
+        xi_max = (1.25 * m.effective_mass / m.rho_hertz) ** 0.4
+        gaps.append(oblique / head_on - 1)
+        assert abs(gaps[-1]) < (0.5 ** 2 / 0.75) * xi_max / m.diameter
+    assert gaps[1] / gaps[0] == pytest.approx(100 ** -0.4, rel=0.1)

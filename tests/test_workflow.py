@@ -1,0 +1,112 @@
+"""End to end: a tiny case through Snakemake with real LIGGGHTS; bad configs stop before any job."""
+import dataclasses
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import yaml
+
+from pipeline.config import case_setup
+from pipeline.cooling import make_initial_state, run_hcs
+from pipeline.liggghts import LiggghtsError
+from test_config import valid_config
+
+ROOT = Path(__file__).resolve().parents[1]
+TINY = {
+    "material": {"youngs_modulus": 1e9, "poisson_ratio": 0.3, "density": 2500.0, "diameter": 1e-3},
+    "cases": [{"name": "tiny", "delta": 0.1, "packing_fraction": 0.05, "particles": 200, "seeds": [1, 2],
+               "t_max": 3}],
+    "comparison": {"early_window": 1.0, "late_window_start": 2.0},
+    "binary_collisions": {"speeds": 3, "timestep_study": [50]},
+}
+
+
+def _snakemake(workdir, config, *args):
+    path = workdir / "config.yaml"
+    path.write_text(yaml.safe_dump(config))
+    cmd = [sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"), "--directory",
+           str(workdir), "--configfile", str(path), "--cores", "2", *args]
+    return subprocess.run(cmd, capture_output=True, text=True)
+
+
+@pytest.fixture(scope="module")
+def tiny_run(tmp_path_factory):
+    workdir = tmp_path_factory.mktemp("workflow")
+    proc = _snakemake(workdir, TINY)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    return workdir
+
+
+@pytest.mark.liggghts
+def test_tiny_workflow_outputs(tiny_run):
+    results = tiny_run / "results"
+    ts = pd.read_csv(results / "hcs/tiny/seed1/timeseries.csv")
+    assert {"t", "t_over_tauc0", "T_over_T0", "a2", "a3"} <= set(ts.columns)
+    assert ts["T_over_T0"].iloc[0] == pytest.approx(1.0) and ts["T_over_T0"].iloc[-1] < 0.95
+    ens = pd.read_csv(results / "hcs/tiny/ensemble.csv")
+    assert {"T_over_T0_err", "a2_err", "n_seeds"} <= set(ens.columns) and (ens["n_seeds"] == 2).all()
+    theory = pd.read_csv(results / "hcs/tiny/theory.csv")
+    assert len(theory) == len(ens)
+    comparison = pd.read_csv(results / "hcs/comparison.csv")
+    assert set(comparison["variant"]) == {"numerical", "adiabatic", "linear"}
+    # the cooling over 3 collision times is what the ODE predicts to within 2%
+    row = comparison[(comparison.variant == "numerical") & (comparison.window == "early")].iloc[0]
+    assert row["T_max_rel_dev"] < 0.02
+    restitution = pd.read_csv(results / "contact/restitution.csv")
+    assert list(restitution.columns) == ["g", "eps_liggghts", "eps_exact", "eps_series", "rel_err"]
+    assert (restitution["rel_err"].abs() <= 1e-3).all()
+    html = (results / "report/index.html").read_text()
+    assert "data:image/png;base64," in html  # figures embedded: one file, no network
+    assert "<script src=" not in html and "<link " not in html and 'src="http' not in html
+    assert "particle_steps_per_s" in html and "LIGGGHTS-PUBLIC 3.8.0" in html
+    stats = json.loads((results / "hcs/tiny/seed1/run.json").read_text())
+    assert stats["particle_steps_per_s"] > 0
+
+
+@pytest.mark.liggghts
+def test_rerun_after_interruption_redoes_only_what_is_missing(tiny_run):
+    # as if the run had stopped while seed 2 was in LIGGGHTS: its outputs and everything downstream missing
+    results = tiny_run / "results"
+    for path in ["hcs/tiny/seed2/moments.txt", "hcs/tiny/seed2/log.liggghts", "hcs/tiny/seed2/run.json",
+                 "hcs/tiny/ensemble.csv", "hcs/tiny/theory.csv", "hcs/tiny/evolution.png",
+                 "hcs/comparison.csv", "report/index.html"]:
+        (results / path).unlink()
+    proc = _snakemake(tiny_run, TINY, "-n", "--quiet", "rules")
+    assert proc.returncode == 0, proc.stderr
+    counts = dict(line.split() for line in proc.stdout.splitlines()
+                  if len(line.split()) == 2 and line.split()[1].isdigit())
+    assert counts.get("run_hcs") == "1" and counts.get("extract_moments") == "1"
+    assert "make_initial_state" not in counts and "sweep_restitution" not in counts
+
+
+@pytest.mark.parametrize("mutate, message", [
+    (lambda c: c["cases"][0].update(particles=1), "1 is less than the minimum of 2"),
+    (lambda c: c["cases"].append(dict(c["cases"][0])), "duplicate name 'tiny'"),
+    (lambda c: c["cases"][0].update(name="x;shell rm"), "does not match"),
+])
+def test_bad_config_stops_before_any_job(tmp_path, mutate, message):
+    config = json.loads(json.dumps(TINY))
+    mutate(config)
+    proc = _snakemake(tmp_path, config)
+    assert proc.returncode != 0
+    assert message in proc.stderr + proc.stdout
+    assert not (tmp_path / "results").exists()
+
+
+@pytest.mark.liggghts
+def test_liggghts_failure_quotes_log_and_leaves_nothing(tmp_path):
+    config = valid_config()
+    setup = case_setup(config, config["cases"][0])
+    make_initial_state(setup, 1, tmp_path / "initial.data", tmp_path / "initial.json")
+    too_coarse = dataclasses.replace(setup, dt=setup.dt * 40, steps=setup.sample_every)  # trips the dt guard
+    with pytest.raises(LiggghtsError, match="ERROR: Fix check/timestep/gran"):
+        run_hcs(too_coarse, tmp_path / "initial.data", tmp_path / "out/moments.txt", tmp_path / "out/log.liggghts")
+    assert not (tmp_path / "out/moments.txt").exists() and list((tmp_path / "out").iterdir()) == []
+
+
+def test_snakemake_lint_is_clean():
+    proc = subprocess.run([sys.executable, "-m", "snakemake", "--lint"], cwd=ROOT, capture_output=True, text=True)
+    assert "Congratulations" in proc.stdout + proc.stderr, proc.stdout[-2000:]

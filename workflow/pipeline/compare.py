@@ -1,0 +1,60 @@
+"""Theory on the simulation's time grid, and the comparison statistics with a verdict in words."""
+import numpy as np
+import pandas as pd
+
+from theory import hcs_reduced
+from theory.hcs import VARIANTS
+
+__all__ = ["predict", "compare", "T_Z_LIMIT", "A2_Z_LIMIT"]
+
+#: A theory "agrees" when its T/T0 stays within this many standard errors of the seed average ...
+T_Z_LIMIT = 3.0
+#: ... and the root-mean-square deviation of a2, in units of its standard error, stays below this.
+A2_Z_LIMIT = 2.0
+
+
+def predict(delta, t_over_tauc0, a2_0):
+    """theory.csv: T/T0 and a2 of the numerical ODE, the adiabatic and the linear theory on the grid."""
+    out = {"t_over_tauc0": np.asarray(t_over_tauc0, dtype=float)}
+    for variant in VARIANTS:
+        if variant == "linear" and delta == 0:
+            continue
+        df = hcs_reduced(delta, out["t_over_tauc0"], variant, a2_0=a2_0)
+        out[f"T_over_T0_{variant}"] = df["T_over_T0"].to_numpy()
+        out[f"a2_{variant}"] = df["a2"].to_numpy()
+    return pd.DataFrame(out)
+
+
+def _verdict(t_rel, t_z, a2_z, n_seeds):
+    if n_seeds < 2:
+        return "no error bars (one seed)"
+    t_text = (f"T within errors ({100 * t_rel:.2g}%)" if t_z <= T_Z_LIMIT
+              else f"T off by up to {100 * t_rel:.2g}% ({t_z:.0f} sigma)")
+    a2_text = ("a2 within errors" if a2_z <= A2_Z_LIMIT
+               else f"a2 off (rms {a2_z:.1f} sigma)")
+    head = "agrees" if t_z <= T_Z_LIMIT and a2_z <= A2_Z_LIMIT else "deviates"
+    return f"{head}: {t_text}; {a2_text}"
+
+
+def compare(case, ensemble, theory, early_window, late_window_start):
+    """One row per theory variant and window ('early': [0, early_window], 'late': [late_start, end])."""
+    s = ensemble["t_over_tauc0"].to_numpy()
+    windows = {"early": (0.0, early_window), "late": (late_window_start, float(s[-1]))}
+    rows = []
+    for variant in [v for v in VARIANTS if f"a2_{v}" in theory]:
+        for window, (lo, hi) in windows.items():
+            sel = (s >= lo) & (s <= hi) & (s > 0)  # t = 0 is fixed by construction
+            row = {"case": case, "variant": variant, "window": window, "t_from": lo, "t_to": hi,
+                   "n_points": int(sel.sum()), "n_seeds": int(ensemble["n_seeds"].iloc[0])}
+            if row["n_points"] == 0:
+                rows.append({**row, "verdict": "window empty (run shorter than the window)"})
+                continue
+            T_sim, T_th = ensemble["T_over_T0"].to_numpy()[sel], theory[f"T_over_T0_{variant}"].to_numpy()[sel]
+            a_sim, a_th = ensemble["a2"].to_numpy()[sel], theory[f"a2_{variant}"].to_numpy()[sel]
+            T_err, a_err = ensemble["T_over_T0_err"].to_numpy()[sel], ensemble["a2_err"].to_numpy()[sel]
+            t_rel = float(np.max(np.abs(T_sim / T_th - 1)))
+            t_z = float(np.max(np.abs(T_sim - T_th) / T_err))
+            a2_z = float(np.sqrt(np.mean(((a_sim - a_th) / a_err) ** 2)))
+            rows.append({**row, "T_max_rel_dev": t_rel, "T_max_z": t_z, "a2_mean_dev": float(np.mean(a_sim - a_th)),
+                         "a2_rms_z": a2_z, "verdict": _verdict(t_rel, t_z, a2_z, row["n_seeds"])})
+    return pd.DataFrame(rows)

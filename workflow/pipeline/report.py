@@ -1,0 +1,123 @@
+"""The self-contained HTML report (figures embedded as base64, no network needed)."""
+import base64
+import html
+import json
+import subprocess
+from datetime import datetime, timezone
+from pathlib import Path
+
+import pandas as pd
+import yaml
+
+from theory.coefficients import TABLE_KEYS, table
+from theory.printed import agrees, printed_values
+
+__all__ = ["liggghts_version", "git_commit", "run_statistics", "theory_table", "build_report"]
+
+_CSS = """body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}
+table{border-collapse:collapse;margin:1em 0;font-size:0.85em}td,th{border:1px solid #bbb;padding:3px 6px}
+th{background:#eee}.warn{background:#fff3cd;padding:0.6em;border:1px solid #e0c36a}
+img{max-width:100%}pre{background:#f6f6f6;padding:0.6em;font-size:0.8em;overflow-x:auto}"""
+
+
+def liggghts_version(log_text):
+    first = log_text.splitlines()[0] if log_text else ""
+    return first.strip() or "unknown"
+
+
+def git_commit(folder):
+    try:
+        out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=folder, capture_output=True, text=True, check=True)
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=folder,
+                               capture_output=True, text=True).stdout.strip()
+        return out.stdout.strip() + (" (with uncommitted changes)" if dirty else "")
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown (not a git checkout)"
+
+
+def run_statistics(stats_paths, benchmark_paths):
+    """One row per run: LIGGGHTS loop time, Snakemake job time, overhead, particle-steps per second."""
+    rows = []
+    for stats_path, bench_path in zip(stats_paths, benchmark_paths):
+        stats = json.loads(Path(stats_path).read_text())
+        job_s = float(pd.read_csv(bench_path, sep="\t")["s"].iloc[0])
+        rows.append({"case": stats["case"], "seed": stats["seed"], "atoms": stats["atoms"],
+                     "steps": stats["steps"], "ranks": stats["procs"], "liggghts_s": stats["wall_s"],
+                     "job_s": job_s, "overhead_s": job_s - stats["wall_s"],
+                     "particle_steps_per_s": stats["particle_steps_per_s"]})
+    return pd.DataFrame(rows)
+
+
+def theory_table(dim):
+    rows = []
+    for key, value in table(dim).items():
+        printed = printed_values(dim, key)
+        text = "; ".join(p for p, _ in printed)
+        ok = all(agrees(value, p) for p, _ in printed) if printed else None
+        rows.append({"quantity": key, "value": f"{value:.6f}", "paper": text or "-",
+                     "agrees": {True: "yes", False: "no: erratum", None: "-"}[ok]})
+    return pd.DataFrame(rows)
+
+
+def _img(path):
+    data = base64.b64encode(Path(path).read_bytes()).decode()
+    return f'<img src="data:image/png;base64,{data}" alt="{html.escape(Path(path).name)}">'
+
+
+def _table(df, floatfmt="{:.4g}"):
+    return df.to_html(index=False, float_format=floatfmt.format, border=0, escape=True)
+
+
+def build_report(*, config, warnings, cases, comparison, figures, restitution, restitution_png, timestep,
+                 runs, liggghts, commit, tolerance=1e-3):
+    """HTML text of the report.  ``cases``: DataFrame with one row per case (set-up and measured
+    quantities); ``figures``: {case: png path}; ``runs``: output of :func:`run_statistics`."""
+    parts = [f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>Viscoelastic granular gas: "
+             f"LIGGGHTS vs kinetic theory</title><style>{_CSS}</style></head><body>",
+             "<h1>Homogeneous cooling of viscoelastic spheres: LIGGGHTS against the kinetic theory</h1>",
+             f"<p>Generated {datetime.now(timezone.utc):%Y-%m-%d %H:%M UTC} from commit <code>{html.escape(commit)}</code> "
+             f"with {html.escape(liggghts)}. Theory: Brilliantov &amp; Pöschel, <i>Hydrodynamics and transport "
+             "coefficients for granular gases</i>, as implemented in the <code>theory</code> package "
+             "(corrected for the errata in theory/ERRATA.md).</p>"]
+    if warnings:
+        parts.append("<div class='warn'><b>Configuration warnings</b><ul>"
+                     + "".join(f"<li>{html.escape(w)}</li>" for w in warnings) + "</ul></div>")
+    parts += ["<h2>What was run</h2>",
+              "<p>Each case: N spheres in a periodic cube, initial velocities Maxwellian (or with the requested "
+              "a2(0)), temperature exactly T0, no gravity. Times are in units of the initial mean collision time "
+              "tau_c(0) = 1/(4 sqrt(pi) g2 n sigma^2 sqrt(T0/m)), g2 from Carnahan-Starling. The theory curves use "
+              "the same delta, tau_c(0) and the measured a2(0). 'collision / free time' is the duration of a "
+              "collision at the thermal speed over tau_c(0); the contact fraction is the mean fraction of "
+              "particles in contact (both small in the hard-sphere limit the theory assumes).</p>",
+              _table(cases)]
+    parts += ["<h2>Verdict</h2>",
+              f"<p>Windows: early = [0, {config['comparison']['early_window']}] tau_c(0) (the fast relaxation), "
+              f"late = [{config['comparison']['late_window_start']}, t_max] tau_c(0). T_max_rel_dev is the largest "
+              "|T_sim/T_theory - 1|, T_max_z the largest |T_sim - T_theory| in standard errors of the seed mean, "
+              "a2_rms_z the rms deviation of a2 in standard errors. A theory agrees when T_max_z &le; 3 and "
+              "a2_rms_z &le; 2. Points within a window are correlated in time, so z values are a measure of "
+              "distance, not a significance test.</p>", _table(comparison)]
+    parts.append("<h2>T/T0 and a2 against time</h2>")
+    for case, fig in figures.items():
+        parts += [f"<h3>{html.escape(case)}</h3>", _img(fig)]
+    max_err = float(restitution["rel_err"].abs().max())
+    parts += ["<h2>Contact model: binary collisions</h2>",
+              "<p>LIGGGHTS <code>hertz/stiffness</code> with kn = (2/3) Y/(1-nu^2) and gamman = (3/2) A kn/M* "
+              "integrates the viscoelastic force law; 'exact' integrates the same law with scipy. "
+              f"Largest |rel_err| at the default time step: <b>{max_err:.2e}</b> "
+              f"({'within' if max_err <= tolerance else 'ABOVE'} the tolerance {tolerance:g}).</p>",
+              _img(restitution_png), _table(restitution, "{:.6g}"),
+              "<p>Time-step study (dt = t_col / n_dt):</p>", _table(timestep)]
+    parts += ["<h2>Theory coefficients (Table I and constants)</h2>",
+              "<p>Computed from closed forms and re-derived from the defining integrals "
+              "(<code>python -m theory derive</code>); 'paper' is the printed decimal.</p>",
+              "<h3>3D</h3>", _table(theory_table(3)), "<h3>2D</h3>", _table(theory_table(2))]
+    totals = runs[["liggghts_s", "job_s"]].sum()
+    parts += ["<h2>Provenance and performance</h2>",
+              f"<p>{len(runs)} LIGGGHTS runs; LIGGGHTS loop time {totals['liggghts_s']:.1f} s in total, Snakemake job "
+              f"time {totals['job_s']:.1f} s: the pipeline's own overhead in these jobs is "
+              f"{totals['job_s'] - totals['liggghts_s']:.1f} s "
+              f"({100 * (totals['job_s'] / totals['liggghts_s'] - 1):.0f}% of the LIGGGHTS time).</p>",
+              _table(runs), "<h3>Configuration</h3>",
+              f"<pre>{html.escape(yaml.safe_dump(config, sort_keys=False))}</pre></body></html>"]
+    return "\n".join(parts)

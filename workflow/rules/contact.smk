@@ -1,0 +1,36 @@
+rule sweep_restitution:
+    output:
+        "results/contact/sweep_ndt{ndt}.csv",
+    params:
+        material=config["material"],
+        binary=config["binary_collisions"],
+        thermal_speed=config["initial_thermal_speed"],
+    conda:
+        "../envs/pipeline.yaml"
+    log:
+        "logs/sweep_restitution/ndt{ndt}.log",
+    benchmark:
+        "benchmarks/sweep_restitution/ndt{ndt}.tsv"
+    script:
+        "../scripts/sweep_restitution.py"
+
+
+rule summarize_restitution:
+    input:
+        default=f"results/contact/sweep_ndt{NDT_DEFAULT}.csv",
+        study=expand("results/contact/sweep_ndt{ndt}.csv", ndt=NDT_VALUES),
+    output:
+        table=report("results/contact/restitution.csv", caption="../report/restitution_table.rst",
+                     category="Contact model"),
+        figure=report("results/contact/restitution.png", caption="../report/restitution.rst",
+                      category="Contact model"),
+        timestep=report("results/contact/timestep.csv", caption="../report/timestep.rst",
+                        category="Contact model"),
+    params:
+        ndt=NDT_VALUES,
+    conda:
+        "../envs/pipeline.yaml"
+    log:
+        "logs/summarize_restitution/summary.log",
+    script:
+        "../scripts/summarize_restitution.py"

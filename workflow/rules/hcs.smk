@@ -1,0 +1,116 @@
+rule make_initial_state:
+    output:
+        data="results/hcs/{case}/seed{seed}/initial.data",
+        summary="results/hcs/{case}/seed{seed}/initial.json",
+    params:
+        case=lambda wc: CASES[wc.case],
+    conda:
+        "../envs/pipeline.yaml"
+    log:
+        "logs/make_initial_state/{case}_seed{seed}.log",
+    script:
+        "../scripts/make_initial_state.py"
+
+
+rule run_hcs:
+    input:
+        data="results/hcs/{case}/seed{seed}/initial.data",
+    output:
+        moments="results/hcs/{case}/seed{seed}/moments.txt",
+        log="results/hcs/{case}/seed{seed}/log.liggghts",
+        stats="results/hcs/{case}/seed{seed}/run.json",
+    params:
+        case=lambda wc: CASES[wc.case],
+        vtk_every=config["vtk_every"],
+    threads: config["mpi_ranks"]
+    resources:
+        tasks=config["mpi_ranks"],
+        mpi="mpirun",
+    conda:
+        "../envs/pipeline.yaml"
+    log:
+        "logs/run_hcs/{case}_seed{seed}.log",
+    benchmark:
+        "benchmarks/run_hcs/{case}_seed{seed}.tsv"
+    script:
+        "../scripts/run_hcs.py"
+
+
+rule extract_moments:
+    input:
+        moments="results/hcs/{case}/seed{seed}/moments.txt",
+        initial="results/hcs/{case}/seed{seed}/initial.json",
+    output:
+        "results/hcs/{case}/seed{seed}/timeseries.csv",
+    params:
+        case=lambda wc: CASES[wc.case],
+    conda:
+        "../envs/pipeline.yaml"
+    log:
+        "logs/extract_moments/{case}_seed{seed}.log",
+    script:
+        "../scripts/extract_moments.py"
+
+
+rule average_seeds:
+    input:
+        runs_of("results/hcs/{case}/seed{seed}/timeseries.csv"),
+    output:
+        "results/hcs/{case}/ensemble.csv",
+    conda:
+        "../envs/pipeline.yaml"
+    log:
+        "logs/average_seeds/{case}.log",
+    script:
+        "../scripts/average_seeds.py"
+
+
+rule predict_theory:
+    input:
+        ensemble="results/hcs/{case}/ensemble.csv",
+        initial=runs_of("results/hcs/{case}/seed{seed}/initial.json"),
+    output:
+        "results/hcs/{case}/theory.csv",
+    params:
+        case=lambda wc: CASES[wc.case],
+    conda:
+        "../envs/pipeline.yaml"
+    log:
+        "logs/predict_theory/{case}.log",
+    script:
+        "../scripts/predict_theory.py"
+
+
+rule compare_theory:
+    input:
+        ensembles=expand("results/hcs/{case}/ensemble.csv", case=CASES),
+        theories=expand("results/hcs/{case}/theory.csv", case=CASES),
+    output:
+        report("results/hcs/comparison.csv", caption="../report/comparison.rst", category="Comparison"),
+    params:
+        cases=list(CASES),
+        comparison=config["comparison"],
+    conda:
+        "../envs/pipeline.yaml"
+    log:
+        "logs/compare_theory/comparison.log",
+    script:
+        "../scripts/compare_theory.py"
+
+
+rule plot_case:
+    input:
+        ensemble="results/hcs/{case}/ensemble.csv",
+        theory="results/hcs/{case}/theory.csv",
+    output:
+        report("results/hcs/{case}/evolution.png", caption="../report/evolution.rst",
+               category="Homogeneous cooling", subcategory="{case}"),
+    params:
+        case=lambda wc: CASES[wc.case],
+        short_window=4 * config["comparison"]["early_window"],
+    conda:
+        "../envs/pipeline.yaml"
+    log:
+        "logs/plot_case/{case}.log",
+    script:
+        "../scripts/plot_case.py"

@@ -1,0 +1,22 @@
+rule render_report:
+    input:
+        restitution="results/contact/restitution.csv",
+        restitution_png="results/contact/restitution.png",
+        timestep="results/contact/timestep.csv",
+        comparison="results/hcs/comparison.csv",
+        figures=expand("results/hcs/{case}/evolution.png", case=CASES),
+        stats=[f"results/hcs/{c}/seed{s}/run.json" for c in CASES for s in seeds_of(c)],
+        logs=[f"results/hcs/{c}/seed{s}/log.liggghts" for c in CASES for s in seeds_of(c)],
+        benchmarks=[f"benchmarks/run_hcs/{c}_seed{s}.tsv" for c in CASES for s in seeds_of(c)],
+        initial=[f"results/hcs/{c}/seed{s}/initial.json" for c in CASES for s in seeds_of(c)],
+    output:
+        "results/report/index.html",
+    params:
+        config=config,
+        warnings=CONFIG_WARNINGS,
+    conda:
+        "../envs/pipeline.yaml"
+    log:
+        "logs/render_report/index.log",
+    script:
+        "../scripts/render_report.py"

@@ -1,0 +1,9 @@
+"""Rule make_initial_state: non-overlapping spheres and Maxwell/Sonine velocities for one seed."""
+import sys
+
+from pipeline.config import case_setup
+from pipeline.cooling import make_initial_state
+
+sys.stderr = open(snakemake.log[0], "w")
+setup = case_setup(snakemake.config, snakemake.params.case)
+make_initial_state(setup, int(snakemake.wildcards.seed), snakemake.output.data, snakemake.output.summary)

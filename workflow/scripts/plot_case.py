@@ -1,0 +1,14 @@
+"""Rule plot_case: T/T0 and a2 of one case, simulation against the theories."""
+import sys
+
+import pandas as pd
+
+from pipeline.config import case_setup
+from pipeline.plots import plot_case
+
+sys.stderr = open(snakemake.log[0], "w")
+setup = case_setup(snakemake.config, snakemake.params.case)
+title = (f"{setup.name}: delta = {setup.delta:.3g}, packing fraction {setup.packing_fraction:g}, "
+         f"N = {setup.particles}")
+plot_case(pd.read_csv(snakemake.input.ensemble), pd.read_csv(snakemake.input.theory), title,
+          snakemake.params.short_window, snakemake.output[0])

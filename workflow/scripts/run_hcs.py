@@ -1,0 +1,16 @@
+"""Rule run_hcs: one LIGGGHTS homogeneous-cooling run (through MPI when tasks > 1)."""
+import json
+import sys
+
+from pipeline.config import case_setup
+from pipeline.cooling import run_hcs
+
+sys.stderr = open(snakemake.log[0], "w")
+setup = case_setup(snakemake.config, snakemake.params.case)
+stats = run_hcs(setup, snakemake.input.data, snakemake.output.moments, snakemake.output.log,
+                mpi=snakemake.resources.mpi, tasks=snakemake.resources.tasks,
+                vtk_every=snakemake.params.vtk_every)
+stats.update(case=setup.name, seed=int(snakemake.wildcards.seed), dt=setup.dt,
+             collision_to_free_time=setup.collision_to_free_time)
+with open(snakemake.output.stats, "w") as fh:
+    json.dump(stats, fh, indent=2)
