@@ -171,20 +171,22 @@ def epsilon_exact(g, material):
     >>> round(float(epsilon_exact(1.0, m)), 4)
     0.9662
     """
-    g = positive("g", g)
-    b = np.atleast_1d(_reduced_damping(material, g))
-    unique, inverse = np.unique(b, return_inverse=True)
-    eps = np.array([_epsilon_reduced(value)[0] for value in unique])[inverse].reshape(b.shape)
-    return float(eps[0]) if np.ndim(g) == 0 else eps.reshape(np.shape(g))
+    return _head_on(g, material, 0)
 
 
 def collision_duration_exact(g, material):
     """Exact duration of a viscoelastic head-on collision at normal speed ``g`` [s] (same ODE as :func:`epsilon_exact`)."""
+    scale = (material.effective_mass / material.rho_hertz) ** 0.4 * np.asarray(positive("g", g)) ** -0.2
+    return _head_on(g, material, 1) * scale
+
+
+def _head_on(g, material, which):
+    """Restitution (which=0) or reduced duration (which=1) for each impact speed, one ODE per distinct speed."""
     g = positive("g", g)
     b = np.atleast_1d(_reduced_damping(material, g))
-    scale = (material.effective_mass / material.rho_hertz) ** 0.4 * np.atleast_1d(g) ** -0.2
-    t = np.array([_epsilon_reduced(value)[1] for value in b]) * scale
-    return float(t[0]) if np.ndim(g) == 0 else t.reshape(np.shape(g))
+    unique, inverse = np.unique(b, return_inverse=True)
+    out = np.array([_epsilon_reduced(value)[which] for value in unique])[inverse]
+    return float(out[0]) if np.ndim(g) == 0 else out.reshape(np.shape(g))
 
 
 def hertz_collision_time(g, material):
