@@ -9,6 +9,7 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
+import theory
 from theory.coefficients import TABLE_KEYS, table
 from theory.printed import agrees, printed_values
 
@@ -57,6 +58,12 @@ def theory_table(dim):
         rows.append({"quantity": key, "value": f"{value:.6f}", "paper": text or "-",
                      "agrees": {True: "yes", False: "no: erratum", None: "-"}[ok]})
     return pd.DataFrame(rows)
+
+
+def _errata_table():
+    """The table of errata from theory/ERRATA.md (its rows start with '| E')."""
+    text = (Path(theory.__file__).parent / "ERRATA.md").read_text()
+    return "\n".join(line for line in text.splitlines() if line.startswith(("| # ", "| E")))
 
 
 def _img(path):
@@ -111,7 +118,8 @@ def build_report(*, config, warnings, cases, comparison, figures, restitution, r
     parts += ["<h2>Theory coefficients (Table I and constants)</h2>",
               "<p>Computed from closed forms and re-derived from the defining integrals "
               "(<code>python -m theory derive</code>); 'paper' is the printed decimal.</p>",
-              "<h3>3D</h3>", _table(theory_table(3)), "<h3>2D</h3>", _table(theory_table(2))]
+              "<h3>3D</h3>", _table(theory_table(3)), "<h3>2D</h3>", _table(theory_table(2)),
+              "<h3>Errata of the paper (theory/ERRATA.md)</h3>", f"<pre>{html.escape(_errata_table())}</pre>"]
     totals = runs[["liggghts_s", "job_s"]].sum()
     parts += ["<h2>Provenance and performance</h2>",
               f"<p>{len(runs)} LIGGGHTS runs; LIGGGHTS loop time {totals['liggghts_s']:.1f} s in total, Snakemake job "
