@@ -13,7 +13,7 @@ import theory
 from theory.coefficients import TABLE_KEYS, table
 from theory.printed import agrees, printed_values
 
-__all__ = ["liggghts_version", "git_commit", "run_statistics", "theory_table", "build_report"]
+__all__ = ["liggghts_version", "git_commit", "run_statistics", "theory_table", "errata_table", "build_report"]
 
 _CSS = """body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}
 table{border-collapse:collapse;margin:1em 0;font-size:0.85em}td,th{border:1px solid #bbb;padding:3px 6px}
@@ -60,10 +60,12 @@ def theory_table(dim):
     return pd.DataFrame(rows)
 
 
-def _errata_table():
-    """The table of errata from theory/ERRATA.md (its rows start with '| E')."""
-    text = (Path(theory.__file__).parent / "ERRATA.md").read_text()
-    return "\n".join(line for line in text.splitlines() if line.startswith(("| # ", "| E")))
+def errata_table():
+    """The table of errata in theory/ERRATA.md as a DataFrame (its header starts '| # ', rows '| E')."""
+    lines = (Path(theory.__file__).parent / "ERRATA.md").read_text().splitlines()
+    split = [[cell.strip() for cell in line.strip().strip("|").split(" | ")]
+             for line in lines if line.startswith(("| # ", "| E"))]
+    return pd.DataFrame(split[1:], columns=split[0])
 
 
 def _img(path):
@@ -119,7 +121,7 @@ def build_report(*, config, warnings, cases, comparison, figures, restitution, r
               "<p>Computed from closed forms and re-derived from the defining integrals "
               "(<code>python -m theory derive</code>); 'paper' is the printed decimal.</p>",
               "<h3>3D</h3>", _table(theory_table(3)), "<h3>2D</h3>", _table(theory_table(2)),
-              "<h3>Errata of the paper (theory/ERRATA.md)</h3>", f"<pre>{html.escape(_errata_table())}</pre>"]
+              "<h3>Errata of the paper (theory/ERRATA.md)</h3>", _table(errata_table())]
     totals = runs[["liggghts_s", "job_s"]].sum()
     parts += ["<h2>Provenance and performance</h2>",
               f"<p>{len(runs)} LIGGGHTS runs; LIGGGHTS loop time {totals['liggghts_s']:.1f} s in total, Snakemake job "

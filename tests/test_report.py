@@ -1,0 +1,32 @@
+"""Report helpers: errata and theory tables, run statistics, LIGGGHTS version."""
+import json
+
+import pytest
+
+from pipeline.report import errata_table, liggghts_version, run_statistics, theory_table
+
+
+def test_errata_table_lists_every_erratum():
+    df = errata_table()
+    assert list(df.columns) == ["#", "where", "printed", "correct", "evidence"]
+    assert df["#"].tolist() == [f"E{i}" for i in range(1, 14)]
+
+
+def test_theory_table_flags_the_wrong_decimal():
+    two_d = theory_table(2).set_index("quantity")
+    assert two_d.loc["omega2", "agrees"] == "no: erratum" and two_d.loc["eta1", "agrees"] == "yes"
+    assert (theory_table(3)["agrees"] != "no: erratum").all()
+
+
+def test_run_statistics(tmp_path):
+    stats, bench = tmp_path / "run.json", tmp_path / "b.tsv"
+    stats.write_text(json.dumps({"case": "c", "seed": 1, "atoms": 100, "steps": 1000, "procs": 1, "wall_s": 2.0,
+                                 "particle_steps_per_s": 5e4}))
+    bench.write_text("s\th:m:s\n2.5\t0:00:02\n")
+    row = run_statistics([stats], [bench]).iloc[0]
+    assert row["overhead_s"] == pytest.approx(0.5) and row["particle_steps_per_s"] == 5e4
+
+
+def test_liggghts_version_from_log_header():
+    assert liggghts_version("LIGGGHTS (Version LIGGGHTS-PUBLIC 3.8.0, compiled ...)\nmore") .startswith("LIGGGHTS")
+    assert liggghts_version("") == "unknown"
