@@ -1,6 +1,5 @@
 """Contact model mapping, time step, safe LIGGGHTS invocation, and real binary collisions."""
 import math
-import os
 from pathlib import Path
 
 import numpy as np

@@ -17,7 +17,7 @@ from math import gamma, pi, sqrt
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from ._checks import finite, non_negative, open_interval, positive
+from ._checks import non_negative, open_interval, positive
 from .coefficients import C1
 
 __all__ = ["Material", "epsilon_series", "epsilon_exact", "hertz_collision_time",

@@ -248,16 +248,45 @@ def _maxwell_average(poly_in_c2, d):
                for (k,), coeff in poly.terms())
 
 
-def _series(coeffs):
-    return sum(c * DP ** k for k, c in enumerate(coeffs))
-
-
 def _solve_orders(equation, unknowns):
     """Solve ``equation`` (a polynomial in delta') order by order for ``unknowns``."""
     eq = sp.expand(equation)
     conditions = [eq.coeff(DP, order) for order in range(1, len(unknowns) + 1)]
     solution = sp.solve(conditions, unknowns, dict=True)[0]
     return [sp.simplify(solution[u]) for u in unknowns]
+
+
+def _moment_matrices(law, d):
+    """(A, B) of Eq. eq:A: coefficients of delta'^k a2^n in mu2 and mu4."""
+    mu2 = _collect(_integrate(_moment_integrand(2, law, d), law, d))
+    mu4 = _collect(_integrate(_moment_integrand(4, law, d), law, d))
+    return ([[sp.simplify(mu2.get((k, n), 0)) for n in range(3)] for k in range(3)],
+            [[sp.simplify(mu4.get((k, n), 0)) for n in range(3)] for k in range(3)])
+
+
+def _moment(matrix, a2):
+    return sum(matrix[k][n] * DP ** k * a2 ** n for k in range(3) for n in range(3))
+
+
+def _adiabatic_a2(A, B, d):
+    """a21, a22 from (d+2) mu2 (1 + a2) - mu4 = 0 order by order in delta' (Eq. eq:eqa2adiab)."""
+    a21, a22 = sp.symbols("a21 a22")
+    a2 = a21 * DP + a22 * DP ** 2
+    return _solve_orders((d + 2) * _moment(A, a2) * (1 + a2) - _moment(B, a2), [a21, a22])
+
+
+def _omega_coefficients(integrand, prefix):
+    """Omega = -(c0 + delta' c1 - delta'^2 c2) with c_i = c_i + c_i,a2 a2: the c's, and Omega's series."""
+    omega = _collect(integrand)
+    sign = {0: -1, 1: -1, 2: 1}
+    coeffs = {f"{prefix}{i}{suffix}": sp.simplify(sign[i] * omega.get((i, j), 0))
+              for i in range(3) for j, suffix in ((0, ""), (1, "_a2"))}
+    return coeffs, omega
+
+
+def _minus_series(omega, a2_series):
+    """-Omega with a2 replaced by its adiabatic series, to second order in delta'."""
+    return _truncate(sum(-c * DP ** i * a2_series ** j for (i, j), c in omega.items()), 2, 0)
 
 
 @lru_cache(maxsize=None)
@@ -275,87 +304,63 @@ def derive(dim=3, law=VISCOELASTIC):
         ``kappa0_prefactor`` (:math:`\kappa_0\sigma^{d-1}\sqrt{m/T}`), the Table I
         coefficients ``eta1 ... zeta2``, ``omega2`` (:math:`\omega_2` in 3D,
         :math:`\tilde\omega_2` in 2D) and ``q0`` (from the linear-theory cooling time).
+        The equations are written out in theory/ERRATA.md ("The Chapman-Enskog
+        equations in d dimensions").
     """
     d = int(dim)
     # T d(delta')/dT = rate * delta', since delta' ~ v_T^exponent (Eq. eq:derdelprime: rate = 1/10)
     rate = law.exponent / 2
-    mu2 = _collect(_integrate(_moment_integrand(2, law, d), law, d))
-    mu4 = _collect(_integrate(_moment_integrand(4, law, d), law, d))
-    A = [[sp.simplify(mu2.get((k, n), 0)) for n in range(3)] for k in range(3)]
-    B = [[sp.simplify(mu4.get((k, n), 0)) for n in range(3)] for k in range(3)]
-
-    def moment(matrix, a2):
-        return sum(matrix[k][n] * DP ** k * a2 ** n for k in range(3) for n in range(3))
-
-    # 3. adiabatic a2: (d+2) mu2 (1 + a2) - mu4 = 0, order by order in delta'
-    a21, a22 = sp.symbols("a21 a22")
+    A, B = _moment_matrices(law, d)
+    a21, a22 = _adiabatic_a2(A, B, d)
     a2_series = a21 * DP + a22 * DP ** 2
-    a21, a22 = _solve_orders((d + 2) * moment(A, a2_series) * (1 + a2_series) - moment(B, a2_series),
-                             [a21, a22])
-    a2_series = a21 * DP + a22 * DP ** 2
-    # Z = mu2 at the adiabatic a2 (zeta0 = (2/d) v_T n sigma^(d-1) g2 Z)
-    Z = _truncate(moment(A, a2_series), 2, 0)
-
-    omega_eta = _collect(_integrate(_omega_eta_integrand(law, d), law, d))
-    omega_kappa = _collect(_integrate(_omega_kappa_integrand(law, d), law, d))
-    # Omega = -(w0 + delta' w1 - delta'^2 w2): read off w, u with their a2 parts
-    w = {"w0": -omega_eta.get((0, 0), 0), "w0_a2": -omega_eta.get((0, 1), 0),
-         "w1": -omega_eta.get((1, 0), 0), "w1_a2": -omega_eta.get((1, 1), 0),
-         "w2": omega_eta.get((2, 0), 0), "w2_a2": omega_eta.get((2, 1), 0)}
-    u = {"u0": -omega_kappa.get((0, 0), 0), "u0_a2": -omega_kappa.get((0, 1), 0),
-         "u1": -omega_kappa.get((1, 0), 0), "u1_a2": -omega_kappa.get((1, 1), 0),
-         "u2": omega_kappa.get((2, 0), 0), "u2_a2": omega_kappa.get((2, 1), 0)}
-    w = {k: sp.simplify(v) for k, v in w.items()}
-    u = {k: sp.simplify(v) for k, v in u.items()}
-    W = _truncate(sum(-c * DP ** i * a2_series ** j for (i, j), c in omega_eta.items()), 2, 0)
-    U = _truncate(sum(-c * DP ** i * a2_series ** j for (i, j), c in omega_kappa.items()), 2, 0)
+    # Z = mu2 at the adiabatic a2: zeta0 = (2/d) v_T n sigma^(d-1) g2 Z
+    Z = _truncate(_moment(A, a2_series), 2, 0)
+    w, omega_eta = _omega_coefficients(_integrate(_omega_eta_integrand(law, d), law, d), "w")
+    u, omega_kappa = _omega_coefficients(_integrate(_omega_kappa_integrand(law, d), law, d), "u")
+    W, U = _minus_series(omega_eta, a2_series), _minus_series(omega_kappa, a2_series)
     W0, U0 = W.subs(DP, 0), U.subs(DP, 0)
-
-    # 4. Chapman-Enskog, order by order (derivation in theory/ERRATA.md)
     e1, e2, k1, k2, m1, m2 = sp.symbols("e1 e2 k1 k2 m1 m2")
-    c_eta = sp.Rational(2 * d, (d - 1) * (d + 2))
-    E = 1 + e1 * DP + e2 * DP ** 2
-    eta1, eta2 = _solve_orders(Z * (E / 2 + rate * DP * sp.diff(E, DP)) - c_eta * (W * E - W0), [e1, e2])
 
+    # viscosity: Z [E/2 + rate delta' E'] = 2d/((d-1)(d+2)) (W E - W0)
+    E = 1 + e1 * DP + e2 * DP ** 2
+    eta1, eta2 = _solve_orders(Z * (E / 2 + rate * DP * sp.diff(E, DP))
+                               - sp.Rational(2 * d, (d - 1) * (d + 2)) * (W * E - W0), [e1, e2])
+
+    # thermal conductivity: 2ZK + rate delta' (ZK)' = 2/(d+2) K U - 8 U0/(d (d+2)^2) P
     K = 1 + k1 * DP + k2 * DP ** 2
     s_poly = lambda x: (x - sp.Rational(d + 2, 2)) ** 2 * x  # noqa: E731  (S^2 in thermal units)
     p_heat = (_maxwell_average(s_poly, d)
               + a2_series * _maxwell_average(lambda x: s_poly(x) * (_sonine2(x, d) + 1 - x), d)
               + rate * DP * sp.diff(a2_series, DP)
               * _maxwell_average(lambda x: (x - sp.Rational(d + 2, 2)) * x * _sonine2(x, d), d))
-    lhs = 2 * Z * K + rate * DP * sp.diff(Z * K, DP)
-    rhs = sp.Rational(2, d + 2) * K * U - sp.Rational(8, d * (d + 2) ** 2) * U0 * p_heat
-    kappa1, kappa2 = _solve_orders(lhs - rhs, [k1, k2])
+    kappa1, kappa2 = _solve_orders(2 * Z * K + rate * DP * sp.diff(Z * K, DP)
+                                   - sp.Rational(2, d + 2) * K * U
+                                   + sp.Rational(8, d * (d + 2) ** 2) * U0 * p_heat, [k1, k2])
 
+    # mu: Z [(3/2) M + rate delta' M'] + Z K - 2/(d+2) U M = -2/(d+2) U0 a2
     K = 1 + kappa1 * DP + kappa2 * DP ** 2
     M = m1 * DP + m2 * DP ** 2
-    mu_eq = (Z * (sp.Rational(3, 2) * M + rate * DP * sp.diff(M, DP)) + Z * K
-             - sp.Rational(2, d + 2) * U * M + sp.Rational(2, d + 2) * U0 * a2_series)
-    mu1, mu2_ = _solve_orders(mu_eq, [m1, m2])
+    mu1, mu2 = _solve_orders(Z * (sp.Rational(3, 2) * M + rate * DP * sp.diff(M, DP)) + Z * K
+                             - sp.Rational(2, d + 2) * U * M + sp.Rational(2, d + 2) * U0 * a2_series, [m1, m2])
 
+    # zeta0 = (nT/eta0)(zeta1 delta' + zeta2 delta'^2) = (2/d) B Z
     zeta_factor = sp.Rational((d - 1) * (d + 2), 2 * d) / W0
-    zeta1, zeta2 = sp.simplify(zeta_factor * Z.coeff(DP, 1)), sp.simplify(zeta_factor * Z.coeff(DP, 2))
-
-    # 5. tau0: at first order dT/dt = -(2/d) B T A10 delta' with delta' = delta (2T/T0)^rate, so
-    #    T/T0 = (1 + t/tau0)^(-1/(1/2 + rate)) with 1/tau0 = (1/2 + rate) (2/d) 2^rate A10 delta B(0)
-    #    (3D viscoelastic: exponent -5/3, 6/(5d)).  The collision frequency is
-    #    nu = Omega_d/sqrt(pi) n sigma^(d-1) g2 sqrt(T/m) = Omega_d/sqrt(2 pi) B, and Eq. tau0
-    #    defines q0 by tau_c(0)/tau0 = (16/5) q0 delta.
-    b0_tauc = sp.sqrt(2 * sp.pi) / _omega_d(d)
-    tauc_over_tau0_per_delta = (sp.Rational(1, 2) + rate) * sp.Rational(2, d) * 2 ** rate * A[1][0] * b0_tauc
-    q0 = sp.simplify(tauc_over_tau0_per_delta * sp.Rational(5, 16))
-
-    # elastic prefactors: eta0 = (d-1)(d+2) T / (4 W0 v_T sigma^(d-1)); kappa0 = d (d+2)^2 v_T / (16 sigma^(d-1) U0)
-    eta0_prefactor = sp.simplify(sp.Rational((d - 1) * (d + 2), 4) / (W0 * sp.sqrt(2)))
-    kappa0_prefactor = sp.simplify(sp.Rational(d * (d + 2) ** 2, 16) * sp.sqrt(2) / U0)
-    # zeta0 = (2/d) B (omega0' delta' - omega2 delta'^2): omega2 (3D) and tilde-omega2 (2D) alike
-    omega2 = sp.simplify(-Z.coeff(DP, 2))
+    # tau0: at first order dT/dt = -(2/d) B T A10 delta' with delta' = delta (2T/T0)^rate, so
+    # T/T0 = (1 + t/tau0)^(-1/(1/2 + rate)) with 1/tau0 = (1/2 + rate) (2/d) 2^rate A10 delta B(0).
+    # The collision frequency is nu = Omega_d/sqrt(2 pi) B, and Eq. tau0 defines q0 by
+    # tau_c(0)/tau0 = (16/5) q0 delta.
+    tauc_over_tau0 = ((sp.Rational(1, 2) + rate) * sp.Rational(2, d) * 2 ** rate * A[1][0]
+                      * sp.sqrt(2 * sp.pi) / _omega_d(d))
     return {
         "A": A, "B": B, "a21": a21, "a22": a22, "w": w, "u": u,
-        "eta0_prefactor": eta0_prefactor, "kappa0_prefactor": kappa0_prefactor,
-        "eta1": eta1, "eta2": eta2, "kappa1": kappa1, "kappa2": kappa2,
-        "mu1": mu1, "mu2": mu2_, "zeta1": zeta1, "zeta2": zeta2,
-        "omega2": omega2, "q0": q0,
+        # eta0 = (d-1)(d+2) T / (4 W0 v_T sigma^(d-1)); kappa0 = d (d+2)^2 v_T / (16 sigma^(d-1) U0)
+        "eta0_prefactor": sp.simplify(sp.Rational((d - 1) * (d + 2), 4) / (W0 * sp.sqrt(2))),
+        "kappa0_prefactor": sp.simplify(sp.Rational(d * (d + 2) ** 2, 16) * sp.sqrt(2) / U0),
+        "eta1": eta1, "eta2": eta2, "kappa1": kappa1, "kappa2": kappa2, "mu1": mu1, "mu2": mu2,
+        "zeta1": sp.simplify(zeta_factor * Z.coeff(DP, 1)), "zeta2": sp.simplify(zeta_factor * Z.coeff(DP, 2)),
+        # zeta0 = (2/d) B (A10 delta' - omega2 delta'^2): omega2 (3D) and tilde-omega2 (2D) alike
+        "omega2": sp.simplify(-Z.coeff(DP, 2)),
+        "q0": sp.simplify(tauc_over_tau0 * sp.Rational(5, 16)),
     }
 
 

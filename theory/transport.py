@@ -15,7 +15,7 @@ Units: T [J], n [m^-3] (3D) or [m^-2] (2D); :math:`\eta` [Pa s] (3D) or
 [Pa s m] (2D); :math:`\kappa` [1/(m s)] (3D, heat flux per temperature
 gradient in J/m, :math:`k_B = 1`); :math:`\mu` [J m^2/s] (3D); :math:`\zeta` [1/s].
 """
-from math import pi, sqrt
+from math import pi
 
 import numpy as np
 

@@ -4,7 +4,10 @@ The Snakefile first validates config/config.yaml against workflow/schemas/config
 (types, ranges, defaults), then calls :func:`check_config` for the rules that span several fields.
 Both stop the workflow before any job starts, with a message naming the key and the value.
 """
+import math
 from dataclasses import dataclass
+
+import numpy as np
 
 from theory import (Material, collision_time, contact_value, dissipation_for_delta, delta,
                     epsilon_exact, hertz_collision_time, temperature_from_thermal_speed)
@@ -72,7 +75,7 @@ def case_setup(config, case):
         A = case["A"]
     material = material.with_A(A)
     phi = case["packing_fraction"]
-    n = phi / (3.141592653589793 * material.diameter ** 3 / 6)
+    n = phi / (math.pi * material.diameter ** 3 / 6)
     g2 = float(contact_value(n, material.diameter))
     tauc0 = float(collision_time(n, material.diameter, material.mass, T0, g2))
     g_max = config["g_max_over_thermal_speed"] * config["initial_thermal_speed"]
@@ -92,7 +95,6 @@ def binary_material(config):
 
 
 def binary_speeds(config):
-    import numpy as np
     b, v_T = config["binary_collisions"], config["initial_thermal_speed"]
     return np.geomspace(b["speed_min"] * v_T, b["speed_max"] * v_T, b["speeds"])
 

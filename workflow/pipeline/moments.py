@@ -24,7 +24,7 @@ class MomentError(RuntimeError):
 
 def read_moments(path):
     """moments.txt of in.hcs (a title line, then one row per sample)."""
-    df = pd.read_csv(path, sep=r"\s+", comment=None, skiprows=1, names=_COLUMNS)
+    df = pd.read_csv(path, sep=r"\s+", skiprows=1, names=_COLUMNS)
     if df.empty:
         raise MomentError(f"{path}: no samples")
     return df

@@ -10,7 +10,7 @@ import pandas as pd
 import yaml
 
 import theory
-from theory.coefficients import TABLE_KEYS, table
+from theory.coefficients import table
 from theory.printed import agrees, printed_values
 
 __all__ = ["liggghts_version", "git_commit", "run_statistics", "theory_table", "errata_table", "build_report"]
