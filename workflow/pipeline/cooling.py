@@ -49,6 +49,7 @@ def run_hcs(setup: CaseSetup, data_path, moments_path, log_path, mpi=None, tasks
         shutil.move(scratch / "log.liggghts", log_path)
         shutil.move(scratch / "moments.txt", moments_path)
         if vtk_every and (scratch / "post").exists():
+            shutil.rmtree(moments_path.parent / "vtk", ignore_errors=True)
             shutil.move(scratch / "post", moments_path.parent / "vtk")
         return {"wall_s": wall, "steps": steps, "atoms": atoms, "procs": procs,
                 "particle_steps_per_s": atoms * steps / wall if wall > 0 else float("nan")}
