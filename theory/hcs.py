@@ -143,10 +143,14 @@ def T_da2_dT(delta_prime, dim=3):
     return a21 * dp / 10 + a22 * dp ** 2 / 5
 
 
+def _cooling_coefficients(dim):
+    """(A10, omega2) of mu2 at the adiabatic a2: (omega0, omega2) in 3D, (omega0/2, tilde-omega2) in 2D."""
+    return moment_matrices(dim)[0][1, 0], (OMEGA2 if dim == 3 else OMEGA2_2D)
+
+
 def _zeta_series(delta_prime, dim):
     """omega0' delta' - omega2 delta'^2: mu2 at the adiabatic a2 to second order (Eqs. zetavisco, eq:zeta0_2D_visco)."""
-    omega0_d = moment_matrices(dim)[0][1, 0]
-    omega2_d = OMEGA2 if dim == 3 else OMEGA2_2D
+    omega0_d, omega2_d = _cooling_coefficients(dim)
     return omega0_d * delta_prime - omega2_d * delta_prime ** 2
 
 
@@ -174,8 +178,7 @@ def T_dzeta_dT(B, delta_prime, dim=3):
     """
     dim = dimension(dim)
     dp = non_negative("delta_prime", delta_prime)
-    omega0_d = moment_matrices(dim)[0][1, 0]
-    omega2_d = OMEGA2 if dim == 3 else OMEGA2_2D
+    omega0_d, omega2_d = _cooling_coefficients(dim)
     return 2 / dim * positive("B", B) * (0.6 * omega0_d * dp - 0.7 * omega2_d * dp ** 2)
 
 

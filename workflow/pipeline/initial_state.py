@@ -6,6 +6,8 @@ import numpy as np
 from scipy.optimize import brentq
 from scipy.special import gammaln
 
+from .moments import sonine_coefficient
+
 __all__ = ["MAX_PACKING_FRACTION", "box_length", "random_positions", "velocities", "write_data_file",
            "sonine_a2", "a2_standard_error", "A2_RANGE"]
 
@@ -64,7 +66,8 @@ def sonine_a2(v):
     """a2 = <c^4>/<c^4>_0 - 1 of a velocity sample in the frame of zero momentum (Eq. eq:SonineMoments)."""
     v = v - v.mean(axis=0)
     v2 = np.sum(v * v, axis=1)
-    return 0.6 * np.mean(v2 * v2) / np.mean(v2) ** 2 - 1
+    x = v2 / (2 / 3 * v2.mean())  # c^2 = v^2 / v_T^2
+    return float(sonine_coefficient(2, np.array([1.0, x.mean(), (x * x).mean()])))
 
 
 def _generalized_gaussian_a2(q):
