@@ -162,9 +162,11 @@ def test_elastic_law_gives_elastic_values():
     assert result["B"][1] == [0, 0, 0] and result["B"][2] == [0, 0, 0]
 
 
-def test_another_restitution_law_constant_epsilon():
-    # exponent 0 makes epsilon = 1 - x a constant; the adiabatic condition is then the stationary
-    # state of van Noije & Ernst, a2 = 16(1-e)(1-2e^2)/(81-17e+30e^2(1-e)) = -(1-e)/4 + O((1-e)^2)
+@pytest.mark.parametrize("dim, expected", [(3, -1 / 4), (2, -1 / 2)])
+def test_another_restitution_law_constant_epsilon(dim, expected):
+    # exponent 0 makes epsilon = 1 - x a constant; the adiabatic condition is then the stationary state
+    # of van Noije & Ernst (1998), a2 = 16(1-e)(1-2e^2) / (9 + 24d - e(41 - 8d) + 30(1-e)e^2),
+    # which is -(1-e)/(2(d-1)) to first order in 1-e: -1/4 in 3D, -1/2 in 2D
     law = D.RestitutionLaw(sp.Integer(0), (-1, 0))
-    result = D.derive(3, law)
-    assert D.evaluate(result["a21"], law) == pytest.approx(-0.25, rel=1e-12)
+    result = D.derive(dim, law)
+    assert D.evaluate(result["a21"], law) == pytest.approx(expected, rel=1e-12)

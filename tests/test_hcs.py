@@ -154,3 +154,15 @@ def test_bad_physical_input():
         hcs(material, 0.0, 1.0, [0.0, 1.0])
     with pytest.raises(ValueError, match="T0 must be > 0, got -1.0"):
         hcs(material, 1e6, -1.0, [0.0, 1.0])
+
+
+def test_two_dimensional_ode_relaxes_to_two_dimensional_adiabatic_a2():
+    # the derived 2D moment matrices and the derived 2D a21, a22 are consistent with each other: after the
+    # relaxation the ODE's a2 approaches the adiabatic one, and the gap (the neglected da2/dt) keeps
+    # shrinking as the gas cools and delta' falls (here 8% at 50 tau_c(0), 4% at 400)
+    s = np.linspace(0, 400, 801)
+    num, ad = hcs_reduced(0.05, s, dim=2), hcs_reduced(0.05, s, "adiabatic", dim=2)
+    gap = np.abs(num["a2"] / ad["a2"] - 1).to_numpy()
+    late = s >= 50
+    assert np.all(gap[late] < 0.1) and np.all(np.diff(gap[late]) < 0)
+    assert gap[-1] < 0.6 * gap[np.searchsorted(s, 50)]
