@@ -11,6 +11,14 @@ report: "workflow/report/workflow.rst"
 
 
 include: "workflow/rules/common.smk"
+
+
+wildcard_constraints:
+    case="|".join(CASES),
+    seed=r"\d+",
+    ndt=r"\d+(\.\d+)?",
+
+
 include: "workflow/rules/contact.smk"
 include: "workflow/rules/hcs.smk"
 include: "workflow/rules/report.smk"

@@ -1,7 +1,7 @@
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
-from pipeline.config import ConfigError, case_setup, check_config
+from pipeline.config import ConfigError, check_config
 
 validate(config, schema="../schemas/config.schema.yaml")
 try:
@@ -15,18 +15,16 @@ CASES = {case["name"]: case for case in config["cases"]}
 NDT_DEFAULT = f"{float(config['steps_per_collision']):g}"
 NDT_VALUES = sorted({f"{float(n):g}" for n in config["binary_collisions"]["timestep_study"]} | {NDT_DEFAULT}, key=float)
 
-wildcard_constraints:
-    case="|".join(CASES),
-    seed=r"\d+",
-    ndt=r"\d+(\.\d+)?",
-
 
 def seeds_of(case):
     return CASES[case]["seeds"]
 
 
-def setup_of(wildcards):
-    return case_setup(config, CASES[wildcards.case])
+def case_settings(wildcards):
+    """The configuration one case depends on (a params entry, so that changing any of it reruns the case)."""
+    keys = ("material", "initial_thermal_speed", "g_max_over_thermal_speed", "steps_per_collision",
+            "sampling_interval")
+    return {**{key: config[key] for key in keys}, "case": CASES[wildcards.case]}
 
 
 def runs_of(pattern):

@@ -3,7 +3,7 @@ rule make_initial_state:
         data="results/hcs/{case}/seed{seed}/initial.data",
         summary="results/hcs/{case}/seed{seed}/initial.json",
     params:
-        case=lambda wc: CASES[wc.case],
+        settings=case_settings,
     conda:
         "../envs/pipeline.yaml"
     log:
@@ -20,7 +20,7 @@ rule run_hcs:
         log="results/hcs/{case}/seed{seed}/log.liggghts",
         stats="results/hcs/{case}/seed{seed}/run.json",
     params:
-        case=lambda wc: CASES[wc.case],
+        settings=case_settings,
         vtk_every=config["vtk_every"],
     threads: config["mpi_ranks"]
     resources:
@@ -43,7 +43,7 @@ rule extract_moments:
     output:
         "results/hcs/{case}/seed{seed}/timeseries.csv",
     params:
-        case=lambda wc: CASES[wc.case],
+        settings=case_settings,
     conda:
         "../envs/pipeline.yaml"
     log:
@@ -72,7 +72,7 @@ rule predict_theory:
     output:
         "results/hcs/{case}/theory.csv",
     params:
-        case=lambda wc: CASES[wc.case],
+        settings=case_settings,
     conda:
         "../envs/pipeline.yaml"
     log:
@@ -106,7 +106,7 @@ rule plot_case:
         report("results/hcs/{case}/evolution.png", caption="../report/evolution.rst",
                category="Homogeneous cooling", subcategory="{case}"),
     params:
-        case=lambda wc: CASES[wc.case],
+        settings=case_settings,
         short_window=4 * config["comparison"]["early_window"],
     conda:
         "../envs/pipeline.yaml"

@@ -5,5 +5,5 @@ from pipeline.config import case_setup
 from pipeline.cooling import make_initial_state
 
 sys.stderr = open(snakemake.log[0], "w")
-setup = case_setup(snakemake.config, snakemake.params.case)
+setup = case_setup(snakemake.params.settings, snakemake.params.settings["case"])
 make_initial_state(setup, int(snakemake.wildcards.seed), snakemake.output.data, snakemake.output.summary)

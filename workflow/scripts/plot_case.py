@@ -7,7 +7,7 @@ from pipeline.config import case_setup
 from pipeline.plots import plot_case
 
 sys.stderr = open(snakemake.log[0], "w")
-setup = case_setup(snakemake.config, snakemake.params.case)
+setup = case_setup(snakemake.params.settings, snakemake.params.settings["case"])
 title = (f"{setup.name}: delta = {setup.delta:.3g}, packing fraction {setup.packing_fraction:g}, "
          f"N = {setup.particles}")
 plot_case(pd.read_csv(snakemake.input.ensemble), pd.read_csv(snakemake.input.theory), title,

@@ -9,7 +9,7 @@ from pipeline.compare import predict
 from pipeline.config import case_setup
 
 sys.stderr = open(snakemake.log[0], "w")
-setup = case_setup(snakemake.config, snakemake.params.case)
+setup = case_setup(snakemake.params.settings, snakemake.params.settings["case"])
 a2_0 = float(np.mean([json.load(open(p))["a2"] for p in snakemake.input.initial]))
 grid = pd.read_csv(snakemake.input.ensemble)["t_over_tauc0"]
 predict(setup.delta, grid, a2_0).to_csv(snakemake.output[0], index=False)

@@ -6,7 +6,7 @@ from pipeline.config import case_setup
 from pipeline.cooling import run_hcs
 
 sys.stderr = open(snakemake.log[0], "w")
-setup = case_setup(snakemake.config, snakemake.params.case)
+setup = case_setup(snakemake.params.settings, snakemake.params.settings["case"])
 stats = run_hcs(setup, snakemake.input.data, snakemake.output.moments, snakemake.output.log,
                 mpi=snakemake.resources.mpi, tasks=snakemake.resources.tasks,
                 vtk_every=snakemake.params.vtk_every)
