@@ -110,3 +110,15 @@ def test_liggghts_failure_quotes_log_and_leaves_nothing(tmp_path):
 def test_snakemake_lint_is_clean():
     proc = subprocess.run([sys.executable, "-m", "snakemake", "--lint"], cwd=ROOT, capture_output=True, text=True)
     assert "Congratulations" in proc.stdout + proc.stderr, proc.stdout[-2000:]
+
+
+@pytest.mark.liggghts
+def test_two_mpi_ranks(tmp_path):
+    config = valid_config()
+    setup = case_setup(config, config["cases"][0])
+    short = dataclasses.replace(setup, steps=4 * setup.sample_every)
+    make_initial_state(short, 1, tmp_path / "initial.data", tmp_path / "initial.json")
+    stats = run_hcs(short, tmp_path / "initial.data", tmp_path / "moments.txt", tmp_path / "log.liggghts",
+                    mpi="mpirun", tasks=2)
+    assert stats["procs"] == 2 and stats["atoms"] == setup.particles
+    assert len((tmp_path / "moments.txt").read_text().splitlines()) == 1 + 4
