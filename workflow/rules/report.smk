@@ -5,6 +5,7 @@ rule render_report:
         timestep="results/contact/timestep.csv",
         comparison="results/hcs/comparison.csv",
         figures=expand("results/hcs/{case}/evolution.png", case=CASES),
+        ensembles=expand("results/hcs/{case}/ensemble.csv", case=CASES),
         stats=[f"results/hcs/{c}/seed{s}/run.json" for c in CASES for s in seeds_of(c)],
         logs=[f"results/hcs/{c}/seed{s}/log.liggghts" for c in CASES for s in seeds_of(c)],
         benchmarks=[f"benchmarks/run_hcs/{c}_seed{s}.tsv" for c in CASES for s in seeds_of(c)],

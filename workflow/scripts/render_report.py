@@ -11,9 +11,9 @@ sys.stderr = open(snakemake.log[0], "w")
 config = snakemake.params.config
 inp = snakemake.input
 rows = []
-for case in config["cases"]:
+for case, ensemble_path in zip(config["cases"], inp.ensembles):
     setup = case_setup(config, case)
-    ensemble = pd.read_csv(f"results/hcs/{setup.name}/ensemble.csv")
+    ensemble = pd.read_csv(ensemble_path)
     rows.append({"case": setup.name, "delta": setup.delta, "A [s]": setup.material.A,
                  "packing fraction": setup.packing_fraction, "g2": setup.g2, "N": setup.particles,
                  "seeds": len(case["seeds"]), "t_max [tau_c(0)]": case["t_max"], "dt [s]": setup.dt,
