@@ -3,7 +3,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pipeline.compare import compare, predict
+from hcs_pipeline.compare import compare, predict
 
 
 def _ensemble(theory, variant, T_shift=0.0, a2_shift=0.0, n_seeds=4):

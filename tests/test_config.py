@@ -5,7 +5,7 @@ import pytest
 import yaml
 from snakemake.utils import validate
 
-from pipeline.config import ConfigError, case_setup, check_config
+from hcs_pipeline.config import ConfigError, case_setup, check_config
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from pipeline.initial_state import (a2_standard_error, box_length, random_positions, sonine_a2, velocities,
+from hcs_pipeline.initial_state import (a2_standard_error, box_length, random_positions, sonine_a2, velocities,
                                     write_data_file)
 
 SIGMA = 1e-3

@@ -5,9 +5,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pipeline.config import case_setup
-from pipeline.cooling import velocity_sums
-from pipeline.moments import MomentError, ensemble, sonine_coefficient, timeseries
+from hcs_pipeline.config import case_setup
+from hcs_pipeline.cooling import velocity_sums
+from hcs_pipeline.moments import MomentError, ensemble, sonine_coefficient, timeseries
 from test_config import valid_config
 
 

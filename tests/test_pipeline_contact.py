@@ -5,9 +5,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pipeline.binary import restitution_from_final_state, run_binary, sweep
-from pipeline.contact import contact_parameters, time_step
-from pipeline.liggghts import LiggghtsError, check_log, liggghts_command, require_liggghts
+from hcs_pipeline.binary import restitution_from_final_state, run_binary, sweep
+from hcs_pipeline.contact import contact_parameters, time_step
+from hcs_pipeline.liggghts import LiggghtsError, check_log, liggghts_command, require_liggghts
+from paths import IN_BINARY
 from theory import Material, dissipation_for_delta, hertz_collision_time, temperature_from_thermal_speed
 
 
@@ -76,7 +77,7 @@ def test_restitution_from_final_state_traces_back_to_contact():
 @pytest.mark.liggghts
 def test_liggghts_restitution_matches_exact(tmp_path):
     # CI's reduced sweep: 3 speeds over two decades at the default time step
-    df = sweep(_material(), [0.05, 0.5, 5.0], tmp_path)
+    df = sweep(IN_BINARY, _material(), [0.05, 0.5, 5.0], tmp_path)
     assert np.all(np.abs(df["rel_err"]) <= 1e-3), df
     # the series misses the exact law by more than LIGGGHTS does at high speed (third-order terms)
     assert abs(df["eps_series"].iloc[-1] / df["eps_exact"].iloc[-1] - 1) > 10 * abs(df["rel_err"].iloc[-1])
@@ -90,8 +91,8 @@ def test_oblique_impact_gives_head_on_restitution(tmp_path):
     gaps = []
     for Y in (1e9, 1e11):
         m = _material(Y)
-        head_on = run_binary(m, 1.0, tmp_path / f"h{Y:g}")[0]
-        oblique = run_binary(m, 1.0, tmp_path / f"o{Y:g}", offset=0.5)[0]
+        head_on = run_binary(IN_BINARY, m, 1.0, tmp_path / f"h{Y:g}")[0]
+        oblique = run_binary(IN_BINARY, m, 1.0, tmp_path / f"o{Y:g}", offset=0.5)[0]
         xi_max = (1.25 * m.effective_mass / m.rho_hertz) ** 0.4
         gaps.append(oblique / head_on - 1)
         assert abs(gaps[-1]) < (0.5 ** 2 / 0.75) * xi_max / m.diameter

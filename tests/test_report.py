@@ -3,7 +3,7 @@ import json
 
 import pytest
 
-from pipeline.report import errata_table, liggghts_version, run_statistics, theory_table
+from hcs_pipeline.report import errata_table, liggghts_version, run_statistics, theory_table
 
 
 def test_errata_table_lists_every_erratum():

@@ -9,12 +9,12 @@ import pandas as pd
 import pytest
 import yaml
 
-from pipeline.config import case_setup
-from pipeline.cooling import make_initial_state, run_hcs
-from pipeline.liggghts import LiggghtsError
+from hcs_pipeline.config import case_setup
+from hcs_pipeline.cooling import make_initial_state, run_hcs
+from hcs_pipeline.liggghts import LiggghtsError
+from paths import IN_HCS, ROOT
 from test_config import valid_config
 
-ROOT = Path(__file__).resolve().parents[1]
 TINY = {
     "material": {"youngs_modulus": 1e9, "poisson_ratio": 0.3, "density": 2500.0, "diameter": 1e-3},
     "cases": [{"name": "tiny", "delta": 0.1, "packing_fraction": 0.05, "particles": 200, "seeds": [1, 2],
@@ -103,7 +103,7 @@ def test_liggghts_failure_quotes_log_and_leaves_nothing(tmp_path):
     make_initial_state(setup, 1, tmp_path / "initial.data", tmp_path / "initial.json")
     too_coarse = dataclasses.replace(setup, dt=setup.dt * 40, steps=setup.sample_every)  # trips the dt guard
     with pytest.raises(LiggghtsError, match="ERROR: Fix check/timestep/gran"):
-        run_hcs(too_coarse, tmp_path / "initial.data", tmp_path / "out/moments.txt", tmp_path / "out/log.liggghts")
+        run_hcs(IN_HCS, too_coarse, tmp_path / "initial.data", tmp_path / "out/moments.txt", tmp_path / "out/log.liggghts")
     assert not (tmp_path / "out/moments.txt").exists() and list((tmp_path / "out").iterdir()) == []
 
 
@@ -118,7 +118,7 @@ def test_two_mpi_ranks(tmp_path):
     setup = case_setup(config, config["cases"][0])
     short = dataclasses.replace(setup, steps=4 * setup.sample_every)
     make_initial_state(short, 1, tmp_path / "initial.data", tmp_path / "initial.json")
-    stats = run_hcs(short, tmp_path / "initial.data", tmp_path / "moments.txt", tmp_path / "log.liggghts",
+    stats = run_hcs(IN_HCS, short, tmp_path / "initial.data", tmp_path / "moments.txt", tmp_path / "log.liggghts",
                     mpi="mpirun", tasks=2)
     assert stats["procs"] == 2 and stats["atoms"] == setup.particles
     assert len((tmp_path / "moments.txt").read_text().splitlines()) == 1 + 4

@@ -1,7 +1,20 @@
+import os
+import sys
+from pathlib import Path
+
+# Each checkout runs its own code: its theory/ and workflow/hcs_pipeline/ come before any installed
+# copy, in this process and (through PYTHONPATH) in every job script Snakemake starts.
+ROOT = Path(workflow.basedir)
+_OWN_CODE = [str(ROOT), str(ROOT / "workflow")]
+sys.path[:0] = _OWN_CODE
+_INHERITED = [p for p in os.getenv("PYTHONPATH", "").split(os.pathsep) if p]  # optional: no envvars directive
+os.environ.update(PYTHONPATH=os.pathsep.join(_OWN_CODE + _INHERITED))
+
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
-from pipeline.config import ConfigError, check_config
+from hcs_pipeline.config import ConfigError, binary_material, binary_speeds, check_config
+from hcs_pipeline.liggghts import INPUT_FILES
 
 validate(config, schema="../schemas/config.schema.yaml")
 try:
@@ -14,6 +27,12 @@ for _warning in CONFIG_WARNINGS:
 CASES = {case["name"]: case for case in config["cases"]}
 NDT_DEFAULT = f"{float(config['steps_per_collision']):g}"
 NDT_VALUES = sorted({f"{float(n):g}" for n in config["binary_collisions"]["timestep_study"]} | {NDT_DEFAULT}, key=float)
+
+
+def liggghts_input(script):
+    """The checkout's LIGGGHTS input script and its include files (the script first): rule inputs, so
+    that editing any of them reruns what depends on it."""
+    return [str(ROOT / "liggghts_inputs" / name) for name in INPUT_FILES[script]]
 
 
 def seeds_of(case):

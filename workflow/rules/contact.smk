@@ -1,16 +1,17 @@
 rule sweep_restitution:
+    input:
+        liggghts=liggghts_input("in.binary"),
     output:
         "results/contact/sweep_ndt{ndt}.csv",
     params:
-        material=config["material"],
-        binary=config["binary_collisions"],
-        thermal_speed=config["initial_thermal_speed"],
+        material=binary_material(config),
+        speeds=[float(g) for g in binary_speeds(config)],
     conda:
         "../envs/pipeline.yaml"
     log:
         "logs/sweep_restitution/ndt{ndt}.log",
     benchmark:
-        "benchmarks/sweep_restitution/ndt{ndt}.tsv"
+        "results/benchmarks/sweep_restitution/ndt{ndt}.tsv"
     script:
         "../scripts/sweep_restitution.py"
 

@@ -15,6 +15,7 @@ rule make_initial_state:
 rule run_hcs:
     input:
         data="results/hcs/{case}/seed{seed}/initial.data",
+        liggghts=liggghts_input("in.hcs"),
     output:
         moments="results/hcs/{case}/seed{seed}/moments.txt",
         log="results/hcs/{case}/seed{seed}/log.liggghts",
@@ -31,7 +32,7 @@ rule run_hcs:
     log:
         "logs/run_hcs/{case}_seed{seed}.log",
     benchmark:
-        "benchmarks/run_hcs/{case}_seed{seed}.tsv"
+        "results/benchmarks/run_hcs/{case}_seed{seed}.tsv"
     script:
         "../scripts/run_hcs.py"
 

@@ -8,7 +8,7 @@ rule render_report:
         ensembles=expand("results/hcs/{case}/ensemble.csv", case=CASES),
         stats=[f"results/hcs/{c}/seed{s}/run.json" for c in CASES for s in seeds_of(c)],
         logs=[f"results/hcs/{c}/seed{s}/log.liggghts" for c in CASES for s in seeds_of(c)],
-        benchmarks=[f"benchmarks/run_hcs/{c}_seed{s}.tsv" for c in CASES for s in seeds_of(c)],
+        benchmarks=[f"results/benchmarks/run_hcs/{c}_seed{s}.tsv" for c in CASES for s in seeds_of(c)],
         initial=[f"results/hcs/{c}/seed{s}/initial.json" for c in CASES for s in seeds_of(c)],
     output:
         "results/report/index.html",

@@ -3,7 +3,7 @@ import sys
 
 import pandas as pd
 
-from pipeline.compare import compare
+from hcs_pipeline.compare import compare
 
 sys.stderr = open(snakemake.log[0], "w")
 windows = snakemake.params.comparison

@@ -2,8 +2,8 @@
 import json
 import sys
 
-from pipeline.config import case_setup
-from pipeline.moments import read_moments, timeseries
+from hcs_pipeline.config import case_setup
+from hcs_pipeline.moments import read_moments, timeseries
 
 sys.stderr = open(snakemake.log[0], "w")
 setup = case_setup(snakemake.params.settings, snakemake.params.settings["case"])

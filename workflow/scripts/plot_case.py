@@ -3,8 +3,8 @@ import sys
 
 import pandas as pd
 
-from pipeline.config import case_setup
-from pipeline.plots import plot_case
+from hcs_pipeline.config import case_setup
+from hcs_pipeline.plots import plot_case
 
 sys.stderr = open(snakemake.log[0], "w")
 setup = case_setup(snakemake.params.settings, snakemake.params.settings["case"])

@@ -6,8 +6,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from pipeline.compare import predict
-from pipeline.config import case_setup
+from hcs_pipeline.compare import predict
+from hcs_pipeline.config import case_setup
 
 sys.stderr = open(snakemake.log[0], "w")
 setup = case_setup(snakemake.params.settings, snakemake.params.settings["case"])

@@ -4,8 +4,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from pipeline.config import case_setup
-from pipeline.report import build_report, git_commit, liggghts_version, run_statistics
+from hcs_pipeline.config import case_setup
+from hcs_pipeline.report import build_report, git_commit, liggghts_version, run_statistics
 
 sys.stderr = open(snakemake.log[0], "w")
 config = snakemake.params.config

@@ -2,14 +2,14 @@
 import json
 import sys
 
-from pipeline.config import case_setup
-from pipeline.cooling import run_hcs
+from hcs_pipeline.config import case_setup
+from hcs_pipeline.cooling import run_hcs
 
 sys.stderr = open(snakemake.log[0], "w")
 setup = case_setup(snakemake.params.settings, snakemake.params.settings["case"])
-stats = run_hcs(setup, snakemake.input.data, snakemake.output.moments, snakemake.output.log,
+stats = run_hcs(snakemake.input.liggghts[0], setup, snakemake.input.data, snakemake.output.moments, snakemake.output.log,
                 mpi=snakemake.resources.mpi, tasks=snakemake.resources.tasks,
-                vtk_every=snakemake.params.vtk_every)
+                vtk_every=snakemake.params.vtk_every, log=sys.stderr)
 stats.update(case=setup.name, seed=int(snakemake.wildcards.seed), dt=setup.dt,
              collision_to_free_time=setup.collision_to_free_time)
 with open(snakemake.output.stats, "w") as fh:

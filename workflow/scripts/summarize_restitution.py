@@ -3,7 +3,7 @@ import sys
 
 import pandas as pd
 
-from pipeline.plots import plot_restitution
+from hcs_pipeline.plots import plot_restitution
 
 sys.stderr = open(snakemake.log[0], "w")
 default = pd.read_csv(snakemake.input.default)

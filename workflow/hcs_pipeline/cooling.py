@@ -32,8 +32,8 @@ def make_initial_state(setup: CaseSetup, seed, data_path, summary_path):
     Path(summary_path).write_text(json.dumps(summary, indent=2))
 
 
-def run_hcs(setup: CaseSetup, data_path, moments_path, log_path, mpi=None, tasks=1, vtk_every=0):
-    """Run in.hcs in a scratch folder; move moments.txt and the log into place only on success."""
+def run_hcs(script, setup: CaseSetup, data_path, moments_path, log_path, mpi=None, tasks=1, vtk_every=0, log=None):
+    """Run the input ``script`` (in.hcs) in a scratch folder; move moments.txt and the log into place only on success."""
     moments_path, log_path = Path(moments_path), Path(log_path)
     moments_path.parent.mkdir(parents=True, exist_ok=True)
     scratch = Path(tempfile.mkdtemp(prefix="run_", dir=moments_path.parent))
@@ -42,7 +42,7 @@ def run_hcs(setup: CaseSetup, data_path, moments_path, log_path, mpi=None, tasks
         variables = {**contact_parameters(setup.material).liggghts_variables(),
                      "dt": setup.dt, "steps": setup.steps, "sample_every": setup.sample_every,
                      "skin": 0.1 * setup.material.diameter, "vtk_every": int(vtk_every)}
-        text = run_liggghts("in.hcs", variables, scratch, mpi=mpi, tasks=tasks)
+        text = run_liggghts(script, variables, scratch, mpi=mpi, tasks=tasks, log=log)
         wall, steps, atoms, procs = loop_timing(text)
         if atoms != setup.particles:
             raise RuntimeError(f"LIGGGHTS ran with {atoms} atoms, expected {setup.particles}")

@@ -46,23 +46,23 @@ def restitution_from_final_state(values, diameter, g):
     return float(v @ normal) / g
 
 
-def run_binary(material, g, workdir, offset=0.0, steps_per_collision=50, log=None):
-    """Run one collision; returns (epsilon, LIGGGHTS wall time [s])."""
+def run_binary(script, material, g, workdir, offset=0.0, steps_per_collision=50, log=None):
+    """Run one collision with the input ``script`` (in.binary); returns (epsilon, LIGGGHTS wall time [s])."""
     variables = binary_variables(material, g, offset, steps_per_collision)
     workdir = Path(workdir)
     (workdir / "binary_result.txt").unlink(missing_ok=True)
-    text = run_liggghts("in.binary", variables, workdir, log=log)
+    text = run_liggghts(script, variables, workdir, log=log)
     values = (workdir / "binary_result.txt").read_text().split()
     if len(values) != 12:
         raise LiggghtsError(f"binary_result.txt has {len(values)} values, expected 12")
     return restitution_from_final_state(values, material.diameter, g), loop_timing(text)[0]
 
 
-def sweep(material, speeds, workdir, steps_per_collision=50, log=None):
+def sweep(script, material, speeds, workdir, steps_per_collision=50, log=None):
     """Restitution over impact speeds: columns g, eps_liggghts, eps_exact, eps_series, rel_err, wall_s."""
     rows = []
     for i, g in enumerate(speeds):
-        eps, wall = run_binary(material, float(g), Path(workdir) / f"g{i:02d}", 0.0, steps_per_collision, log)
+        eps, wall = run_binary(script, material, float(g), Path(workdir) / f"g{i:02d}", 0.0, steps_per_collision, log)
         rows.append({"g": float(g), "eps_liggghts": eps, "wall_s": wall})
     df = pd.DataFrame(rows)
     df["eps_exact"] = epsilon_exact(df["g"].to_numpy(), material)

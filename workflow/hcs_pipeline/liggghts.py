@@ -3,19 +3,23 @@
 User-supplied values never reach a LIGGGHTS input as text: every -var value is a finite number
 formatted here, names are identifiers, and the one path (the folder of the include files) must
 consist of plain path characters.  LIGGGHTS runs in its own working directory, where the inputs
-use fixed file names.
+use fixed file names.  The workflow passes in the input script of its own checkout; its include
+files sit beside it (:data:`INPUT_FILES` lists them, so that rules can declare them as inputs).
 """
 import math
 import os
 import re
 import shutil
+import signal
 import subprocess
 from pathlib import Path
 
-__all__ = ["LiggghtsError", "liggghts_command", "run_liggghts", "check_log", "loop_timing",
-           "require_liggghts", "INPUTS"]
+__all__ = ["LiggghtsError", "liggghts_command", "run_liggghts", "check_log", "check_process", "loop_timing",
+           "require_liggghts", "INPUT_FILES"]
 
-INPUTS = Path(__file__).resolve().parents[2] / "liggghts_inputs"
+#: The files each LIGGGHTS input script reads: itself and the files it includes.
+INPUT_FILES = {"in.hcs": ("in.hcs", "settings.in", "contact_model.in"),
+               "in.binary": ("in.binary", "settings.in", "contact_model.in")}
 _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 _PATH = re.compile(r"^[A-Za-z0-9_./+-]+$")
 _LOOP = re.compile(r"^Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
@@ -55,13 +59,37 @@ def liggghts_command(input_file, variables, mpi=None, tasks=1, executable="liggg
     return argv
 
 
-def check_log(text):
-    """Raise LiggghtsError quoting the first ERROR or lost-atoms line of a LIGGGHTS log."""
+def _raise_on_error_line(text):
     for line in text.splitlines():
         if "ERROR" in line or "Lost atoms" in line:
             raise LiggghtsError(f"LIGGGHTS failed: {line.strip()}")
+
+
+def check_log(text):
+    """Raise LiggghtsError quoting the first ERROR or lost-atoms line of a LIGGGHTS log."""
+    _raise_on_error_line(text)
     if not any(_LOOP.match(line) for line in text.splitlines()):
         raise LiggghtsError("LIGGGHTS log has no 'Loop time' line: the run did not finish")
+
+
+def _last_lines(text, n=8):
+    return " | ".join(line.strip() for line in text.strip().splitlines()[-n:])
+
+
+def check_process(returncode, log_text, stdout, stderr):
+    """Raise LiggghtsError saying what happened: a signal, an ERROR line, a launch failure, an unfinished run.
+
+    The order matters: a run killed by a signal leaves a log without 'Loop time', and mpirun's own
+    failures (too few slots, a missing executable) leave no log at all.
+    """
+    if returncode < 0:
+        name = signal.Signals(-returncode).name if -returncode in signal.valid_signals() else str(-returncode)
+        raise LiggghtsError(f"LIGGGHTS was killed by signal {name} ({-returncode})")
+    _raise_on_error_line(log_text + "\n" + stdout)
+    if returncode != 0:
+        raise LiggghtsError(f"LIGGGHTS (or its MPI launcher) exited with code {returncode}: "
+                            f"{_last_lines(stderr or stdout)}")
+    check_log(log_text)
 
 
 def loop_timing(text):
@@ -76,25 +104,25 @@ def loop_timing(text):
     return wall, int(steps), atoms, procs
 
 
-def run_liggghts(input_name, variables, workdir, mpi=None, tasks=1, log=None):
-    """Run ``liggghts_inputs/<input_name>`` in ``workdir``; return the LIGGGHTS log text.
+def run_liggghts(script, variables, workdir, mpi=None, tasks=1, log=None):
+    """Run the LIGGGHTS input ``script`` (its include files beside it) in ``workdir``; return the log text.
 
-    Raises LiggghtsError (quoting the log) on a non-zero exit, an ERROR line or lost atoms.
+    The command line and the run's whole stdout and stderr go to ``log`` (a text stream) when given.
+    Raises LiggghtsError (see :func:`check_process`) when the run did not finish cleanly.
     """
     require_liggghts()
+    script = Path(script).resolve()
     workdir = Path(workdir)
     workdir.mkdir(parents=True, exist_ok=True)
-    variables = {"inputs": INPUTS, **variables}
-    argv = liggghts_command(INPUTS / input_name, variables, mpi, tasks)
+    argv = liggghts_command(script, {"inputs": script.parent, **variables}, mpi, tasks)
     env = dict(os.environ)
     if tasks > 1 and os.geteuid() == 0:  # Open MPI refuses root unless told (CI and containers run as root)
         env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     proc = subprocess.run(argv, cwd=workdir, capture_output=True, text=True, errors="replace", env=env)
+    if log is not None:
+        log.write(" ".join(argv) + "\n--- stdout ---\n" + proc.stdout + "\n--- stderr ---\n" + proc.stderr + "\n")
+        log.flush()
     log_file = workdir / "log.liggghts"
     text = log_file.read_text(errors="replace") if log_file.exists() else ""
-    if log is not None:
-        log.write(" ".join(argv) + "\n" + proc.stdout[-4000:] + proc.stderr[-4000:])
-    check_log(text + "\n" + proc.stdout + "\n" + proc.stderr)
-    if proc.returncode != 0:
-        raise LiggghtsError(f"LIGGGHTS exited with code {proc.returncode}: {proc.stderr.strip()[-500:]}")
+    check_process(proc.returncode, text, proc.stdout, proc.stderr)
     return text
