@@ -3,6 +3,7 @@ import json
 import subprocess
 import sys
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -34,9 +35,19 @@ def test_hcs_csv(tmp_path):
     assert main(["hcs", "--delta", "0.1", "--t-max", "100", "--points", "11", "--csv", str(path)]) == 0
     df = pd.read_csv(path)
     assert list(df.columns) == ["t_over_tauc0", "T_over_T0_numerical", "a2_numerical",
-                                "T_over_T0_adiabatic", "a2_adiabatic", "T_over_T0_linear", "a2_linear"]
+                                "T_over_T0_adiabatic", "a2_adiabatic", "T_over_T0_linear", "a2_linear",
+                                "T_over_T0_sonine_exact", "a2_sonine_exact", "T_over_T0_sonine_series",
+                                "a2_sonine_series", "T_over_T0_sonine3_exact", "a2_sonine3_exact", "a3_sonine3_exact"]
     assert df["t_over_tauc0"].iloc[-1] == 100 and len(df) == 11
     assert df["T_over_T0_numerical"].iloc[0] == 1.0
+
+
+def test_hcs_at_delta_zero_skips_the_linear_theory(tmp_path):
+    # the linear theory needs delta > 0; the other variants are elastic there (one rule, theory.hcs)
+    path = tmp_path / "elastic.csv"
+    assert main(["hcs", "--delta", "0", "--t-max", "2", "--points", "3", "--csv", str(path)]) == 0
+    df = pd.read_csv(path)
+    assert "T_over_T0_linear" not in df and np.allclose(df["T_over_T0_sonine_exact"], 1.0, atol=1e-10)
 
 
 def test_hcs_bad_input_is_reported(capsys):

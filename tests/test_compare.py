@@ -4,6 +4,7 @@ import pandas as pd
 import pytest
 
 from hcs_pipeline.compare import compare, predict
+from theory.hcs import VARIANTS
 
 
 def _ensemble(theory, variant, T_shift=0.0, a2_shift=0.0, n_seeds=4):
@@ -30,7 +31,7 @@ def test_theory_compared_with_itself_agrees_and_shift_deviates():
     assert row["T_max_rel_dev"] == pytest.approx(0.02, rel=1e-9)
     assert row["a2_rms_z"] == pytest.approx(4.0, rel=1e-9)
     assert row["verdict"].startswith("deviates") and "a2 off" in row["verdict"]
-    assert set(shifted.window) == {"early", "late"} and len(shifted) == 6
+    assert set(shifted.window) == {"early", "late"} and len(shifted) == 2 * len(VARIANTS)
 
 
 def test_windows_and_single_seed():

@@ -12,6 +12,7 @@ import yaml
 from hcs_pipeline.config import case_setup
 from hcs_pipeline.cooling import make_initial_state, run_hcs
 from hcs_pipeline.liggghts import LiggghtsError
+from theory.hcs import VARIANTS
 from paths import IN_HCS, ROOT
 from test_config import valid_config
 
@@ -51,7 +52,7 @@ def test_tiny_workflow_outputs(tiny_run):
     theory = pd.read_csv(results / "hcs/tiny/theory.csv")
     assert len(theory) == len(ens)
     comparison = pd.read_csv(results / "hcs/comparison.csv")
-    assert set(comparison["variant"]) == {"numerical", "adiabatic", "linear"}
+    assert set(comparison["variant"]) == set(VARIANTS)
     # the cooling over 3 collision times is what the ODE predicts to within 2%
     row = comparison[(comparison.variant == "numerical") & (comparison.window == "early")].iloc[0]
     assert row["T_max_rel_dev"] < 0.02

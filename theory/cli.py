@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 
 from .coefficients import TABLE_KEYS, table
-from .hcs import VARIANTS, hcs_reduced
+from .hcs import hcs_variants
 from .printed import PRINTED_CLOSED_FORM, agrees, printed_values
 
 
@@ -37,15 +37,7 @@ def _cmd_table(args):
 
 
 def _cmd_hcs(args):
-    s = np.linspace(0.0, args.t_max, args.points)
-    columns = {"t_over_tauc0": s}
-    for variant in VARIANTS:
-        if variant == "linear" and args.dim != 3:
-            continue
-        df = hcs_reduced(args.delta, s, variant, args.a2_0, args.dim)
-        columns[f"T_over_T0_{variant}"] = df["T_over_T0"].to_numpy()
-        columns[f"a2_{variant}"] = df["a2"].to_numpy()
-    out = pd.DataFrame(columns)
+    out = hcs_variants(args.delta, np.linspace(0.0, args.t_max, args.points), args.a2_0, args.dim)
     if args.csv:
         out.to_csv(args.csv, index=False)
     else:

@@ -7,7 +7,19 @@ Three descriptions of the paper, all in reduced time :math:`s = t/\tau_c(0)`:
 * ``adiabatic``: :math:`a_2 = a_{21}\delta' + a_{22}\delta'^2` (Eq. ``a2adiab``)
   and the cooling rate of Eq. ``zetavisco``;
 * ``linear``: the first-order theory (Eqs. ``T(t)del1``, ``tau0``,
-  ``a21gensolLi``, ``eq:defwt``), 3D only as in the paper.
+  ``a21gensolLi``, ``eq:defwt``), 3D only as in the paper;
+
+and, beyond the paper, the same moment equations with the collision moments computed by
+quadrature (``theory.collision_quadrature``) instead of the :math:`O(\delta'^2)` expansion:
+
+* ``sonine_exact``: T and a2, moments of the exact viscoelastic restitution law;
+* ``sonine_series``: T and a2, moments of the paper's series law, Eq. ``epsilon``;
+* ``sonine3_exact``: T, a2 and a3, the distribution truncated after a3, exact law.
+
+The differences between these variants isolate the parts of the paper's approximation: the
+series for epsilon (``sonine_exact`` - ``sonine_series``), the expansion of the moments in
+delta' (``sonine_series`` - ``numerical``) and the Sonine truncation (``sonine3_exact`` -
+``sonine_exact``, or a DSMC of the Boltzmann equation, ``theory.dsmc``).
 
 In d dimensions, with :math:`B = v_T\sigma^{d-1}g_2 n` and
 :math:`\theta = T/T_0`,
@@ -16,7 +28,11 @@ In d dimensions, with :math:`B = v_T\sigma^{d-1}g_2 n` and
     \frac{d\theta}{dt} = -\frac2d B\theta\mu_2, \qquad
     \frac{da_2}{dt} = \frac4d B\mu_2(1+a_2) - \frac{4}{d(d+2)}B\mu_4,
 
-which for d = 3 are Eqs. ``dTdt`` and ``eqa2``.  The collision frequency is
+which for d = 3 are Eqs. ``dTdt`` and ``eqa2``.  They are the n = 2 member of the hierarchy
+:math:`\frac{d}{dt}\langle c^{2n}\rangle = B[\frac{2n}{d}\mu_2\langle c^{2n}\rangle - \mu_{2n}]`
+(from :math:`\frac{d}{dt}\langle v^p\rangle = -Bv_T^p\mu_p` and :math:`v_T^2 = 2T/m`), which with
+:math:`\langle c^{2n}\rangle = \sum_k a_k\langle c^{2n}S_k\rangle_0` gives the equations for
+:math:`a_2` (n = 2) and :math:`a_3` (n = 3).  The collision frequency is
 :math:`\tau_c^{-1} = \frac{\Omega_d}{\sqrt\pi} g_2 n\sigma^{d-1}\sqrt{T/m}`
 (:math:`4\sqrt\pi g_2 n\sigma^2\sqrt{T/m}` in 3D), so
 :math:`B(0)\tau_c(0) = \sqrt{2\pi}/\Omega_d`.
@@ -31,13 +47,18 @@ from scipy.special import expi
 from ._checks import dimension, finite, non_negative, open_interval, positive
 from .coefficients import OMEGA2, OMEGA2_2D, Q0, A21, A22, A21_2D, A22_2D
 from .collision import delta as delta_of, thermal_speed
+from .collision_quadrature import MomentTable, sonine_moment_matrix
+from .laws import restitution_law
 from .moments import moment_matrices, mu2, mu4
 
 __all__ = ["carnahan_starling", "henderson", "contact_value", "packing_fraction",
            "collision_time", "tau0", "a2_adiabatic", "T_da2_dT", "T_dzeta_dT",
-           "cooling_rate", "hcs_reduced", "hcs", "VARIANTS"]
+           "cooling_rate", "hcs_reduced", "hcs", "hcs_variants", "applicable_variants", "VARIANTS"]
 
-VARIANTS = ("numerical", "adiabatic", "linear")
+VARIANTS = ("numerical", "adiabatic", "linear", "sonine_exact", "sonine_series", "sonine3_exact")
+
+#: Quadrature variants: (restitution law, number of Sonine coefficients a2[, a3]).
+_QUADRATURE = {"sonine_exact": ("exact", 1), "sonine_series": ("series", 1), "sonine3_exact": ("exact", 2)}
 
 
 def carnahan_starling(phi):
@@ -215,17 +236,36 @@ def _integrate(rhs, y0, s):
     return sol.y
 
 
-def _numerical(delta, s, a2_0, dim):
+def _moment_ode(delta, s, a_init, dim, collision_moments):
+    """theta and the Sonine coefficients a = (a2[, a3]) from the moment hierarchy (module docstring).
+
+    ``collision_moments(delta_prime, a)`` returns (mu_2, mu_4[, mu_6]).
+    """
     k = _collision_units(dim)
+    n_a = len(a_init)
+    L = sonine_moment_matrix(dim)
+    L0, La = L[2:2 + n_a, 0], L[2:2 + n_a, 1:1 + n_a]  # <x^n> = L0 + La a, n = 2 .. n_a + 1
+    n = np.arange(2, n_a + 2)
 
     def rhs(_, y):
-        theta, a2 = max(y[0], 1e-300), y[1]
-        dp = delta * (2 * theta) ** 0.1
-        m2, m4 = mu2(dp, a2, dim), mu4(dp, a2, dim)
-        return [-2 / dim * k * theta ** 1.5 * m2,
-                k * np.sqrt(theta) * (4 / dim * m2 * (1 + a2) - 4 / (dim * (dim + 2)) * m4)]
-    theta, a2 = _integrate(rhs, [1.0, a2_0], s)
-    return theta, a2
+        theta, a = max(y[0], 1e-300), y[1:]
+        m = collision_moments(delta * (2 * theta) ** 0.1, a)
+        dx_ds = k * np.sqrt(theta) * (2 * n / dim * m[0] * (L0 + La @ a) - m[1:])
+        return [-2 / dim * k * theta ** 1.5 * m[0], *np.linalg.solve(La, dx_ds)]
+    y = _integrate(rhs, [1.0, *a_init], s)
+    return y[0], y[1:]
+
+
+def _numerical(delta, s, a2_0, dim):
+    theta, a = _moment_ode(delta, s, [a2_0], dim, lambda dp, a: (mu2(dp, a[0], dim), mu4(dp, a[0], dim)))
+    return theta, a[0]
+
+
+def _quadrature(variant, delta, s, a2_0, a3_0, dim):
+    law_name, n_a = _QUADRATURE[variant]
+    table = MomentTable(restitution_law(law_name), delta * 2 ** 0.1, orders=(2, 4, 6)[:n_a + 1], dim=dim)
+    a_init = [a2_0, a3_0][:n_a]
+    return _moment_ode(delta, s, a_init, dim, lambda dp, a: table.moments(dp, *a))
 
 
 def _adiabatic(delta, s, dim):
@@ -238,7 +278,7 @@ def _adiabatic(delta, s, dim):
     return theta, a2_adiabatic(delta * (2 * theta) ** 0.1, dim)
 
 
-def hcs_reduced(delta, t_over_tauc0, variant="numerical", a2_0=0.0, dim=3):
+def hcs_reduced(delta, t_over_tauc0, variant="numerical", a2_0=0.0, dim=3, a3_0=0.0):
     r"""T/T0 and a2 in the homogeneous cooling state on a grid of :math:`t/\tau_c(0)`.
 
     Parameters
@@ -247,16 +287,18 @@ def hcs_reduced(delta, t_over_tauc0, variant="numerical", a2_0=0.0, dim=3):
         Dissipative parameter :math:`\delta = A\alpha^{2/5}(T_0/m)^{1/10}`, >= 0.
     t_over_tauc0 : array
         Increasing times in units of :math:`\tau_c(0)`, starting at 0 or later.
-    variant : {"numerical", "adiabatic", "linear"}
+    variant : one of :data:`VARIANTS`
     a2_0 : float
         :math:`a_2(0)`; the adiabatic variant ignores it (it has no memory).
     dim : int
         2 or 3 ("linear" is 3D only).
+    a3_0 : float
+        :math:`a_3(0)`, used by ``sonine3_exact`` only (the other variants assume :math:`a_3 = 0`).
 
     Returns
     -------
     pandas.DataFrame
-        Columns ``t_over_tauc0``, ``T_over_T0``, ``a2``.
+        Columns ``t_over_tauc0``, ``T_over_T0``, ``a2``; ``sonine3_exact`` adds ``a3``.
 
     Examples
     --------
@@ -271,6 +313,13 @@ def hcs_reduced(delta, t_over_tauc0, variant="numerical", a2_0=0.0, dim=3):
     if s.size == 0 or s[0] < 0 or np.any(np.diff(s) <= 0):
         raise ValueError(f"t_over_tauc0 must be increasing and >= 0, got {t_over_tauc0!r}")
     grid = s if s[0] == 0 else np.concatenate([[0.0], s])
+    keep = slice(grid.size - s.size, None)
+    if variant in _QUADRATURE:
+        theta, a = _quadrature(variant, delta, grid, a2_0, finite("a3_0", a3_0), dim)
+        out = {"t_over_tauc0": s, "T_over_T0": theta[keep], "a2": a[0][keep]}
+        if len(a) > 1:
+            out["a3"] = a[1][keep]
+        return pd.DataFrame(out)
     if variant == "numerical":
         theta, a2 = _numerical(delta, grid, a2_0, dim)
     elif variant == "adiabatic":
@@ -283,7 +332,6 @@ def hcs_reduced(delta, t_over_tauc0, variant="numerical", a2_0=0.0, dim=3):
         theta, a2 = _linear(delta, grid, a2_0)
     else:
         raise ValueError(f"variant must be one of {VARIANTS}, got {variant!r}")
-    keep = slice(grid.size - s.size, None)
     return pd.DataFrame({"t_over_tauc0": s, "T_over_T0": theta[keep], "a2": a2[keep]})
 
 
@@ -320,3 +368,27 @@ def hcs(material, n, T0, t, variant="numerical", a2_0=0.0, g2=None, dim=3):
     df.insert(0, "t", t)
     df.insert(3, "T", df["T_over_T0"] * T0)
     return df
+
+
+def applicable_variants(delta, dim=3):
+    """The variants defined for ``delta`` and ``dim`` ('linear' needs delta > 0 and d = 3)."""
+    return tuple(v for v in VARIANTS if v != "linear" or (dim == 3 and delta > 0))
+
+
+def hcs_variants(delta, t_over_tauc0, a2_0=0.0, dim=3, a3_0=0.0):
+    """Every applicable variant on one grid: ``t_over_tauc0``, ``T_over_T0_<variant>``, ``a2_<variant>``
+    and ``a3_sonine3_exact``.
+
+    Examples
+    --------
+    >>> list(hcs_variants(0.0, [0.0, 1.0]).columns)[:3]
+    ['t_over_tauc0', 'T_over_T0_numerical', 'a2_numerical']
+    """
+    s = np.asarray(t_over_tauc0, dtype=float)
+    columns = {"t_over_tauc0": s}
+    for variant in applicable_variants(delta, dim):
+        df = hcs_reduced(delta, s, variant, a2_0, dim, a3_0)
+        for quantity in ("T_over_T0", "a2", "a3"):
+            if quantity in df:
+                columns[f"{quantity}_{variant}"] = df[quantity].to_numpy()
+    return pd.DataFrame(columns)

@@ -2,8 +2,7 @@
 import numpy as np
 import pandas as pd
 
-from theory import hcs_reduced
-from theory.hcs import VARIANTS
+from theory.hcs import VARIANTS, hcs_variants
 
 __all__ = ["predict", "compare", "T_Z_LIMIT", "A2_Z_LIMIT"]
 
@@ -14,15 +13,8 @@ A2_Z_LIMIT = 2.0
 
 
 def predict(delta, t_over_tauc0, a2_0):
-    """theory.csv: T/T0 and a2 of the numerical ODE, the adiabatic and the linear theory on the grid."""
-    out = {"t_over_tauc0": np.asarray(t_over_tauc0, dtype=float)}
-    for variant in VARIANTS:
-        if variant == "linear" and delta == 0:
-            continue
-        df = hcs_reduced(delta, out["t_over_tauc0"], variant, a2_0=a2_0)
-        out[f"T_over_T0_{variant}"] = df["T_over_T0"].to_numpy()
-        out[f"a2_{variant}"] = df["a2"].to_numpy()
-    return pd.DataFrame(out)
+    """theory.csv: T/T0 and a2 of every theory variant (theory.hcs.VARIANTS) on the grid."""
+    return hcs_variants(delta, t_over_tauc0, a2_0)
 
 
 def _verdict(t_rel, t_z, a2_z, n_seeds):
