@@ -70,3 +70,27 @@ def test_derive_table_flags_errata(capsys):
     out = capsys.readouterr().out
     flagged = {line.split()[0] for line in out.splitlines() if "NO (see" in line}
     assert flagged == {"omega0", "mu2"}  # errata E1 and E2
+
+
+def test_dsmc_csv(tmp_path, capsys):
+    path = tmp_path / "dsmc.csv"
+    args = ["dsmc", "--delta", "0.3", "--t-max", "2", "--particles", "2000", "--seeds", "2", "--csv", str(path)]
+    assert main(args) == 0
+    df = pd.read_csv(path)
+    assert list(df.columns) == ["t_over_tauc0", "T_over_T0", "T_over_T0_err", "a2", "a2_err", "a3", "a3_err"]
+    assert df["T_over_T0"].iloc[0] == pytest.approx(1.0, rel=1e-12) and df["T_over_T0"].iloc[-1] < 0.8
+    assert "collisions" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--law", "constant"], "the constant law needs epsilon"),
+    (["--law", "exact", "--epsilon", "0.9"], "--epsilon is for --law constant only"),
+    (["--law", "constant", "--epsilon", "1.2"], "epsilon must lie in [0, 1]"),
+    (["--particles", "1"], "particles must be an integer >= 2"),
+    (["--seeds", "0"], "--seeds must be >= 1"),
+    (["--delta", "-0.1"], "delta must be >= 0"),
+])
+def test_dsmc_bad_arguments(args, message, capsys):
+    assert main(["dsmc", "--t-max", "1", "--particles", "100", *args] if "--particles" not in args
+                else ["dsmc", "--t-max", "1", *args]) == 2
+    assert message in capsys.readouterr().err

@@ -7,7 +7,8 @@ import pytest
 
 from hcs_pipeline.config import case_setup
 from hcs_pipeline.cooling import velocity_sums
-from hcs_pipeline.moments import MomentError, ensemble, sonine_coefficient, timeseries
+from hcs_pipeline.moments import MomentError, ensemble, timeseries
+from theory.sonine import sonine_coefficient
 from test_config import valid_config
 
 

@@ -1,4 +1,4 @@
-"""Command line: ``python -m theory {table,hcs,derive}``."""
+"""Command line: ``python -m theory {table,hcs,derive,dsmc}``."""
 import argparse
 import json
 import sys
@@ -78,6 +78,26 @@ def _cmd_derive(args):
     print(pd.DataFrame(rows).to_string(index=False))
 
 
+def _cmd_dsmc(args):
+    from . import dsmc
+    from .laws import restitution_law
+
+    if args.law != "constant" and args.epsilon is not None:
+        raise ValueError(f"--epsilon is for --law constant only, got --law {args.law}")
+    if args.seeds < 1:
+        raise ValueError(f"--seeds must be >= 1, got {args.seeds}")
+    law = restitution_law(args.law, args.epsilon)
+    out = dsmc.ensemble(args.delta, args.t_max, args.particles, range(1, args.seeds + 1), law, args.a2_0,
+                        args.dim, args.sample_interval, args.step)
+    columns = ["t_over_tauc0", "T_over_T0", "T_over_T0_err", "a2", "a2_err", "a3", "a3_err"]
+    print(f"DSMC, law {args.law}: {out.attrs['collisions']} collisions, largest acceptance ratio "
+          f"{out.attrs['max_acceptance']:.3f}, {out.attrs['exceedances']} exceedances", file=sys.stderr)
+    if args.csv:
+        out[columns].to_csv(args.csv, index=False)
+    else:
+        print(out[columns].to_string(index=False, float_format=lambda v: f"{v:.6g}"))
+
+
 def build_parser():
     parser = argparse.ArgumentParser(prog="python -m theory",
                                      description="Kinetic theory of granular gases of viscoelastic particles")
@@ -101,6 +121,20 @@ def build_parser():
     p.add_argument("--dim", type=int, choices=(2, 3), default=3)
     p.add_argument("--json", action="store_true", help="print a JSON object")
     p.set_defaults(func=_cmd_derive)
+
+    p = sub.add_parser("dsmc", help="DSMC of the homogeneous Boltzmann equation (exact reference)")
+    p.add_argument("--delta", type=float, default=0.0, help="dissipative parameter delta (exact, series laws)")
+    p.add_argument("--t-max", type=float, required=True, help="last time in units of tau_c(0)")
+    p.add_argument("--particles", type=int, default=100000, help="particles per run (default 1e5)")
+    p.add_argument("--seeds", type=int, default=4, help="independent runs, seeds 1..SEEDS (default 4)")
+    p.add_argument("--law", choices=("exact", "series", "constant"), default="exact", help="restitution law")
+    p.add_argument("--epsilon", type=float, help="restitution coefficient of --law constant")
+    p.add_argument("--a2-0", type=float, default=0.0, help="initial a2 (default 0)")
+    p.add_argument("--dim", type=int, choices=(2, 3), default=3)
+    p.add_argument("--sample-interval", type=float, default=0.25, help="[tau_c(0)] (default 0.25)")
+    p.add_argument("--step", type=float, default=0.05, help="candidate step [tau_c(0)] (default 0.05)")
+    p.add_argument("--csv", metavar="FILE", help="write CSV to FILE instead of printing")
+    p.set_defaults(func=_cmd_dsmc)
     return parser
 
 

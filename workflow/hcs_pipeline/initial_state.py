@@ -3,16 +3,11 @@ Maxwell (or Sonine-shaped) velocities, written as a LIGGGHTS data file."""
 import math
 
 import numpy as np
-from scipy.optimize import brentq
-from scipy.special import gammaln
 
-from .moments import sonine_coefficient
+from theory.sonine import A2_RANGE, sonine_coefficient, velocities
 
 __all__ = ["MAX_PACKING_FRACTION", "box_length", "random_positions", "velocities", "write_data_file",
            "sonine_a2", "a2_standard_error", "A2_RANGE"]
-
-#: Initial a2 the velocity generator accepts (its generalized Gaussian family spans -0.28 .. 0.84).
-A2_RANGE = (-0.25, 0.6)
 
 #: Random sequential insertion jams at phi ~ 0.38; above 0.3 it slows down sharply.
 MAX_PACKING_FRACTION = 0.3
@@ -68,40 +63,6 @@ def sonine_a2(v):
     v2 = np.sum(v * v, axis=1)
     x = v2 / (2 / 3 * v2.mean())  # c^2 = v^2 / v_T^2
     return float(sonine_coefficient(2, np.array([1.0, x.mean(), (x * x).mean()])))
-
-
-def _generalized_gaussian_a2(q):
-    """a2 of the isotropic density exp(-c^q): (3/5) G(7/q) G(3/q) / G(5/q)^2 - 1."""
-    return 0.6 * math.exp(gammaln(7 / q) + gammaln(3 / q) - 2 * gammaln(5 / q)) - 1
-
-
-def _speeds_with_a2(n, a2, rng):
-    """Speeds from the isotropic density exp(-(c/s)^q), q chosen so that its a2 equals ``a2``.
-
-    q = 2 is the Maxwellian; q > 2 gives a2 < 0, q < 2 gives a2 > 0.  Unlike phi(c)(1 + a2 S2),
-    which is negative at large c for a2 < 0, this is a proper density for every a2 in range.
-    """
-    q = brentq(lambda x: _generalized_gaussian_a2(x) - a2, 0.8, 20.0)
-    return rng.gamma(3 / q, size=n) ** (1 / q)
-
-
-def velocities(n_particles, mass, T0, rng, a2=0.0):
-    """Velocities with zero total momentum and temperature exactly T0 [J].
-
-    a2 = 0: Maxwell.  Otherwise isotropic with speeds from exp(-(c/s)^q) whose a2 is the requested
-    one; the sample's a2 scatters around it with its sampling error (:func:`a2_standard_error`).
-    """
-    if not A2_RANGE[0] <= a2 <= A2_RANGE[1]:
-        raise ValueError(f"a2_initial must lie in [{A2_RANGE[0]}, {A2_RANGE[1]}], got {a2!r}")
-    if a2 == 0.0:
-        v = rng.normal(size=(n_particles, 3))
-    else:
-        direction = rng.normal(size=(n_particles, 3))
-        direction /= np.linalg.norm(direction, axis=1, keepdims=True)
-        v = direction * _speeds_with_a2(n_particles, a2, rng)[:, None]
-    v -= v.mean(axis=0)
-    T = mass * np.mean(np.sum(v * v, axis=1)) / 3
-    return v * math.sqrt(T0 / T)
 
 
 def a2_standard_error(v):

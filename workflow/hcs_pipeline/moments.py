@@ -1,16 +1,15 @@
 """From the sums LIGGGHTS reduces to T(t), a2(t), a3(t); and averages over independent seeds.
 
-With x = c^2 = v^2 / v_T^2, v_T^2 = 2T/m, the Sonine coefficients are exact projections of the
-distribution onto the Sonine (generalized Laguerre) polynomials: a_p = <S_p(x)> / <S_p(x)^2>_0.
-For p = 2 this is Eq. eq:SonineMoments, a2 = <c^4>/<c^4>_0 - 1.
+a2 and a3 are the Sonine projections of ``theory.sonine.sonine_coefficient``.
 """
 import math
 
 import numpy as np
 import pandas as pd
-from scipy.special import genlaguerre, gammaln
 
-__all__ = ["MomentError", "read_moments", "timeseries", "sonine_coefficient", "ensemble",
+from theory.sonine import sonine_coefficient
+
+__all__ = ["MomentError", "read_moments", "timeseries", "ensemble",
            "MOMENTUM_TOLERANCE"]
 
 #: Largest allowed |total momentum| / (N m v_T(0)): the periodic gas conserves momentum exactly.
@@ -28,17 +27,6 @@ def read_moments(path):
     if df.empty:
         raise MomentError(f"{path}: no samples")
     return df
-
-
-def sonine_coefficient(p, moments, dim=3):
-    """a_p from the moments <x^k> (k = 0..p) of x = c^2, in d dimensions.
-
-    ``moments`` is an array (..., p+1) with moments[..., k] = <x^k>.
-    """
-    alpha = dim / 2 - 1
-    coeffs = genlaguerre(p, alpha).coeffs[::-1]  # ascending powers
-    norm = math.exp(gammaln(p + alpha + 1) - gammaln(p + 1) - gammaln(alpha + 1))
-    return np.tensordot(moments[..., : p + 1], coeffs, axes=([-1], [0])) / norm
 
 
 def timeseries(moments, initial, setup):
