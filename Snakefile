@@ -17,6 +17,7 @@ wildcard_constraints:
     case="|".join(CASES),
     seed=r"\d+",
     ndt=r"\d+(\.\d+)?",
+    law="|".join(DSMC_LAWS),
 
 
 include: "workflow/rules/contact.smk"

@@ -7,6 +7,7 @@ import pytest
 from theory import Material, cooling_coefficient, eta0, kappa0, mu_coefficient
 from theory import temperature_from_thermal_speed, thermal_conductivity, viscosity
 from theory.collision import delta_prime
+from theory.coefficients import table
 from theory.hcs import cooling_rate
 
 MATERIAL = Material(1e9, 0.3, 2500.0, 1e-3, 3e-7)
@@ -20,7 +21,7 @@ def test_elastic_limit(dim):
     assert viscosity(T, elastic, dim) == eta0(T, elastic, dim)
     assert thermal_conductivity(T, elastic, dim) == kappa0(T, elastic, dim)
     assert mu_coefficient(T, N, elastic, dim) == 0.0
-    assert cooling_coefficient(T, N, elastic, dim) == 0.0
+    assert cooling_coefficient(T, N, elastic, dim, g2=1.0) == 0.0
     nearly = MATERIAL.with_A(1e-12)
     assert viscosity(T, nearly, dim) / eta0(T, nearly, dim) == pytest.approx(1.0, abs=1e-4)
     assert thermal_conductivity(T, nearly, dim) / kappa0(T, nearly, dim) == pytest.approx(1.0, abs=1e-3)
@@ -36,11 +37,14 @@ def test_elastic_values():
 
 @pytest.mark.parametrize("dim", [2, 3])
 def test_table_cooling_rate_equals_eq_zetavisco(dim):
-    # Eq. eq:zetax with Table I == Eq. zetavisco / eq:zeta0_2D_visco (g2 = 1)
+    # Eq. eq:zetax with Table I, n T/eta0 (zeta1 delta' + zeta2 delta'^2), is Eq. zetavisco / eq:zeta0_2D_visco
+    zeta1, zeta2 = table(dim)["zeta1"], table(dim)["zeta2"]
     for temperature in (T, T / 100):
-        B = math.sqrt(2 * temperature / MATERIAL.mass) * N * MATERIAL.diameter ** (dim - 1)
-        direct = cooling_rate(B, delta_prime(MATERIAL, temperature), dim)
-        assert cooling_coefficient(temperature, N, MATERIAL, dim) == pytest.approx(direct, rel=1e-13)
+        dp = delta_prime(MATERIAL, temperature)
+        table_form = N * temperature / eta0(temperature, MATERIAL, dim) * (zeta1 * dp + zeta2 * dp ** 2)
+        assert cooling_coefficient(temperature, N, MATERIAL, dim, g2=1.0) == pytest.approx(table_form, rel=1e-13)
+        B = math.sqrt(2 * temperature / MATERIAL.mass) * N * MATERIAL.diameter ** (dim - 1) * 1.5
+        assert cooling_coefficient(temperature, N, MATERIAL, dim, g2=1.5) == pytest.approx(cooling_rate(B, dp, dim))
 
 
 def test_temperature_dependence_beyond_sqrt_T():

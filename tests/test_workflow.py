@@ -12,6 +12,7 @@ import yaml
 from hcs_pipeline.config import case_setup
 from hcs_pipeline.cooling import make_initial_state, run_hcs
 from hcs_pipeline.liggghts import LiggghtsError
+from hcs_pipeline.attribution import PARTS
 from theory.hcs import VARIANTS
 from paths import IN_HCS, ROOT
 from test_config import valid_config
@@ -52,10 +53,18 @@ def test_tiny_workflow_outputs(tiny_run):
     theory = pd.read_csv(results / "hcs/tiny/theory.csv")
     assert len(theory) == len(ens)
     comparison = pd.read_csv(results / "hcs/comparison.csv")
-    assert set(comparison["variant"]) == set(VARIANTS)
+    assert set(VARIANTS) <= set(comparison["variant"])
     # the cooling over 3 collision times is what the ODE predicts to within 2%
     row = comparison[(comparison.variant == "numerical") & (comparison.window == "early")].iloc[0]
     assert row["T_max_rel_dev"] < 0.02
+    attribution = pd.read_csv(results / "hcs/attribution.csv")
+    assert list(attribution["t_over_tauc0"]) == [pytest.approx(3.0, abs=0.01)]  # t_max < 5: the end only
+    parts = attribution[[f"T_over_T0_{p}" for p in PARTS]].sum(axis=1) + attribution["T_over_T0_residual"]
+    assert parts.to_numpy() == pytest.approx(attribution["T_over_T0_total"].to_numpy(), abs=1e-12)
+    for law in ("exact", "series"):
+        dsmc = pd.read_csv(results / f"hcs/tiny/dsmc_{law}.csv")
+        assert (dsmc["T_over_T0_err"].iloc[1:] > 0).all() and dsmc["T_over_T0"].iloc[-1] < 0.95
+    assert {"dsmc_exact", "dsmc_series"} <= set(comparison["variant"])
     restitution = pd.read_csv(results / "contact/restitution.csv")
     assert list(restitution.columns) == ["g", "eps_liggghts", "eps_exact", "eps_series", "rel_err"]
     assert (restitution["rel_err"].abs() <= 1e-3).all()
@@ -63,6 +72,7 @@ def test_tiny_workflow_outputs(tiny_run):
     assert "data:image/png;base64," in html  # figures embedded: one file, no network
     assert "<script src=" not in html and "<link " not in html and 'src="http' not in html
     assert "particle_steps_per_s" in html and "LIGGGHTS-PUBLIC 3.8.0" in html
+    assert "Why theory and simulation differ" in html and "points from the delta&#x27; expansion" in html
     stats = json.loads((results / "hcs/tiny/seed1/run.json").read_text())
     assert stats["particle_steps_per_s"] > 0
 

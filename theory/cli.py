@@ -8,14 +8,7 @@ import pandas as pd
 
 from .coefficients import TABLE_KEYS, table
 from .hcs import hcs_variants
-from .printed import PRINTED_CLOSED_FORM, agrees, printed_values
-
-
-def _printed_column(dim, key, value):
-    entries = printed_values(dim, key)
-    text = "; ".join(p for p, _ in entries)
-    ok = all(agrees(value, p) for p, _ in entries) if entries else None
-    return text, ok
+from .printed import PRINTED_CLOSED_FORM, compare_with_print
 
 
 def _verdict(ok):
@@ -29,7 +22,7 @@ def _cmd_table(args):
         return
     rows = []
     for key in TABLE_KEYS:
-        text, ok = _printed_column(args.dim, key, values[key])
+        text, ok = compare_with_print(args.dim, key, values[key])
         rows.append({"quantity": key, "value": f"{values[key]:.6f}", "paper": text or "-",
                      "agree": _verdict(ok)})
     print(f"Coefficients for d = {args.dim} (closed forms, corrected where the paper errs)")
@@ -49,10 +42,7 @@ def _cmd_derive(args):
 
     result = derivation.derive(args.dim)
     values = {key: derivation.evaluate(result[key]) for key in TABLE_KEYS if key in result}
-    values["C1"] = derivation.evaluate(derivation.C1)
-    matrices = derivation.derive(3)["A"]  # omega0, omega1 are defined by the 3D moments
-    values["omega0"] = derivation.evaluate(matrices[1][0])
-    values["omega1"] = -derivation.evaluate(matrices[2][0])
+    values.update(derivation.derived_constants())
     values = {key: values[key] for key in TABLE_KEYS}
     if args.json:
         payload = dict(values)
@@ -67,7 +57,7 @@ def _cmd_derive(args):
     rows = []
     for key in TABLE_KEYS:
         printed_form = PRINTED_CLOSED_FORM.get((args.dim, key), closed[key])
-        text, ok_decimal = _printed_column(args.dim, key, values[key])
+        text, ok_decimal = compare_with_print(args.dim, key, values[key])
         ok_form = abs(printed_form - values[key]) <= 1e-10 * max(1.0, abs(values[key]))
         ok = ok_form and ok_decimal is not False
         label = "C1 (input: Eq. epsc12)" if key == "C1" else key

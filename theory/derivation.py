@@ -35,7 +35,7 @@ from functools import lru_cache
 
 import sympy as sp
 
-__all__ = ["RestitutionLaw", "VISCOELASTIC", "ELASTIC", "j_integral", "derive",
+__all__ = ["RestitutionLaw", "VISCOELASTIC", "ELASTIC", "j_integral", "derive", "derived_constants",
            "paper_form", "evaluate", "OMEGA0", "OMEGA1"]
 
 _R = sp.Rational
@@ -377,6 +377,14 @@ def evaluate(expr, law=VISCOELASTIC):
     values = _reference_values(law.exponent)
     values[C1] = C1_VALUE
     return float(sp.N(sp.sympify(expr).subs(values), 20))
+
+
+def derived_constants():
+    r"""Float values of :math:`C_1` (the input, Eq. ``epsc12``) and of :math:`\omega_0, \omega_1`, which the
+    paper defines through the 3D moment :math:`\mu_2 = \omega_0\delta' - \omega_1\delta'^2 + \dots`
+    (:math:`\mathcal A_{10}` and :math:`-\mathcal A_{20}` of Eq. ``eq:A``), derived from the integrals."""
+    A = derive(3)["A"]
+    return {"C1": evaluate(C1), "omega0": evaluate(A[1][0]), "omega1": -evaluate(A[2][0])}
 
 
 def paper_form(expr):

@@ -12,7 +12,7 @@ import numpy as np
 from ._checks import dimension, finite, non_negative
 from .coefficients import OMEGA0 as W0, OMEGA1 as W1
 
-__all__ = ["moment_matrices", "mu2", "mu4"]
+__all__ = ["moment_matrices", "mu2", "mu4", "mu2_expansion_ratio"]
 
 _S = sqrt(2 * pi)
 
@@ -93,3 +93,24 @@ def mu4(delta_prime, a2, dim=3):
     0.1003
     """
     return _series(_MATRICES[dimension(dim)][1], delta_prime, a2)
+
+
+def mu2_expansion_ratio(delta_prime, dim=3):
+    r"""Size of the last kept term of :math:`\mu_2` relative to the first, :math:`|\mathcal A_{20}|\delta'/\mathcal A_{10}`.
+
+    The paper truncates :math:`\mu_2` (Eq. ``mu2A``) after :math:`\delta'^2`; where this ratio is not
+    small, the dropped orders matter (it is :math:`(\omega_1/\omega_0)\delta' = 1.43\,\delta'` in 3D).
+
+    Parameters
+    ----------
+    delta_prime : float or array
+        :math:`\delta'` [-], >= 0.
+    dim : int
+
+    Examples
+    --------
+    >>> round(float(mu2_expansion_ratio(0.2)), 3)
+    0.286
+    """
+    A = _MATRICES[dimension(dim)][0]
+    return abs(A[2, 0]) * non_negative("delta_prime", delta_prime) / A[1, 0]

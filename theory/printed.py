@@ -8,7 +8,7 @@ from math import gamma, pi, sqrt
 
 from .coefficients import OMEGA0, OMEGA1
 
-__all__ = ["PRINTED", "PRINTED_CLOSED_FORM", "printed_values", "agrees"]
+__all__ = ["PRINTED", "PRINTED_CLOSED_FORM", "printed_values", "agrees", "compare_with_print"]
 
 #: (dim, key, printed decimal as typeset, where).  Keys as in ``theory.coefficients.TABLE_KEYS``;
 #: C1, omega0, omega1 and q0 are dimension-independent constants, listed under both dims.
@@ -73,3 +73,10 @@ def agrees(value, printed):
     rounded = exact.quantize(quantum, rounding="ROUND_HALF_EVEN")
     truncated = exact.quantize(quantum, rounding="ROUND_DOWN")
     return printed in (rounded, truncated)
+
+
+def compare_with_print(dim, key, value):
+    """(the paper's decimals for ``key`` as text, whether ``value`` reproduces all of them or None if none)."""
+    entries = printed_values(dim, key)
+    text = "; ".join(p for p, _ in entries)
+    return text, (all(agrees(value, p) for p, _ in entries) if entries else None)

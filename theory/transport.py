@@ -22,6 +22,7 @@ import numpy as np
 from ._checks import dimension, positive
 from .coefficients import table
 from .collision import delta_prime
+from .hcs import contact_value, cooling_rate
 
 __all__ = ["eta0", "kappa0", "viscosity", "thermal_conductivity", "mu_coefficient", "cooling_coefficient"]
 
@@ -84,10 +85,25 @@ def mu_coefficient(T, n, material, dim=3):
     return kappa0(T, material, dim) * T / n * _series(T, material, dim, "mu1", "mu2", constant=0.0)
 
 
-def cooling_coefficient(T, n, material, dim=3, g2=1.0):
-    r"""Cooling coefficient :math:`\zeta^{(0)}(T)` [1/s], Eq. ``eq:zetax`` (times ``g2``, 1 in the paper).
+def cooling_coefficient(T, n, material, dim=3, g2=None):
+    r"""Cooling coefficient :math:`\zeta^{(0)}(T)` [1/s] of Eq. ``zetavisco`` (``eq:zeta0_2D_visco`` in 2D).
 
-    Equal to :math:`\frac2d v_T n\sigma^{d-1}g_2(\omega_0\delta' - \omega_2\delta'^2)` of Eq. ``zetavisco``.
+    :math:`\frac2d v_T n\sigma^{d-1}g_2(\omega_0\delta' - \omega_2\delta'^2)`, computed by
+    ``theory.hcs.cooling_rate``; the Table I form of Eq. ``eq:zetax`` is the same number (tested).
+
+    Parameters
+    ----------
+    T : float or array
+        Temperature [J], > 0.
+    n : float
+        Number density [m^-3] (3D) or [m^-2] (2D).
+    material : theory.collision.Material
+    dim : int
+    g2 : float, optional
+        Contact value; default ``theory.hcs.contact_value`` (Carnahan-Starling, Henderson), as in
+        ``theory.hcs``. The paper's transport section takes 1.
     """
-    n, g2 = positive("n", n), positive("g2", g2)
-    return g2 * n * T / eta0(T, material, dim) * _series(T, material, dim, "zeta1", "zeta2", constant=0.0)
+    n, dim = positive("n", n), dimension(dim)
+    g2 = contact_value(n, material.diameter, dim) if g2 is None else positive("g2", g2)
+    B = np.sqrt(2 * positive("T", T) / material.mass) * material.diameter ** (dim - 1) * g2 * n
+    return cooling_rate(B, delta_prime(material, T), dim)

@@ -4,7 +4,7 @@ import pandas as pd
 
 from theory.hcs import VARIANTS, hcs_variants
 
-__all__ = ["predict", "compare", "T_Z_LIMIT", "A2_Z_LIMIT"]
+__all__ = ["predict", "with_dsmc", "compare", "T_Z_LIMIT", "A2_Z_LIMIT"]
 
 #: A theory "agrees" when its T/T0 stays within this many standard errors of the seed average ...
 T_Z_LIMIT = 3.0
@@ -15,6 +15,23 @@ A2_Z_LIMIT = 2.0
 def predict(delta, t_over_tauc0, a2_0):
     """theory.csv: T/T0 and a2 of every theory variant (theory.hcs.VARIANTS) on the grid."""
     return hcs_variants(delta, t_over_tauc0, a2_0)
+
+
+def with_dsmc(theory, dsmc_runs):
+    """theory.csv plus the DSMC references ``{law: DataFrame}`` interpolated onto its grid, as variants
+    ``dsmc_<law>`` with their standard errors (``T_over_T0_err_dsmc_<law>``, ``a2_err_dsmc_<law>``)."""
+    out = theory.copy()
+    s = out["t_over_tauc0"].to_numpy()
+    for law, df in dsmc_runs.items():
+        for q in ("T_over_T0", "a2", "a3"):
+            out[f"{q}_dsmc_{law}"] = np.interp(s, df["t_over_tauc0"], df[q])
+            out[f"{q}_err_dsmc_{law}"] = np.interp(s, df["t_over_tauc0"], df[f"{q}_err"])
+    return out
+
+
+def _variants(theory):
+    dsmc = sorted(c[len("a2_err_"):] for c in theory if c.startswith("a2_err_dsmc_"))
+    return [v for v in VARIANTS if f"a2_{v}" in theory] + dsmc
 
 
 def _verdict(t_rel, t_z, a2_z, n_seeds):
@@ -29,11 +46,14 @@ def _verdict(t_rel, t_z, a2_z, n_seeds):
 
 
 def compare(case, ensemble, theory, early_window, late_window_start):
-    """One row per theory variant and window ('early': [0, early_window], 'late': [late_start, end])."""
+    """One row per theory variant and window ('early': [0, early_window], 'late': [late_start, end]).
+
+    A variant with standard errors of its own (DSMC) is compared in the combined error.
+    """
     s = ensemble["t_over_tauc0"].to_numpy()
     windows = {"early": (0.0, early_window), "late": (late_window_start, float(s[-1]))}
     rows = []
-    for variant in [v for v in VARIANTS if f"a2_{v}" in theory]:
+    for variant in _variants(theory):
         for window, (lo, hi) in windows.items():
             sel = (s >= lo) & (s <= hi) & (s > 0)  # t = 0 is fixed by construction
             row = {"case": case, "variant": variant, "window": window, "t_from": lo, "t_to": hi,
@@ -44,6 +64,9 @@ def compare(case, ensemble, theory, early_window, late_window_start):
             T_sim, T_th = ensemble["T_over_T0"].to_numpy()[sel], theory[f"T_over_T0_{variant}"].to_numpy()[sel]
             a_sim, a_th = ensemble["a2"].to_numpy()[sel], theory[f"a2_{variant}"].to_numpy()[sel]
             T_err, a_err = ensemble["T_over_T0_err"].to_numpy()[sel], ensemble["a2_err"].to_numpy()[sel]
+            if f"a2_err_{variant}" in theory:
+                T_err = np.hypot(T_err, theory[f"T_over_T0_err_{variant}"].to_numpy()[sel])
+                a_err = np.hypot(a_err, theory[f"a2_err_{variant}"].to_numpy()[sel])
             t_rel = float(np.max(np.abs(T_sim / T_th - 1)))
             t_z = float(np.max(np.abs(T_sim - T_th) / T_err))
             a2_z = float(np.sqrt(np.mean(((a_sim - a_th) / a_err) ** 2)))

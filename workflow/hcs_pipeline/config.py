@@ -11,14 +11,19 @@ import numpy as np
 
 from theory import (Material, collision_time, contact_value, dissipation_for_delta, delta,
                     epsilon_exact, hertz_collision_time, temperature_from_thermal_speed)
+from theory.moments import mu2_expansion_ratio
 from .contact import time_step
 from .initial_state import box_length
 
 __all__ = ["ConfigError", "check_config", "CaseSetup", "case_setup", "base_material",
-           "binary_material", "binary_speeds", "EPSILON_WARNING"]
+           "binary_material", "binary_speeds", "EPSILON_WARNING", "EXPANSION_WARNING"]
 
 #: Below this initial restitution at the thermal speed the paper's expansion is not trusted.
 EPSILON_WARNING = 0.6
+#: Above this size of the O(delta'^2) term of mu2 relative to its O(delta') term (at delta'(0)), the
+#: paper's truncated expansion is not converged: the dropped O(delta'^3) term is then ~ its square,
+#: several per cent of mu2 (theory.moments.mu2_expansion_ratio; 0.15 at delta = 0.1, 0.31 at 0.2).
+EXPANSION_WARNING = 0.25
 _MIN_CELLS = 3  # the periodic box must hold at least 3 diameters (neighbour cells)
 
 
@@ -131,6 +136,11 @@ def check_config(config):
             warnings.append(f"{where}: delta = {setup.delta:.3g} gives an initial restitution coefficient "
                             f"{eps0:.3f} < {EPSILON_WARNING} at the thermal speed, beyond the paper's range "
                             "of validity")
+        expansion = float(mu2_expansion_ratio(setup.delta * 2 ** 0.1))
+        if expansion > EXPANSION_WARNING:
+            warnings.append(f"{where}: delta = {setup.delta:.3g}: the O(delta'^2) term of mu2 is {100 * expansion:.0f}% "
+                            f"of its O(delta') term (> {100 * EXPANSION_WARNING:.0f}%): the paper's expansion in "
+                            "delta' is not converged (see the attribution table)")
         ratio = setup.collision_to_free_time
         if ratio > 0.02:
             warnings.append(f"{where}: a collision lasts {100 * ratio:.1f}% of the mean free time; the theory "

@@ -5,11 +5,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-__all__ = ["plot_case", "plot_restitution"]
+__all__ = ["plot_case", "plot_restitution", "plot_attribution"]
 
 _STYLE = {"numerical": dict(color="k", ls="-", label="ODE (numerical)"),
           "adiabatic": dict(color="C0", ls="--", label="adiabatic"),
-          "linear": dict(color="C3", ls="-.", label="linear theory")}
+          "linear": dict(color="C3", ls="-.", label="linear theory"),
+          "sonine_exact": dict(color="C2", ls="-", label="moments by quadrature, exact eps"),
+          "sonine_series": dict(color="C1", ls="--", label="moments by quadrature, series eps"),
+          "sonine3_exact": dict(color="C4", ls=":", label="quadrature with a2, a3, exact eps")}
 
 
 def plot_case(ensemble, theory, title, short_window, path):
@@ -25,7 +28,7 @@ def plot_case(ensemble, theory, title, short_window, path):
             ts = theory["t_over_tauc0"]
             tsel = (ts >= lo) & (ts <= hi)
             for variant, style in _STYLE.items():
-                if f"{q}_{variant}" in theory:
+                if f"{q}_{variant}" in theory and variant in ("numerical", "adiabatic", "linear"):
                     ax.plot(ts[tsel], theory[f"{q}_{variant}"][tsel], lw=1.4, **style)
             ax.set_xlabel("t / tau_c(0)")
             ax.set_ylabel(ylabel)
@@ -58,4 +61,49 @@ def plot_restitution(df, path):
     ax2.legend(fontsize=8)
     ax2.grid(alpha=0.3)
     fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_attribution(ensemble, theory, dsmc_exact, dsmc_series, title, path):
+    """T/T0 as a ratio to DSMC (exact law), a2 and a3: DEM, DSMC and every theory variant on one axis."""
+    fig, axes = plt.subplots(3, 1, figsize=(9, 12), sharex=True, layout="constrained")
+    s = ensemble["t_over_tauc0"].to_numpy()
+    ref = np.interp(s, dsmc_exact["t_over_tauc0"], dsmc_exact["T_over_T0"])
+    ts = theory["t_over_tauc0"].to_numpy()
+    ref_theory = np.interp(ts, dsmc_exact["t_over_tauc0"], dsmc_exact["T_over_T0"])
+    dem = dict(fmt="o", ms=2.5, color="0.35", elinewidth=0.8, label=f"LIGGGHTS ({int(ensemble['n_seeds'].iloc[0])} seeds)")
+    axes[0].errorbar(s, ensemble["T_over_T0"] / ref, yerr=ensemble["T_over_T0_err"] / ref, **dem)
+    for q, ax in zip(("a2", "a3"), axes[1:]):
+        ax.errorbar(s, ensemble[q], yerr=ensemble[f"{q}_err"], **dem)
+    for df, style in ((dsmc_exact, dict(color="k", lw=2.2, label="DSMC, exact eps (reference)")),
+                      (dsmc_series, dict(color="C1", lw=1.6, ls="-.", label="DSMC, series eps"))):
+        r = np.interp(df["t_over_tauc0"], dsmc_exact["t_over_tauc0"], dsmc_exact["T_over_T0"])
+        axes[0].plot(df["t_over_tauc0"], df["T_over_T0"] / r, **style)
+        for q, ax in zip(("a2", "a3"), axes[1:]):
+            ax.plot(df["t_over_tauc0"], df[q], **style)
+    for variant, style in _STYLE.items():
+        if f"T_over_T0_{variant}" in theory:
+            axes[0].plot(ts, theory[f"T_over_T0_{variant}"] / ref_theory, lw=1.3, **style)
+            axes[1].plot(ts, theory[f"a2_{variant}"], lw=1.3, **style)
+        if f"a3_{variant}" in theory:
+            axes[2].plot(ts, theory[f"a3_{variant}"], lw=1.3, **style)
+    # the axis shows DEM, DSMC and the quadrature variants at full resolution (a 1 % gap is visible);
+    # the paper's approximations may leave it, which is the point of the figure
+    core = [ensemble["T_over_T0"] / ref, dsmc_series["T_over_T0"] / np.interp(
+        dsmc_series["t_over_tauc0"], dsmc_exact["t_over_tauc0"], dsmc_exact["T_over_T0"])]
+    core += [theory[f"T_over_T0_{v}"] / ref_theory for v in ("sonine_exact", "sonine_series", "sonine3_exact")
+             if f"T_over_T0_{v}" in theory]
+    lo, hi = min(float(np.min(c)) for c in core), max(float(np.max(c)) for c in core)
+    pad = max(0.3 * (hi - lo), 0.01)
+    axes[0].set_ylim(lo - pad, hi + pad)
+    axes[0].set_ylabel("T / T_DSMC,exact")
+    axes[1].set_ylabel("a2")
+    axes[2].set_ylabel("a3 (theory: a3 = 0 except a2, a3 quadrature)")
+    axes[2].set_xlabel("t / tau_c(0)")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncol=3, fontsize=8)
+    fig.suptitle(title)
+    fig.savefig(path, dpi=100)
     plt.close(fig)

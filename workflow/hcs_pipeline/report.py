@@ -11,7 +11,9 @@ import yaml
 
 import theory
 from theory.coefficients import table
-from theory.printed import agrees, printed_values
+
+from .attribution import PARTS, summary_sentence
+from theory.printed import compare_with_print
 
 __all__ = ["liggghts_version", "git_commit", "run_statistics", "theory_table", "errata_table", "build_report"]
 
@@ -52,9 +54,7 @@ def run_statistics(stats_paths, benchmark_paths):
 def theory_table(dim):
     rows = []
     for key, value in table(dim).items():
-        printed = printed_values(dim, key)
-        text = "; ".join(p for p, _ in printed)
-        ok = all(agrees(value, p) for p, _ in printed) if printed else None
+        text, ok = compare_with_print(dim, key, value)
         rows.append({"quantity": key, "value": f"{value:.6f}", "paper": text or "-",
                      "agrees": {True: "yes", False: "no: erratum", None: "-"}[ok]})
     return pd.DataFrame(rows)
@@ -77,10 +77,41 @@ def _table(df, floatfmt="{:.4g}"):
     return df.to_html(index=False, float_format=floatfmt.format, border=0, escape=True)
 
 
+def attribution_section(attribution, deltas, figures):
+    """'Why theory and simulation differ': sentences computed from attribution.csv, the table, the plots.
+
+    ``deltas``: {case: delta}; ``figures``: {case: png path of plot_attribution}.
+    """
+    parts = ["<h2>Why theory and simulation differ</h2>",
+             "<p>For every case DEM &minus; paper (the paper's ODE) is split into (i) the series for &epsilon;(g) "
+             "(moments by quadrature with the exact minus the series law), (ii) the &delta;&prime; expansion of the "
+             "collision moments (quadrature minus the paper's O(&delta;&prime;&sup2;) moments, series law), (iii) the "
+             "Sonine truncation (DSMC of the Boltzmann&ndash;Enskog equation minus the a2-only moment equations, "
+             "series law) and (iv) what DEM has beyond the Boltzmann&ndash;Enskog equation with g2: finite "
+             "collision duration, density beyond g2, velocity correlations, finite N (DEM minus DSMC, exact law). "
+             "The residual, total minus the four parts, is the &epsilon;-series effect measured by DSMC minus the "
+             "same effect in the Sonine theory: it should vanish within its error. T parts are fractions of the "
+             "paper's T/T0 (100 &times; = percentage points), a2 parts are differences; errors are standard "
+             "errors over independent seeds (DEM and DSMC).</p><ul>"]
+    for case, rows in attribution.groupby("case", sort=False):
+        parts.append(f"<li><b>{html.escape(case)}</b>: {html.escape(summary_sentence(rows.iloc[-1], deltas[case]))}</li>")
+    parts.append("</ul>")
+    stems = ["total", *PARTS, "residual"]
+    shown = attribution[["case", "t_over_tauc0", "T_over_T0_dem", "T_over_T0_dsmc_exact", "T_over_T0_paper"]
+                        + [f"T_over_T0_{s}{e}" for s in stems for e in ("", "_err")]
+                        + ["a2_dem", "a2_dsmc_exact", "a2_paper"] + [f"a2_{s}{e}" for s in stems for e in ("", "_err")]]
+    parts += ["<p>The whole table is <code>results/hcs/attribution.csv</code>; here the main columns:</p>",
+              _table(shown, "{:.3g}")]
+    for case, fig in figures.items():
+        parts += [f"<h3>{html.escape(case)}: DEM, DSMC and every theory</h3>", _img(fig)]
+    return parts
+
+
 def build_report(*, config, warnings, cases, comparison, figures, restitution, restitution_png, timestep,
-                 runs, liggghts, commit, tolerance=1e-3):
+                 runs, liggghts, commit, attribution, attribution_figures, tolerance=1e-3):
     """HTML text of the report.  ``cases``: DataFrame with one row per case (set-up and measured
-    quantities); ``figures``: {case: png path}; ``runs``: output of :func:`run_statistics`."""
+    quantities); ``figures``: {case: png path}; ``runs``: output of :func:`run_statistics`;
+    ``attribution``: attribution.csv; ``attribution_figures``: {case: png path}."""
     parts = [f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>Viscoelastic granular gas: "
              f"LIGGGHTS vs kinetic theory</title><style>{_CSS}</style></head><body>",
              "<h1>Homogeneous cooling of viscoelastic spheres: LIGGGHTS against the kinetic theory</h1>",
@@ -106,6 +137,7 @@ def build_report(*, config, warnings, cases, comparison, figures, restitution, r
               "a2_rms_z the rms deviation of a2 in standard errors. A theory agrees when T_max_z &le; 3 and "
               "a2_rms_z &le; 2. Points within a window are correlated in time, so z values are a measure of "
               "distance, not a significance test.</p>", _table(comparison)]
+    parts += attribution_section(attribution, dict(zip(cases["case"], cases["delta"])), attribution_figures)
     parts.append("<h2>T/T0 and a2 against time</h2>")
     for case, fig in figures.items():
         parts += [f"<h3>{html.escape(case)}</h3>", _img(fig)]

@@ -14,6 +14,7 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 from hcs_pipeline.config import ConfigError, binary_material, binary_speeds, check_config
+from hcs_pipeline.boltzmann import DSMC_LAWS
 from hcs_pipeline.liggghts import INPUT_FILES
 
 validate(config, schema="../schemas/config.schema.yaml")
@@ -52,5 +53,5 @@ def runs_of(pattern):
 
 
 def all_outputs():
-    return ["results/report/index.html", "results/hcs/comparison.csv",
+    return ["results/report/index.html", "results/hcs/comparison.csv", "results/hcs/attribution.csv",
             "results/contact/restitution.csv", "results/contact/timestep.csv"]

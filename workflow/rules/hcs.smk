@@ -66,10 +66,25 @@ rule average_seeds:
         "../scripts/average_seeds.py"
 
 
+rule run_dsmc:
+    output:
+        "results/hcs/{case}/dsmc_{law}.csv",
+    params:
+        settings=case_settings,
+        dsmc=config["dsmc"],
+    conda:
+        "../envs/pipeline.yaml"
+    log:
+        "logs/run_dsmc/{case}_{law}.log",
+    benchmark:
+        "results/benchmarks/run_dsmc/{case}_{law}.tsv"
+    script:
+        "../scripts/run_dsmc.py"
+
+
 rule predict_theory:
     input:
         ensemble="results/hcs/{case}/ensemble.csv",
-        initial=runs_of("results/hcs/{case}/seed{seed}/initial.json"),
     output:
         "results/hcs/{case}/theory.csv",
     params:
@@ -86,6 +101,8 @@ rule compare_theory:
     input:
         ensembles=expand("results/hcs/{case}/ensemble.csv", case=CASES),
         theories=expand("results/hcs/{case}/theory.csv", case=CASES),
+        dsmc_exact=expand("results/hcs/{case}/dsmc_exact.csv", case=CASES),
+        dsmc_series=expand("results/hcs/{case}/dsmc_series.csv", case=CASES),
     output:
         report("results/hcs/comparison.csv", caption="../report/comparison.rst", category="Comparison"),
     params:
@@ -115,3 +132,40 @@ rule plot_case:
         "logs/plot_case/{case}.log",
     script:
         "../scripts/plot_case.py"
+
+
+rule attribute_differences:
+    input:
+        ensembles=expand("results/hcs/{case}/ensemble.csv", case=CASES),
+        theories=expand("results/hcs/{case}/theory.csv", case=CASES),
+        dsmc_exact=expand("results/hcs/{case}/dsmc_exact.csv", case=CASES),
+        dsmc_series=expand("results/hcs/{case}/dsmc_series.csv", case=CASES),
+    output:
+        report("results/hcs/attribution.csv", caption="../report/attribution.rst", category="Comparison"),
+    params:
+        cases=list(CASES),
+    conda:
+        "../envs/pipeline.yaml"
+    log:
+        "logs/attribute_differences/attribution.log",
+    script:
+        "../scripts/attribute_differences.py"
+
+
+rule plot_attribution:
+    input:
+        ensemble="results/hcs/{case}/ensemble.csv",
+        theory="results/hcs/{case}/theory.csv",
+        dsmc_exact="results/hcs/{case}/dsmc_exact.csv",
+        dsmc_series="results/hcs/{case}/dsmc_series.csv",
+    output:
+        report("results/hcs/{case}/attribution.png", caption="../report/attribution_plot.rst",
+               category="Why theory and simulation differ", subcategory="{case}"),
+    params:
+        settings=case_settings,
+    conda:
+        "../envs/pipeline.yaml"
+    log:
+        "logs/plot_attribution/{case}.log",
+    script:
+        "../scripts/plot_attribution.py"

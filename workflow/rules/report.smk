@@ -4,6 +4,8 @@ rule render_report:
         restitution_png="results/contact/restitution.png",
         timestep="results/contact/timestep.csv",
         comparison="results/hcs/comparison.csv",
+        attribution="results/hcs/attribution.csv",
+        attribution_figures=expand("results/hcs/{case}/attribution.png", case=CASES),
         figures=expand("results/hcs/{case}/evolution.png", case=CASES),
         ensembles=expand("results/hcs/{case}/ensemble.csv", case=CASES),
         stats=[f"results/hcs/{c}/seed{s}/run.json" for c in CASES for s in seeds_of(c)],

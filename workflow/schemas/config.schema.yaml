@@ -59,6 +59,14 @@ properties:
     properties:
       early_window: {type: number, exclusiveMinimum: 0, default: 5.0, description: "[0, early_window] tau_c(0)"}
       late_window_start: {type: number, exclusiveMinimum: 0, default: 20.0, description: "[tau_c(0)]"}
+  dsmc:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: "DSMC of the Boltzmann-Enskog equation per case (theory.dsmc), the exact kinetic reference"
+    properties:
+      particles: {type: integer, minimum: 1000, maximum: 10000000, default: 200000}
+      seeds: {type: integer, minimum: 2, maximum: 64, default: 4}
   binary_collisions:
     type: object
     additionalProperties: false

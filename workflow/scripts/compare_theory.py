@@ -1,12 +1,17 @@
-"""Rule compare_theory: deviations of the simulations from each theory, per case and window."""
+"""Rule compare_theory: deviations of the simulations from each theory and DSMC, per case and window."""
 import sys
 
 import pandas as pd
 
-from hcs_pipeline.compare import compare
+from hcs_pipeline.compare import compare, with_dsmc
 
 sys.stderr = open(snakemake.log[0], "w")
 windows = snakemake.params.comparison
-tables = [compare(case, pd.read_csv(e), pd.read_csv(t), windows["early_window"], windows["late_window_start"])
-          for case, e, t in zip(snakemake.params.cases, snakemake.input.ensembles, snakemake.input.theories)]
+inp = snakemake.input
+tables = []
+for case, ensemble, theory, exact, series in zip(snakemake.params.cases, inp.ensembles, inp.theories,
+                                                 inp.dsmc_exact, inp.dsmc_series):
+    reference = with_dsmc(pd.read_csv(theory), {"exact": pd.read_csv(exact), "series": pd.read_csv(series)})
+    tables.append(compare(case, pd.read_csv(ensemble), reference, windows["early_window"],
+                          windows["late_window_start"]))
 pd.concat(tables, ignore_index=True).to_csv(snakemake.output[0], index=False)

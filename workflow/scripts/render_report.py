@@ -22,11 +22,13 @@ for case, ensemble_path in zip(config["cases"], inp.ensembles):
                  "contact fraction": ensemble["contact_fraction"].mean(),
                  "a2(0) measured": ensemble["a2"].iloc[0], "T/T0 at end": ensemble["T_over_T0"].iloc[-1]})
 figures = {c["name"]: f for c, f in zip(config["cases"], inp.figures)}
+attribution_figures = {c["name"]: f for c, f in zip(config["cases"], inp.attribution_figures)}
 html_text = build_report(
     config=config, warnings=snakemake.params.warnings, cases=pd.DataFrame(rows),
     comparison=pd.read_csv(inp.comparison), figures=figures,
     restitution=pd.read_csv(inp.restitution), restitution_png=inp.restitution_png,
     timestep=pd.read_csv(inp.timestep), runs=run_statistics(inp.stats, inp.benchmarks),
     liggghts=liggghts_version(Path(inp.logs[0]).read_text(errors="replace")),
-    commit=git_commit(Path(snakemake.scriptdir)))
+    commit=git_commit(Path(snakemake.scriptdir)), attribution=pd.read_csv(inp.attribution),
+    attribution_figures=attribution_figures)
 Path(snakemake.output[0]).write_text(html_text)

@@ -1,0 +1,97 @@
+"""Why theory and simulation differ: DEM - paper split into the parts each approximation contributes.
+
+Every quantity X (T/T0, a2) at a time t, from five sources on the same t/tau_c(0) axis:
+DEM (LIGGGHTS, seed mean), DSMC of the Boltzmann-Enskog equation with the exact and with the series
+restitution law (theory.dsmc), and the moment equations with exact-quadrature moments for the exact
+and the series law (theory.hcs 'sonine_exact', 'sonine_series'), besides the paper's ODE ('numerical').
+
+    (i)   epsilon series      sonine_exact - sonine_series     the paper's series for epsilon(g)
+    (ii)  delta' expansion    sonine_series - paper            mu2, mu4 truncated at O(delta'^2)
+    (iii) Sonine truncation   DSMC_series - sonine_series      a2 only, a3 = 0 (series law)
+    (iv)  beyond Boltzmann    DEM - DSMC_exact                 finite collision time, density beyond
+                                                               g2, velocity correlations, finite N
+    residual = (DEM - paper) - sum = (DSMC_exact - DSMC_series) - (i)
+
+The residual is the epsilon-series part measured in the exact Boltzmann solution minus the same part
+in the Sonine theory: it is zero within its error when the parts add.  For T the parts are
+fractions of the paper's T/T0 (so "14 % off" and "12 points" read directly); for a2 they are
+differences.  Standard errors: DEM and DSMC errors over independent seeds, combined in quadrature
+(theory curves have none); the DSMC runs of the two laws share seeds, so the residual's error is
+conservative.
+"""
+import math
+
+import numpy as np
+import pandas as pd
+
+__all__ = ["attribution", "attribution_times", "PARTS", "summary_sentence"]
+
+#: Column stem and meaning of each part, in the order (i)-(iv).
+PARTS = {"eps_series": "the series for epsilon(g)",
+         "delta_expansion": "the delta' expansion of the collision moments",
+         "sonine_truncation": "the Sonine truncation (a2 only)",
+         "beyond_boltzmann": "effects beyond the Boltzmann-Enskog equation (finite collision time, density, "
+                             "correlations, finite N)"}
+_FIXED_TIMES = (5.0, 10.0, 20.0)
+
+
+def attribution_times(t_end):
+    """5, 10, 20 tau_c(0) (those before the end) and the end of the run."""
+    return sorted({t for t in _FIXED_TIMES if t < t_end} | {float(t_end)})
+
+
+def _at(df, column, times):
+    return np.interp(times, df["t_over_tauc0"].to_numpy(), df[column].to_numpy())
+
+
+def attribution(case, ensemble, theory, dsmc_exact, dsmc_series, times=None):
+    """One row per time: every source's T/T0 and a2, the parts (i)-(iv) with errors, the residual."""
+    if times is None:
+        times = attribution_times(min(ensemble["t_over_tauc0"].iloc[-1], dsmc_exact["t_over_tauc0"].iloc[-1]))
+    times = np.asarray(times, dtype=float)
+    out = {"case": case, "t_over_tauc0": times}
+    for q in ("T_over_T0", "a2"):
+        dem, dem_err = _at(ensemble, q, times), _at(ensemble, f"{q}_err", times)
+        de, de_err = _at(dsmc_exact, q, times), _at(dsmc_exact, f"{q}_err", times)
+        ds, ds_err = _at(dsmc_series, q, times), _at(dsmc_series, f"{q}_err", times)
+        se, ss, paper = (_at(theory, f"{q}_{v}", times) for v in ("sonine_exact", "sonine_series", "numerical"))
+        scale = paper if q == "T_over_T0" else 1.0
+        values = {"dem": dem, "dsmc_exact": de, "dsmc_series": ds, "sonine_exact": se, "sonine_series": ss,
+                  "paper": paper}
+        none = np.zeros_like(dem)
+        parts = {"eps_series": (se - ss, none), "delta_expansion": (ss - paper, none),
+                 "sonine_truncation": (ds - ss, ds_err), "beyond_boltzmann": (dem - de, np.hypot(dem_err, de_err))}
+        total = dem - paper
+        residual = total - sum(v for v, _ in parts.values())
+        for name, v in values.items():
+            out[f"{q}_{name}"] = v
+        out[f"{q}_dem_err"], out[f"{q}_dsmc_exact_err"], out[f"{q}_dsmc_series_err"] = dem_err, de_err, ds_err
+        out[f"{q}_total"], out[f"{q}_total_err"] = total / scale, dem_err / scale
+        for name, (v, err) in parts.items():
+            out[f"{q}_{name}"], out[f"{q}_{name}_err"] = v / scale, err / scale
+        out[f"{q}_residual"], out[f"{q}_residual_err"] = residual / scale, np.hypot(de_err, ds_err) / scale
+    return pd.DataFrame(out)
+
+
+def _pct(x):
+    return f"{100 * x:+.2g}"
+
+
+def summary_sentence(row, delta):
+    """One sentence in words from one attribution row (numbers computed, never typed in)."""
+    t = row["t_over_tauc0"]
+    parts = sorted(PARTS, key=lambda p: -abs(row[f"T_over_T0_{p}"]))
+    text = (f"At delta = {delta:.3g} and t = {t:g} tau_c(0) the paper's ODE is {_pct(row['T_over_T0_total'])} % "
+            f"(+- {100 * row['T_over_T0_total_err']:.2g}) off the simulated T: "
+            + "; ".join(f"{_pct(row[f'T_over_T0_{p}'])} points from {PARTS[p]}"
+                        + (f" (+- {100 * row[f'T_over_T0_{p}_err']:.2g})" if row[f"T_over_T0_{p}_err"] > 0 else "")
+                        for p in parts)
+            + f"; residual {_pct(row['T_over_T0_residual'])} (+- {100 * row['T_over_T0_residual_err']:.2g}). ")
+    text += (f"In a2 the gap is {row['a2_total']:+.3f} (+- {row['a2_total_err']:.3f}), of which "
+             + ", ".join(f"{row[f'a2_{p}']:+.3f} from {p.replace('_', ' ')}" for p in PARTS) + ".")
+    contributions = [row[f"T_over_T0_{p}"] for p in PARTS]
+    largest = max(abs(c) for c in contributions)
+    if largest > 0 and abs(row["T_over_T0_total"]) < 0.5 * largest and min(contributions) < 0 < max(contributions):
+        text += (" The agreement in T is a cancellation: parts of opposite sign, each larger than half the "
+                 "total gap's size, offset each other.")
+    return text

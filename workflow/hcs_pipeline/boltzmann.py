@@ -1,0 +1,30 @@
+"""The exact Boltzmann-Enskog reference of a case: DSMC (theory.dsmc) with the case's delta and start."""
+from theory import dsmc
+from theory.laws import restitution_law
+
+__all__ = ["DsmcError", "run_dsmc", "DSMC_LAWS"]
+
+#: Laws the pipeline runs the DSMC with: the physical one and the paper's series (for the attribution).
+DSMC_LAWS = ("exact", "series")
+
+
+class DsmcError(RuntimeError):
+    """A DSMC run whose counters show it did not sample the intended law."""
+
+
+def run_dsmc(setup, t_max, law, particles, seeds, sample_interval, log=None):
+    """Seed mean and standard error of T/T0, a2, a3 on the DEM's sampling interval (t in tau_c(0)).
+
+    Time is in the case's tau_c(0) (with its g2), so the curves overlay the DEM output.  Refuses a
+    run in which the law's impact parameter left its table; reports the counters to ``log``.
+    """
+    out = dsmc.ensemble(setup.delta, t_max, particles, seeds, restitution_law(law), setup.a2_initial,
+                        sample_interval=sample_interval)
+    counters = out.attrs
+    if log is not None:
+        log.write(f"DSMC {setup.name}, law {law}: N = {particles}, seeds {list(seeds)}; "
+                  + ", ".join(f"{k} {v:.6g}" for k, v in counters.items()) + "\n")
+    if counters["clipped"]:
+        raise DsmcError(f"{setup.name}: {counters['clipped']} collisions had an impact parameter beyond the "
+                        "exact law's table (delta too large)")
+    return out

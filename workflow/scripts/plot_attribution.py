@@ -1,0 +1,13 @@
+"""Rule plot_attribution: DEM, DSMC and every theory variant of one case (T/T0 as a ratio to DSMC)."""
+import sys
+
+import pandas as pd
+
+from hcs_pipeline.config import case_setup
+from hcs_pipeline.plots import plot_attribution
+
+sys.stderr = open(snakemake.log[0], "w")
+setup = case_setup(snakemake.params.settings, snakemake.params.settings["case"])
+inp = snakemake.input
+plot_attribution(pd.read_csv(inp.ensemble), pd.read_csv(inp.theory), pd.read_csv(inp.dsmc_exact),
+                 pd.read_csv(inp.dsmc_series), f"{setup.name}: delta = {setup.delta:.3g}", snakemake.output[0])
