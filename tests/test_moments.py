@@ -51,19 +51,6 @@ def test_timeseries_temperature_and_a2():
     assert ts["contact_fraction"].iloc[1] == pytest.approx(3 / setup.particles)
 
 
-def test_momentum_drift_and_nan_are_errors():
-    setup = _setup()
-    v = np.random.default_rng(0).normal(size=(setup.particles, 3))
-    v -= v.mean(axis=0)
-    drifted = v + 1e-3
-    with pytest.raises(MomentError, match="momentum drift"):
-        timeseries(_moments_frame([drifted], setup), velocity_sums(v), setup)
-    bad = _moments_frame([v], setup)
-    bad.loc[0, "sum_v4"] = float("nan")
-    with pytest.raises(MomentError, match="non-finite moments at step"):
-        timeseries(bad, velocity_sums(v), setup)
-
-
 def test_ensemble_mean_and_standard_error():
     grid = np.linspace(0, 1, 5)
     runs = [pd.DataFrame({"t": grid, "t_over_tauc0": grid, "T_over_T0": 1 - k * grid, "a2": k * grid,

@@ -112,9 +112,11 @@ def test_liggghts_failure_quotes_log_and_leaves_nothing(tmp_path):
     config = valid_config()
     setup = case_setup(config, config["cases"][0])
     make_initial_state(setup, 1, tmp_path / "initial.data", tmp_path / "initial.json")
+    initial = json.loads((tmp_path / "initial.json").read_text())
     too_coarse = dataclasses.replace(setup, dt=setup.dt * 40, steps=setup.sample_every)  # trips the dt guard
     with pytest.raises(LiggghtsError, match="ERROR: Fix check/timestep/gran"):
-        run_hcs(IN_HCS, too_coarse, tmp_path / "initial.data", tmp_path / "out/moments.txt", tmp_path / "out/log.liggghts")
+        run_hcs(IN_HCS, too_coarse, tmp_path / "initial.data", initial, tmp_path / "out/moments.txt",
+                tmp_path / "out/log.liggghts")
     assert not (tmp_path / "out/moments.txt").exists() and list((tmp_path / "out").iterdir()) == []
 
 
@@ -129,7 +131,22 @@ def test_two_mpi_ranks(tmp_path):
     setup = case_setup(config, config["cases"][0])
     short = dataclasses.replace(setup, steps=4 * setup.sample_every)
     make_initial_state(short, 1, tmp_path / "initial.data", tmp_path / "initial.json")
-    stats = run_hcs(IN_HCS, short, tmp_path / "initial.data", tmp_path / "moments.txt", tmp_path / "log.liggghts",
+    initial = json.loads((tmp_path / "initial.json").read_text())
+    stats = run_hcs(IN_HCS, short, tmp_path / "initial.data", initial, tmp_path / "moments.txt", tmp_path / "log.liggghts",
                     mpi="mpirun", tasks=2)
     assert stats["procs"] == 2 and stats["atoms"] == setup.particles
     assert len((tmp_path / "moments.txt").read_text().splitlines()) == 1 + 4
+
+
+@pytest.mark.liggghts
+def test_truncated_moments_stop_the_rerun(tiny_run):
+    # the tester's case: delete the last two lines of moments.txt, touch it, rerun; before, the report was
+    # rebuilt on fewer samples with exit code 0
+    moments = tiny_run / "results/hcs/tiny/seed1/moments.txt"
+    lines = moments.read_text().splitlines()
+    moments.write_text("\n".join(lines[:-2]) + "\n")
+    proc = _snakemake(tiny_run, TINY, "results/hcs/tiny/seed1/timeseries.csv")
+    assert proc.returncode != 0
+    log = (tiny_run / "logs/extract_moments/tiny_seed1.log").read_text()
+    assert f"results/hcs/tiny/seed1/moments.txt, line {len(lines) - 2}: number of samples" in log
+    assert not (tiny_run / "results/hcs/tiny/seed1/timeseries.csv").exists()

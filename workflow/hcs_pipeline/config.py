@@ -14,9 +14,10 @@ from theory import (Material, collision_time, contact_value, dissipation_for_del
 from theory.moments import mu2_expansion_ratio
 from .contact import time_step
 from .initial_state import box_length
+from .moments import read_ensemble
 
 __all__ = ["ConfigError", "check_config", "CaseSetup", "case_setup", "base_material",
-           "binary_material", "binary_speeds", "EPSILON_WARNING", "EXPANSION_WARNING"]
+           "binary_material", "binary_speeds", "case_ensemble", "EPSILON_WARNING", "EXPANSION_WARNING"]
 
 #: Below this initial restitution at the thermal speed the paper's expansion is not trusted.
 EPSILON_WARNING = 0.6
@@ -90,6 +91,11 @@ def case_setup(config, case):
     return CaseSetup(case["name"], material, T0, delta(material, T0), n, phi, g2, tauc0, dt, steps,
                      sample_every, box_length(case["particles"], material.diameter, phi),
                      case["particles"], case.get("a2_initial", 0.0))
+
+
+def case_ensemble(path, config, case):
+    """ensemble.csv of ``case`` (a config entry or a case_settings dict), verified (moments.read_ensemble)."""
+    return read_ensemble(path, case_setup(config, case), len(case["seeds"]))
 
 
 def binary_material(config):

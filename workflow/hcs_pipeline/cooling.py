@@ -10,15 +10,16 @@ from .config import CaseSetup
 from .contact import contact_parameters
 from .initial_state import a2_standard_error, random_positions, sonine_a2, velocities, write_data_file
 from .liggghts import loop_timing, run_liggghts
+from .moments import MOMENT_COLUMNS, read_moments
 
 __all__ = ["make_initial_state", "run_hcs", "velocity_sums"]
 
 
 def velocity_sums(v):
-    """The sums in.hcs reduces inside LIGGGHTS, for a velocity array (N, 3)."""
+    """The sums in.hcs reduces inside LIGGGHTS (columns 2-7 of :data:`MOMENT_COLUMNS`), for velocities (N, 3)."""
     v2 = np.sum(v * v, axis=1)
-    return {"sum_vx": float(v[:, 0].sum()), "sum_vy": float(v[:, 1].sum()), "sum_vz": float(v[:, 2].sum()),
-            "sum_v2": float(v2.sum()), "sum_v4": float((v2 ** 2).sum()), "sum_v6": float((v2 ** 3).sum())}
+    sums = [*v.sum(axis=0), v2.sum(), (v2 ** 2).sum(), (v2 ** 3).sum()]
+    return {name: float(value) for name, value in zip(MOMENT_COLUMNS[1:7], sums, strict=True)}
 
 
 def make_initial_state(setup: CaseSetup, seed, data_path, summary_path):
@@ -32,8 +33,10 @@ def make_initial_state(setup: CaseSetup, seed, data_path, summary_path):
     Path(summary_path).write_text(json.dumps(summary, indent=2))
 
 
-def run_hcs(script, setup: CaseSetup, data_path, moments_path, log_path, mpi=None, tasks=1, vtk_every=0, log=None):
-    """Run the input ``script`` (in.hcs) in a scratch folder; move moments.txt and the log into place only on success."""
+def run_hcs(script, setup: CaseSetup, data_path, initial, moments_path, log_path, mpi=None, tasks=1, vtk_every=0,
+            log=None):
+    """Run the input ``script`` (in.hcs) in a scratch folder; move moments.txt and the log into place only
+    when the run finished and its moments.txt passes :func:`read_moments` (``initial``: the t = 0 sums)."""
     moments_path, log_path = Path(moments_path), Path(log_path)
     moments_path.parent.mkdir(parents=True, exist_ok=True)
     scratch = Path(tempfile.mkdtemp(prefix="run_", dir=moments_path.parent))
@@ -46,6 +49,7 @@ def run_hcs(script, setup: CaseSetup, data_path, moments_path, log_path, mpi=Non
         wall, steps, atoms, procs = loop_timing(text)
         if atoms != setup.particles:
             raise RuntimeError(f"LIGGGHTS ran with {atoms} atoms, expected {setup.particles}")
+        read_moments(scratch / "moments.txt", setup, initial)
         shutil.move(scratch / "log.liggghts", log_path)
         shutil.move(scratch / "moments.txt", moments_path)
         if vtk_every and (scratch / "post").exists():

@@ -3,50 +3,95 @@
 a2 and a3 are the Sonine projections of ``theory.sonine.sonine_coefficient``.
 """
 import math
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
 from theory.sonine import sonine_coefficient
 
-__all__ = ["MomentError", "read_moments", "timeseries", "ensemble",
-           "MOMENTUM_TOLERANCE"]
+__all__ = ["MomentError", "MOMENT_COLUMNS", "read_moments", "timeseries", "ensemble", "read_timeseries",
+           "read_ensemble", "MOMENTUM_TOLERANCE", "TEMPERATURE_RISE_TOLERANCE"]
 
 #: Largest allowed |total momentum| / (N m v_T(0)): the periodic gas conserves momentum exactly.
 MOMENTUM_TOLERANCE = 1e-8
-_COLUMNS = ["step", "sum_vx", "sum_vy", "sum_vz", "sum_v2", "sum_v4", "sum_v6", "n_contact"]
+#: Largest allowed rise of the kinetic T above T0 in a cooling run, relative.  Kinetic plus elastic
+#: energy only falls, so the kinetic T can exceed T0 only by the integrator's energy error, which
+#: is O((dt/t_col)^2) per collision: 4e-4 of a collision's energy at n_dt = 50.
+TEMPERATURE_RISE_TOLERANCE = 1e-3
+#: The columns of moments.txt, as in.hcs prints them (its fix print title; tests/test_moments.py
+#: checks in.hcs against this tuple).
+MOMENT_COLUMNS = ("step", "sum_vx", "sum_vy", "sum_vz", "sum_v2", "sum_v4", "sum_v6", "n_contact")
+_BYTES_PER_LINE = 200  # a moments.txt line is at most 8 numbers of 25 characters
 
 
 class MomentError(RuntimeError):
-    """Moments that cannot come from a valid run (non-finite values, momentum drift)."""
+    """Run data that cannot come from a valid run; the message names the file, the line and the check."""
 
 
-def read_moments(path):
-    """moments.txt of in.hcs (a title line, then one row per sample)."""
-    df = pd.read_csv(path, sep=r"\s+", skiprows=1, names=_COLUMNS)
-    if df.empty:
-        raise MomentError(f"{path}: no samples")
+def _fail(path, line, check, detail):
+    raise MomentError(f"{path}, line {line}: {check}: {detail}")
+
+
+def read_moments(path, setup, initial):
+    """moments.txt of in.hcs, verified against the run it must come from.
+
+    Checks, each failure naming the file, the line and the check: a regular file of plausible size
+    (a write to a full disk or to /dev/full leaves a short file or none); the header is the column
+    contract :data:`MOMENT_COLUMNS`; exactly ``setup.steps / setup.sample_every`` rows whose steps
+    run from ``sample_every`` to ``steps`` in steps of ``sample_every``; every value finite; the
+    total momentum within :data:`MOMENTUM_TOLERANCE`; T never above T0 by more than
+    :data:`TEMPERATURE_RISE_TOLERANCE`.  ``initial``: the t = 0 sums (initial.json).
+    """
+    path = Path(path)
+    expected = setup.steps // setup.sample_every
+    if not path.is_file():
+        raise MomentError(f"{path}: not a regular file (check: moments.txt exists)")
+    if path.stat().st_size > (expected + 1) * _BYTES_PER_LINE:
+        raise MomentError(f"{path}: {path.stat().st_size} bytes, more than {expected + 1} lines can hold "
+                          "(check: file size)")
+    lines = path.read_text(errors="replace").splitlines()
+    if not lines or lines[0].split() != list(MOMENT_COLUMNS):
+        _fail(path, 1, "header", f"expected {' '.join(MOMENT_COLUMNS)!r}, got {(lines or [''])[0]!r}")
+    if len(lines) - 1 != expected:
+        _fail(path, len(lines), "number of samples", f"{len(lines) - 1} rows, expected {expected} "
+              f"({setup.steps} steps sampled every {setup.sample_every}); a killed run or a full disk")
+    rows = []
+    for number, line in enumerate(lines[1:], start=2):
+        fields = line.split()
+        if len(fields) != len(MOMENT_COLUMNS):
+            _fail(path, number, "columns", f"{len(fields)} fields, expected {len(MOMENT_COLUMNS)}")
+        try:
+            values = [float(x) for x in fields]
+        except ValueError:
+            _fail(path, number, "numbers", f"not a number in {line!r}")
+        if not all(math.isfinite(v) for v in values):
+            _fail(path, number, "finite values", line)
+        if values[0] != (number - 1) * setup.sample_every:
+            _fail(path, number, "steps", f"step {values[0]:g}, expected {(number - 1) * setup.sample_every}")
+        rows.append(values)
+    df = pd.DataFrame(rows, columns=list(MOMENT_COLUMNS))
+    N, m = setup.particles, setup.material.mass
+    drift = np.linalg.norm(df[["sum_vx", "sum_vy", "sum_vz"]].to_numpy(), axis=1) / (N * math.sqrt(2 * setup.T0 / m))
+    if np.max(drift) > MOMENTUM_TOLERANCE:
+        i = int(np.argmax(drift))
+        _fail(path, i + 2, "momentum", f"drift {drift[i]:.3g} > {MOMENTUM_TOLERANCE}")
+    rise = df["sum_v2"].to_numpy() / initial["sum_v2"] - 1
+    if np.max(rise) > TEMPERATURE_RISE_TOLERANCE:
+        i = int(np.argmax(rise))
+        _fail(path, i + 2, "cooling", f"T rose {rise[i]:.3g} above T0 (> {TEMPERATURE_RISE_TOLERANCE})")
     return df
 
 
 def timeseries(moments, initial, setup):
     """Per-run table: t, t_over_tauc0, T_over_T0, a2, a3, contact_fraction.
 
-    ``moments``: DataFrame of :func:`read_moments`; ``initial``: dict of the t = 0 sums (same keys).
-    Raises MomentError on non-finite sums or momentum drift.
+    ``moments``: DataFrame of :func:`read_moments` (verified); ``initial``: dict of the t = 0 sums.
     """
-    first = pd.DataFrame([{**{k: initial[k] for k in _COLUMNS[1:7]}, "step": 0, "n_contact": 0}])
+    first = pd.DataFrame([{**{k: initial[k] for k in MOMENT_COLUMNS[1:7]}, "step": 0, "n_contact": 0}])
     df = pd.concat([first, moments], ignore_index=True)
-    values = df[_COLUMNS[1:7]].to_numpy(dtype=float)
-    if not np.all(np.isfinite(values)):
-        bad = df.loc[~np.isfinite(values).all(axis=1), "step"].iloc[0]
-        raise MomentError(f"non-finite moments at step {bad}")
+    values = df[list(MOMENT_COLUMNS[1:7])].to_numpy(dtype=float)
     N, m = setup.particles, setup.material.mass
-    v_T0 = math.sqrt(2 * setup.T0 / m)
-    drift = np.linalg.norm(values[:, :3], axis=1) / (N * v_T0)
-    if np.max(drift) > MOMENTUM_TOLERANCE:
-        i = int(np.argmax(drift))
-        raise MomentError(f"momentum drift {drift[i]:.3g} (> {MOMENTUM_TOLERANCE}) at step {int(df['step'][i])}")
     mean_v2 = values[:, 3] / N
     v_T2 = 2 / 3 * mean_v2  # v_T^2 = 2T/m with T = m <v^2> / 3
     x_moments = np.stack([np.ones(len(df)), mean_v2 / v_T2, values[:, 4] / N / v_T2 ** 2,
@@ -59,6 +104,49 @@ def timeseries(moments, initial, setup):
         "a3": sonine_coefficient(3, x_moments),
         "contact_fraction": df["n_contact"].to_numpy() / N,
     })
+
+
+_TIMESERIES_COLUMNS = ("t", "t_over_tauc0", "T_over_T0", "a2", "a3", "contact_fraction")
+_QUANTITIES = ("T_over_T0", "a2", "a3", "contact_fraction")
+_ENSEMBLE_COLUMNS = ("t", "t_over_tauc0", *(f"{q}{e}" for q in _QUANTITIES for e in ("", "_err")), "n_seeds")
+
+
+def _read_table(path, columns, rows, allow_nan=()):
+    """A CSV the pipeline wrote: the columns, ``rows`` rows, finite values, times from 0 increasing."""
+    try:
+        df = pd.read_csv(path)
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as err:
+        raise MomentError(f"{path}: unreadable ({err}) (check: CSV)") from None
+    if list(df.columns) != list(columns):
+        raise MomentError(f"{path}, line 1: columns: expected {','.join(columns)}, got {','.join(df.columns)}")
+    if len(df) != rows:
+        raise MomentError(f"{path}, line {len(df) + 1}: number of samples: {len(df)} rows, expected {rows}")
+    for col in columns:
+        values = pd.to_numeric(df[col], errors="coerce").to_numpy(dtype=float)
+        bad = ~np.isfinite(values) if col not in allow_nan else np.isinf(values)
+        if bad.any():
+            raise MomentError(f"{path}, line {int(np.argmax(bad)) + 2}: finite values: column {col} is "
+                              f"{df[col].iloc[int(np.argmax(bad))]!r}")
+        df[col] = values
+    s = df["t_over_tauc0"].to_numpy()
+    if s[0] != 0 or np.any(np.diff(s) <= 0):
+        i = 0 if s[0] != 0 else int(np.argmax(np.diff(s) <= 0)) + 1
+        raise MomentError(f"{path}, line {i + 2}: time axis: t_over_tauc0 must start at 0 and increase")
+    return df
+
+
+def read_timeseries(path, setup):
+    """timeseries.csv of one run, verified (columns, steps/sample_every + 1 rows, finite, time axis)."""
+    return _read_table(path, _TIMESERIES_COLUMNS, setup.steps // setup.sample_every + 1)
+
+
+def read_ensemble(path, setup, n_seeds):
+    """ensemble.csv of one case, verified like :func:`read_timeseries`, with ``n_seeds`` seeds."""
+    df = _read_table(path, _ENSEMBLE_COLUMNS, setup.steps // setup.sample_every + 1,
+                     allow_nan=[f"{q}_err" for q in _QUANTITIES] if n_seeds == 1 else ())
+    if not (df["n_seeds"] == n_seeds).all():
+        raise MomentError(f"{path}, line 2: seeds: n_seeds {df['n_seeds'].iloc[0]:g}, expected {n_seeds}")
+    return df
 
 
 def ensemble(runs):

@@ -15,6 +15,7 @@ rule make_initial_state:
 rule run_hcs:
     input:
         data="results/hcs/{case}/seed{seed}/initial.data",
+        initial="results/hcs/{case}/seed{seed}/initial.json",
         liggghts=liggghts_input("in.hcs"),
     output:
         moments="results/hcs/{case}/seed{seed}/moments.txt",
@@ -58,6 +59,8 @@ rule average_seeds:
         runs_of("results/hcs/{case}/seed{seed}/timeseries.csv"),
     output:
         "results/hcs/{case}/ensemble.csv",
+    params:
+        settings=case_settings,
     conda:
         "../envs/pipeline.yaml"
     log:
@@ -106,7 +109,7 @@ rule compare_theory:
     output:
         report("results/hcs/comparison.csv", caption="../report/comparison.rst", category="Comparison"),
     params:
-        cases=list(CASES),
+        config=config,
         comparison=config["comparison"],
     conda:
         "../envs/pipeline.yaml"
@@ -143,7 +146,7 @@ rule attribute_differences:
     output:
         report("results/hcs/attribution.csv", caption="../report/attribution.rst", category="Comparison"),
     params:
-        cases=list(CASES),
+        config=config,
     conda:
         "../envs/pipeline.yaml"
     log:

@@ -4,9 +4,12 @@ import sys
 import pandas as pd
 
 from hcs_pipeline.attribution import attribution
+from hcs_pipeline.config import case_ensemble
 
 sys.stderr = open(snakemake.log[0], "w")
+config = snakemake.params.config
 inp = snakemake.input
-tables = [attribution(case, *(pd.read_csv(p) for p in paths))
-          for case, *paths in zip(snakemake.params.cases, inp.ensembles, inp.theories, inp.dsmc_exact, inp.dsmc_series)]
+tables = [attribution(case["name"], case_ensemble(ensemble, config, case), *(pd.read_csv(p) for p in others))
+          for case, ensemble, *others in zip(config["cases"], inp.ensembles, inp.theories, inp.dsmc_exact,
+                                             inp.dsmc_series)]
 pd.concat(tables, ignore_index=True).to_csv(snakemake.output[0], index=False)

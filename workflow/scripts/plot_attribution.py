@@ -3,11 +3,12 @@ import sys
 
 import pandas as pd
 
-from hcs_pipeline.config import case_setup
+from hcs_pipeline.config import case_ensemble, case_setup
 from hcs_pipeline.plots import plot_attribution
 
 sys.stderr = open(snakemake.log[0], "w")
 setup = case_setup(snakemake.params.settings, snakemake.params.settings["case"])
 inp = snakemake.input
-plot_attribution(pd.read_csv(inp.ensemble), pd.read_csv(inp.theory), pd.read_csv(inp.dsmc_exact),
+settings = snakemake.params.settings
+plot_attribution(case_ensemble(inp.ensemble, settings, settings["case"]), pd.read_csv(inp.theory), pd.read_csv(inp.dsmc_exact),
                  pd.read_csv(inp.dsmc_series), f"{setup.name}: delta = {setup.delta:.3g}", snakemake.output[0])

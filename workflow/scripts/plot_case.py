@@ -3,12 +3,13 @@ import sys
 
 import pandas as pd
 
-from hcs_pipeline.config import case_setup
+from hcs_pipeline.config import case_ensemble, case_setup
 from hcs_pipeline.plots import plot_case
 
 sys.stderr = open(snakemake.log[0], "w")
 setup = case_setup(snakemake.params.settings, snakemake.params.settings["case"])
 title = (f"{setup.name}: delta = {setup.delta:.3g}, packing fraction {setup.packing_fraction:g}, "
          f"N = {setup.particles}")
-plot_case(pd.read_csv(snakemake.input.ensemble), pd.read_csv(snakemake.input.theory), title,
+settings = snakemake.params.settings
+plot_case(case_ensemble(snakemake.input.ensemble, settings, settings["case"]), pd.read_csv(snakemake.input.theory), title,
           snakemake.params.short_window, snakemake.output[0])

@@ -4,7 +4,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from hcs_pipeline.config import case_setup
+from hcs_pipeline.config import case_ensemble, case_setup
 from hcs_pipeline.report import build_report, git_commit, liggghts_version, run_statistics
 
 sys.stderr = open(snakemake.log[0], "w")
@@ -13,7 +13,7 @@ inp = snakemake.input
 rows = []
 for case, ensemble_path in zip(config["cases"], inp.ensembles):
     setup = case_setup(config, case)
-    ensemble = pd.read_csv(ensemble_path)
+    ensemble = case_ensemble(ensemble_path, config, case)
     rows.append({"case": setup.name, "delta": setup.delta, "A [s]": setup.material.A,
                  "packing fraction": setup.packing_fraction, "g2": setup.g2, "N": setup.particles,
                  "seeds": len(case["seeds"]), "t_max [tau_c(0)]": case["t_max"], "dt [s]": setup.dt,

@@ -1,13 +1,16 @@
 """Rule run_hcs: one LIGGGHTS homogeneous-cooling run (through MPI when tasks > 1)."""
 import json
 import sys
+from pathlib import Path
 
 from hcs_pipeline.config import case_setup
 from hcs_pipeline.cooling import run_hcs
 
 sys.stderr = open(snakemake.log[0], "w")
 setup = case_setup(snakemake.params.settings, snakemake.params.settings["case"])
-stats = run_hcs(snakemake.input.liggghts[0], setup, snakemake.input.data, snakemake.output.moments, snakemake.output.log,
+initial = json.loads(Path(snakemake.input.initial).read_text())
+stats = run_hcs(snakemake.input.liggghts[0], setup, snakemake.input.data, initial, snakemake.output.moments,
+                snakemake.output.log,
                 mpi=snakemake.resources.mpi, tasks=snakemake.resources.tasks,
                 vtk_every=snakemake.params.vtk_every, log=sys.stderr)
 stats.update(case=setup.name, seed=int(snakemake.wildcards.seed), dt=setup.dt,

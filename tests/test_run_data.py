@@ -1,0 +1,147 @@
+"""Every run's data is verified before anything downstream uses it: corrupt, truncated or
+unwritten files stop the rule, naming the file, the line and the check."""
+import dataclasses
+import json
+import math
+import os
+import re
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from hcs_pipeline import cooling
+from hcs_pipeline.config import case_setup
+from hcs_pipeline.cooling import make_initial_state, run_hcs, velocity_sums
+from hcs_pipeline.moments import (MOMENT_COLUMNS, MomentError, ensemble, read_ensemble, read_moments,
+                                  read_timeseries, timeseries)
+from paths import IN_HCS
+from test_config import valid_config
+
+
+@pytest.fixture
+def run(tmp_path):
+    """A short, valid run's files: moments.txt (4 samples), initial sums, timeseries.csv, ensemble.csv."""
+    config = valid_config()
+    setup = dataclasses.replace(case_setup(config, config["cases"][0]), particles=50)
+    setup = dataclasses.replace(setup, steps=4 * setup.sample_every)
+    rng = np.random.default_rng(3)
+    v = rng.normal(size=(setup.particles, 3)) * math.sqrt(setup.T0 / setup.material.mass)
+    v -= v.mean(axis=0)
+    initial = velocity_sums(v)
+    lines = [" ".join(MOMENT_COLUMNS)]
+    for k in range(1, 5):
+        s = velocity_sums(v * 0.95 ** k)
+        lines.append(" ".join([str(k * setup.sample_every), *(repr(s[c]) for c in MOMENT_COLUMNS[1:7]), "2"]))
+    moments = tmp_path / "moments.txt"
+    moments.write_text("\n".join(lines) + "\n")
+    ts = timeseries(read_moments(moments, setup, initial), initial, setup)
+    ts.to_csv(tmp_path / "timeseries.csv", index=False)
+    ensemble([ts, ts]).to_csv(tmp_path / "ensemble.csv", index=False)
+    return setup, initial, tmp_path
+
+
+def _edit_lines(path, edit):
+    lines = path.read_text().splitlines()
+    path.write_text("\n".join(edit(lines)) + "\n")
+
+
+def _set_field(lines, row, column, value):
+    fields = lines[row].split()
+    fields[MOMENT_COLUMNS.index(column)] = value
+    lines[row] = " ".join(fields)
+    return lines
+
+
+MOMENT_CORRUPTIONS = {
+    "last two lines deleted": (lambda ls: ls[:-2], "line 3: number of samples: 2 rows, expected 4"),
+    "a line duplicated": (lambda ls: ls + ls[-1:], "number of samples: 5 rows"),
+    "empty": (lambda ls: [], "line 1: header"),
+    "header renamed": (lambda ls: [ls[0].replace("sum_v4", "sum_w4"), *ls[1:]], "line 1: header"),
+    "columns swapped in header": (lambda ls: [" ".join(ls[0].split()[::-1]), *ls[1:]], "line 1: header"),
+    "NaN value": (lambda ls: _set_field(ls, 2, "sum_v4", "nan"), "line 3: finite values"),
+    "inf value": (lambda ls: _set_field(ls, 3, "sum_v2", "inf"), "line 4: finite values"),
+    "text in a number": (lambda ls: _set_field(ls, 1, "sum_vx", "1.2.3"), "line 2: numbers"),
+    "truncated line": (lambda ls: [*ls[:-1], " ".join(ls[-1].split()[:5])], "line 5: columns: 5 fields"),
+    "extra column": (lambda ls: [*ls[:-1], ls[-1] + " 7"], "line 5: columns: 9 fields"),
+    "lines swapped": (lambda ls: [ls[0], ls[2], ls[1], *ls[3:]], "line 2: steps"),
+    "a step skipped": (lambda ls: _set_field(ls, 4, "step", "999999"), "line 5: steps"),
+    "momentum drift": (lambda ls: _set_field(ls, 2, "sum_vy", "1.0"), "line 3: momentum"),
+    "temperature rise": (lambda ls: _set_field(ls, 1, "sum_v2", "1e9"), "line 2: cooling"),
+}
+
+
+@pytest.mark.parametrize("name", MOMENT_CORRUPTIONS)
+def test_corrupt_moments_are_refused(run, name):
+    setup, initial, folder = run
+    edit, message = MOMENT_CORRUPTIONS[name]
+    _edit_lines(folder / "moments.txt", edit)
+    with pytest.raises(MomentError, match=re.escape(message)) as err:
+        read_moments(folder / "moments.txt", setup, initial)
+    assert str(folder / "moments.txt") in str(err.value)
+
+
+def test_unwritten_and_oversized_moments_are_refused(run):
+    setup, initial, folder = run
+    full = folder / "full.txt"
+    full.symlink_to("/dev/full")  # what a write to a full disk would have been read back from
+    with pytest.raises(MomentError, match="not a regular file"):
+        read_moments(full, setup, initial)
+    with pytest.raises(MomentError, match="not a regular file"):
+        read_moments(folder / "missing.txt", setup, initial)
+    (folder / "big.txt").write_text("x" * 10 ** 5)
+    with pytest.raises(MomentError, match="file size"):
+        read_moments(folder / "big.txt", setup, initial)
+
+
+TABLE_CORRUPTIONS = {
+    "last row deleted": (lambda df: df.iloc[:-1], "number of samples: 4 rows, expected 5"),
+    "row duplicated": (lambda df: pd.concat([df, df.iloc[-1:]]), "number of samples: 6 rows"),
+    "NaN": (lambda df: df.assign(a2=[0, 0, np.nan, 0, 0]), "line 4: finite values: column a2"),
+    "column dropped": (lambda df: df.drop(columns="a3"), "line 1: columns"),
+    "time reversed": (lambda df: df.assign(t_over_tauc0=df["t_over_tauc0"][::-1].to_numpy()), "time axis"),
+}
+
+
+@pytest.mark.parametrize("name", TABLE_CORRUPTIONS)
+def test_corrupt_timeseries_and_ensemble_are_refused(run, name):
+    setup, _, folder = run
+    edit, message = TABLE_CORRUPTIONS[name]
+    for file, reader in (("timeseries.csv", lambda p: read_timeseries(p, setup)),
+                         ("ensemble.csv", lambda p: read_ensemble(p, setup, 2))):
+        edit(pd.read_csv(folder / file)).to_csv(folder / file, index=False)
+        with pytest.raises(MomentError, match=re.escape(message)):
+            reader(folder / file)
+
+
+def test_ensemble_seed_count_and_garbage(run):
+    setup, _, folder = run
+    assert len(read_ensemble(folder / "ensemble.csv", setup, 2)) == 5
+    with pytest.raises(MomentError, match="seeds: n_seeds 2, expected 3"):
+        read_ensemble(folder / "ensemble.csv", setup, 3)
+    (folder / "timeseries.csv").write_bytes(os.urandom(300))
+    with pytest.raises(MomentError, match="timeseries.csv"):
+        read_timeseries(folder / "timeseries.csv", setup)
+
+
+@pytest.mark.liggghts
+def test_full_disk_during_a_liggghts_run_is_detected(tmp_path, monkeypatch):
+    # LIGGGHTS exits 0 although every write of moments.txt failed (the file is /dev/full)
+    config = valid_config()
+    setup = case_setup(config, config["cases"][0])
+    setup = dataclasses.replace(setup, steps=2 * setup.sample_every)
+    make_initial_state(setup, 1, tmp_path / "initial.data", tmp_path / "initial.json")
+    initial = json.loads((tmp_path / "initial.json").read_text())
+    scratch = tmp_path / "scratch"
+    scratch.mkdir()
+    (scratch / "moments.txt").symlink_to("/dev/full")
+    monkeypatch.setattr(cooling.tempfile, "mkdtemp", lambda **kw: str(scratch))
+    with pytest.raises(MomentError, match="not a regular file"):
+        run_hcs(IN_HCS, setup, tmp_path / "initial.data", initial, tmp_path / "out/moments.txt",
+                tmp_path / "out/log.liggghts")
+    assert not (tmp_path / "out/moments.txt").exists()
+
+
+def test_in_hcs_prints_the_column_contract():
+    title = re.search(r'title "([^"]+)"', IN_HCS.read_text()).group(1)
+    assert tuple(title.split()) == MOMENT_COLUMNS
