@@ -5,11 +5,11 @@ import pytest
 import yaml
 from snakemake.utils import validate
 
-from hcs_pipeline.config import ConfigError, case_setup, check_config
-from pathlib import Path
+from hcs_pipeline.config import ConfigError, case_setup
+from hcs_pipeline.validation import SCHEMA, check_config
+from paths import ROOT
 
-ROOT = Path(__file__).resolve().parents[1]
-SCHEMA = str(ROOT / "workflow" / "schemas" / "config.schema.yaml")
+SCHEMA = str(SCHEMA)
 
 
 def valid_config():

@@ -1,13 +1,15 @@
 """Contact model mapping, time step, safe LIGGGHTS invocation, and real binary collisions."""
+import io
 import math
+import os
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from hcs_pipeline.binary import restitution_from_final_state, run_binary, sweep
+from hcs_pipeline.binary import RESTITUTION_TOLERANCE, restitution_from_final_state, run_binary, sweep
 from hcs_pipeline.contact import contact_parameters, time_step
-from hcs_pipeline.liggghts import LiggghtsError, check_log, liggghts_command, require_liggghts
+from hcs_pipeline.liggghts import LiggghtsError, check_log, liggghts_command, require_liggghts, run_liggghts
 from paths import IN_BINARY
 from theory import Material, dissipation_for_delta, hertz_collision_time, temperature_from_thermal_speed
 
@@ -78,7 +80,7 @@ def test_restitution_from_final_state_traces_back_to_contact():
 def test_liggghts_restitution_matches_exact(tmp_path):
     # CI's reduced sweep: 3 speeds over two decades at the default time step
     df = sweep(IN_BINARY, _material(), [0.05, 0.5, 5.0], tmp_path)
-    assert np.all(np.abs(df["rel_err"]) <= 1e-3), df
+    assert np.all(np.abs(df["rel_err"]) <= RESTITUTION_TOLERANCE), df
     # the series misses the exact law by more than LIGGGHTS does at high speed (third-order terms)
     assert abs(df["eps_series"].iloc[-1] / df["eps_exact"].iloc[-1] - 1) > 10 * abs(df["rel_err"].iloc[-1])
 
@@ -97,3 +99,21 @@ def test_oblique_impact_gives_head_on_restitution(tmp_path):
         gaps.append(oblique / head_on - 1)
         assert abs(gaps[-1]) < (0.5 ** 2 / 0.75) * xi_max / m.diameter
     assert gaps[1] / gaps[0] == pytest.approx(100 ** -0.4, rel=0.1)
+
+
+def test_a_killed_liggghts_says_which_signal(tmp_path, monkeypatch):
+    fake = tmp_path / "bin" / "liggghts"
+    fake.parent.mkdir()
+    fake.write_text("#!/bin/sh\necho started\necho about to die >&2\nkill -9 $$\n")
+    fake.chmod(0o755)
+    monkeypatch.setenv("PATH", f"{fake.parent}:{os.environ['PATH']}")
+    log = io.StringIO()
+    with pytest.raises(LiggghtsError, match=r"killed by signal SIGKILL \(9\)"):
+        run_liggghts(IN_BINARY, {}, tmp_path / "run", log=log)
+    assert "started" in log.getvalue() and "about to die" in log.getvalue()  # stdout and stderr reach the log
+
+
+@pytest.mark.liggghts
+def test_an_mpi_launch_failure_quotes_mpirun(tmp_path):
+    with pytest.raises(LiggghtsError, match="exited with code .*slots"):
+        run_liggghts(IN_BINARY, {}, tmp_path, mpi="mpirun", tasks=64)

@@ -13,6 +13,7 @@ from hcs_pipeline.config import case_setup
 from hcs_pipeline.cooling import make_initial_state, run_hcs
 from hcs_pipeline.liggghts import LiggghtsError
 from hcs_pipeline.attribution import PARTS
+from hcs_pipeline.binary import RESTITUTION_TOLERANCE
 from theory.hcs import VARIANTS
 from paths import IN_HCS, ROOT
 from test_config import valid_config
@@ -67,7 +68,7 @@ def test_tiny_workflow_outputs(tiny_run):
     assert {"dsmc_exact", "dsmc_series"} <= set(comparison["variant"])
     restitution = pd.read_csv(results / "contact/restitution.csv")
     assert list(restitution.columns) == ["g", "eps_liggghts", "eps_exact", "eps_series", "rel_err"]
-    assert (restitution["rel_err"].abs() <= 1e-3).all()
+    assert (restitution["rel_err"].abs() <= RESTITUTION_TOLERANCE).all()
     html = (results / "report/index.html").read_text()
     assert "data:image/png;base64," in html  # figures embedded: one file, no network
     assert "<script src=" not in html and "<link " not in html and 'src="http' not in html

@@ -9,7 +9,10 @@ from theory import Material, collision_duration_exact, epsilon_exact, epsilon_se
 from .contact import contact_parameters, time_step
 from .liggghts import LiggghtsError, loop_timing, run_liggghts
 
-__all__ = ["binary_variables", "restitution_from_final_state", "run_binary", "sweep"]
+__all__ = ["binary_variables", "restitution_from_final_state", "run_binary", "sweep", "RESTITUTION_TOLERANCE"]
+
+#: LIGGGHTS's restitution must match the exact force law to this relative error over the speed range.
+RESTITUTION_TOLERANCE = 1e-3
 
 _GAP_STEPS = 5       # steps of free flight before contact
 _AFTER_CONTACT = 2.0  # run this many collision durations past first contact

@@ -8,10 +8,17 @@ from dataclasses import dataclass
 
 from theory import Material, hertz_collision_time
 
-__all__ = ["ContactParameters", "contact_parameters", "time_step", "MIN_STEPS_PER_COLLISION"]
+from math import pi, sqrt
+
+__all__ = ["ContactParameters", "contact_parameters", "time_step", "rayleigh_time", "MIN_STEPS_PER_COLLISION",
+           "RAYLEIGH_FRACTION", "HERTZ_FRACTION"]
 
 #: The time step must resolve a collision with at least this many steps (dt <= t_col/10).
 MIN_STEPS_PER_COLLISION = 10
+#: LIGGGHTS's own guard (fix check/timestep/gran in contact_model.in, every 1000 steps) stops a run
+#: whose dt exceeds these fractions of the Rayleigh time and of its Hertz-time estimate.
+RAYLEIGH_FRACTION = 0.2
+HERTZ_FRACTION = 0.1
 
 
 @dataclass(frozen=True)
@@ -22,7 +29,8 @@ class ContactParameters:
     poisson: float
 
     def liggghts_variables(self):
-        return {"kn": self.kn, "gamman": self.gamman, "youngs": self.youngs, "poisson": self.poisson}
+        return {"kn": self.kn, "gamman": self.gamman, "youngs": self.youngs, "poisson": self.poisson,
+                "rayleigh_fraction": RAYLEIGH_FRACTION, "hertz_fraction": HERTZ_FRACTION}
 
 
 def contact_parameters(material: Material) -> ContactParameters:
@@ -42,3 +50,14 @@ def time_step(material: Material, g_max, steps_per_collision=50):
         raise ValueError(f"steps_per_collision (n_dt) must be a number >= {MIN_STEPS_PER_COLLISION}, "
                          f"got {steps_per_collision!r}")
     return hertz_collision_time(g_max, material) / steps_per_collision
+
+
+def rayleigh_time(material: Material):
+    """Rayleigh time as LIGGGHTS's fix check/timestep/gran computes it [s].
+
+    pi R sqrt(rho/G) / (0.1631 nu + 0.8766), G = Y / (2 (1 + nu)).  With dt = t_col(g_max)/n_dt
+    the guard needs n_dt >= t_col(g_max) / (RAYLEIGH_FRACTION t_R): 13.5 for the default material
+    (checked against LIGGGHTS: n_dt = 13 stops at 20.8 % of the Rayleigh time, 14 runs).
+    """
+    shear = material.youngs_modulus / (2 * (1 + material.poisson_ratio))
+    return pi * material.radius * sqrt(material.density / shear) / (0.1631 * material.poisson_ratio + 0.8766)

@@ -6,11 +6,13 @@ import numpy as np
 
 from theory.sonine import A2_RANGE, sonine_coefficient, velocities
 
-__all__ = ["MAX_PACKING_FRACTION", "box_length", "random_positions", "velocities", "write_data_file",
+__all__ = ["MAX_PACKING_FRACTION", "MIN_CELLS", "box_length", "random_positions", "velocities", "write_data_file",
            "sonine_a2", "a2_standard_error", "A2_RANGE"]
 
 #: Random sequential insertion jams at phi ~ 0.38; above 0.3 it slows down sharply.
 MAX_PACKING_FRACTION = 0.3
+#: The periodic box must hold at least this many diameters (neighbour cells of the insertion and of LIGGGHTS).
+MIN_CELLS = 3
 
 
 def box_length(n_particles, diameter, packing_fraction):
@@ -25,7 +27,7 @@ def random_positions(n_particles, diameter, packing_fraction, rng, max_attempts_
                          f"cannot reach denser states), got {packing_fraction!r}")
     L = box_length(n_particles, diameter, packing_fraction)
     cells = max(1, int(L // diameter))
-    if cells < 3:
+    if cells < MIN_CELLS:
         raise ValueError(f"the box ({L / diameter:.2f} diameters) is too small for a periodic run: "
                          f"use more particles (got {n_particles}) or a lower packing fraction")
     size = L / cells

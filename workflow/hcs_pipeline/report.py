@@ -13,6 +13,8 @@ import theory
 from theory.coefficients import table
 
 from .attribution import PARTS, summary_sentence
+from .binary import RESTITUTION_TOLERANCE
+from .compare import A2_Z_LIMIT, T_Z_LIMIT
 from theory.printed import compare_with_print
 
 __all__ = ["liggghts_version", "git_commit", "run_statistics", "theory_table", "errata_table", "build_report"]
@@ -108,7 +110,7 @@ def attribution_section(attribution, deltas, figures):
 
 
 def build_report(*, config, warnings, cases, comparison, figures, restitution, restitution_png, timestep,
-                 runs, liggghts, commit, attribution, attribution_figures, tolerance=1e-3):
+                 runs, liggghts, commit, attribution, attribution_figures, tolerance=RESTITUTION_TOLERANCE):
     """HTML text of the report.  ``cases``: DataFrame with one row per case (set-up and measured
     quantities); ``figures``: {case: png path}; ``runs``: output of :func:`run_statistics`;
     ``attribution``: attribution.csv; ``attribution_figures``: {case: png path}."""
@@ -134,8 +136,8 @@ def build_report(*, config, warnings, cases, comparison, figures, restitution, r
               f"<p>Windows: early = [0, {config['comparison']['early_window']}] tau_c(0) (the fast relaxation), "
               f"late = [{config['comparison']['late_window_start']}, t_max] tau_c(0). T_max_rel_dev is the largest "
               "|T_sim/T_theory - 1|, T_max_z the largest |T_sim - T_theory| in standard errors of the seed mean, "
-              "a2_rms_z the rms deviation of a2 in standard errors. A theory agrees when T_max_z &le; 3 and "
-              "a2_rms_z &le; 2. Points within a window are correlated in time, so z values are a measure of "
+              f"a2_rms_z the rms deviation of a2 in standard errors. A theory agrees when T_max_z &le; {T_Z_LIMIT:g} and "
+              f"a2_rms_z &le; {A2_Z_LIMIT:g}. Points within a window are correlated in time, so z values are a measure of "
               "distance, not a significance test.</p>", _table(comparison)]
     parts += attribution_section(attribution, dict(zip(cases["case"], cases["delta"])), attribution_figures)
     parts.append("<h2>T/T0 and a2 against time</h2>")

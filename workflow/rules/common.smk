@@ -11,23 +11,33 @@ _INHERITED = [p for p in os.getenv("PYTHONPATH", "").split(os.pathsep) if p]  # 
 os.environ.update(PYTHONPATH=os.pathsep.join(_OWN_CODE + _INHERITED))
 
 from snakemake.exceptions import WorkflowError
-from snakemake.utils import validate
 
-from hcs_pipeline.config import ConfigError, binary_material, binary_speeds, check_config
 from hcs_pipeline.boltzmann import DSMC_LAWS
+from hcs_pipeline.config import ConfigError, binary_material, binary_speeds
 from hcs_pipeline.liggghts import INPUT_FILES
+from hcs_pipeline.validation import duplicate_keys, preflight, validate_config
 
-validate(config, schema="../schemas/config.schema.yaml")
+for _path in workflow.configfiles:
+    for _key in duplicate_keys(_path):
+        logger.warning(f"config warning: {_path}: key {_key} appears twice; YAML keeps the last one")
 try:
-    CONFIG_WARNINGS = check_config(config)
+    CONFIG_WARNINGS = validate_config(config)
 except ConfigError as err:
     raise WorkflowError(f"Invalid configuration: {err}")
 for _warning in CONFIG_WARNINGS:
     logger.warning(f"config warning: {_warning}")
 
+
+onstart:
+    try:
+        preflight(config)
+    except ConfigError as err:
+        raise WorkflowError(f"Pre-flight check failed: {err}")
+
+
 CASES = {case["name"]: case for case in config["cases"]}
-NDT_DEFAULT = f"{float(config['steps_per_collision']):g}"
-NDT_VALUES = sorted({f"{float(n):g}" for n in config["binary_collisions"]["timestep_study"]} | {NDT_DEFAULT}, key=float)
+NDT_DEFAULT = f"{float(config['steps_per_collision']):.12g}"
+NDT_VALUES = sorted({f"{float(n):.12g}" for n in config["binary_collisions"]["timestep_study"]} | {NDT_DEFAULT}, key=float)
 
 
 def liggghts_input(script):

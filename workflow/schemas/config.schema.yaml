@@ -11,13 +11,14 @@ properties:
     additionalProperties: false
     required: [youngs_modulus, poisson_ratio, density, diameter]
     properties:
-      youngs_modulus: {type: number, exclusiveMinimum: 0, description: "Young's modulus Y [Pa]"}
+      youngs_modulus: {type: number, exclusiveMinimum: 0, maximum: 2.0e+12, description: "Young's modulus Y [Pa]"}
       poisson_ratio: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5}
-      density: {type: number, exclusiveMinimum: 0, description: "[kg/m^3]"}
-      diameter: {type: number, exclusiveMinimum: 0, description: "sigma [m]"}
+      density: {type: number, exclusiveMinimum: 0, maximum: 30000, description: "[kg/m^3]"}
+      diameter: {type: number, minimum: 1.0e-7, maximum: 1.0, description: "sigma [m]"}
   initial_thermal_speed:
     type: number
     exclusiveMinimum: 0
+    maximum: 100
     default: 1.0
     description: "v_T(0) = sqrt(2 T0 / m) [m/s]"
   cases:
@@ -29,36 +30,51 @@ properties:
       required: [name, packing_fraction, particles, seeds, t_max]
       properties:
         name: {type: string, pattern: "^[A-Za-z0-9_-]+$", maxLength: 64}
-        delta: {type: number, minimum: 0, description: "dissipative parameter delta of the paper; A follows"}
-        A: {type: number, minimum: 0, description: "dissipative constant A [s], instead of delta"}
+        delta: {type: number, minimum: 0, maximum: 0.6, description: "dissipative parameter delta of the paper; A follows"}
+        A: {type: number, minimum: 0, maximum: 1.0, description: "dissipative constant A [s], instead of delta (delta <= 0.6)"}
         packing_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.3}
         particles: {type: integer, minimum: 2, maximum: 10000000}
         seeds:
           type: array
           minItems: 1
+          maxItems: 64
           uniqueItems: true
           items: {type: integer, minimum: 0, maximum: 4294967295}
-        t_max: {type: number, exclusiveMinimum: 0, description: "run length [tau_c(0)]"}
+        t_max: {type: number, exclusiveMinimum: 0, maximum: 10000, description: "run length [tau_c(0)]"}
         a2_initial: {type: number, minimum: -0.25, maximum: 0.6, default: 0.0}
       oneOf:
         - required: [delta]
         - required: [A]
-  sampling_interval: {type: number, exclusiveMinimum: 0, default: 0.25, description: "[tau_c(0)]"}
-  steps_per_collision: {type: number, minimum: 10, default: 50, description: "n_dt: dt = t_col(g_max)/n_dt"}
+  sampling_interval: {type: number, exclusiveMinimum: 0, maximum: 1000, default: 0.25, description: "[tau_c(0)]"}
+  steps_per_collision:
+    type: number
+    minimum: 10
+    maximum: 10000
+    default: 50
+    description: "n_dt: dt = t_col(g_max)/n_dt; the material's Rayleigh guard may need more (checked)"
   g_max_over_thermal_speed:
     type: number
     minimum: 1
+    maximum: 20
     default: 5.0
     description: "fastest normal impact the time step must resolve, in units of v_T(0)"
-  mpi_ranks: {type: integer, minimum: 1, default: 1, description: "MPI ranks per LIGGGHTS run"}
-  vtk_every: {type: integer, minimum: 0, default: 0, description: "VTK dump interval in steps (0: none)"}
+  mpi_ranks: {type: integer, minimum: 1, maximum: 1024, default: 1, description: "MPI ranks per LIGGGHTS run"}
+  vtk_every: {type: integer, minimum: 0, maximum: 2147483647, default: 0, description: "VTK dump interval in steps (0: none)"}
+  budget:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: "refuse a case whose largest process needs more memory; warn above the core-hours"
+    properties:
+      memory_gb: {type: number, exclusiveMinimum: 0, default: 4.0}
+      core_hours: {type: number, exclusiveMinimum: 0, default: 24.0}
   comparison:
     type: object
     additionalProperties: false
     default: {}
     properties:
-      early_window: {type: number, exclusiveMinimum: 0, default: 5.0, description: "[0, early_window] tau_c(0)"}
-      late_window_start: {type: number, exclusiveMinimum: 0, default: 20.0, description: "[tau_c(0)]"}
+      early_window: {type: number, exclusiveMinimum: 0, maximum: 10000, default: 5.0, description: "[0, early_window] tau_c(0)"}
+      late_window_start: {type: number, exclusiveMinimum: 0, maximum: 10000, default: 20.0, description: "[tau_c(0)]"}
   dsmc:
     type: object
     additionalProperties: false
@@ -72,8 +88,12 @@ properties:
     additionalProperties: false
     default: {}
     properties:
-      delta: {type: number, minimum: 0, default: 0.2, description: "delta at v_T(0) of the tested contact"}
-      speed_min: {type: number, exclusiveMinimum: 0, default: 0.05, description: "[v_T(0)]"}
-      speed_max: {type: number, exclusiveMinimum: 0, default: 5.0, description: "[v_T(0)]"}
-      speeds: {type: integer, minimum: 2, default: 12}
-      timestep_study: {type: array, items: {type: number, minimum: 10}, default: [25, 50, 100]}
+      delta: {type: number, minimum: 0, maximum: 0.6, default: 0.2, description: "delta at v_T(0) of the tested contact"}
+      speed_min: {type: number, exclusiveMinimum: 0, maximum: 100, default: 0.05, description: "[v_T(0)]"}
+      speed_max: {type: number, exclusiveMinimum: 0, maximum: 100, default: 5.0, description: "[v_T(0)]"}
+      speeds: {type: integer, minimum: 2, maximum: 100, default: 12}
+      timestep_study:
+        type: array
+        maxItems: 10
+        items: {type: number, minimum: 10, maximum: 10000}
+        default: [25, 50, 100]

@@ -1,0 +1,177 @@
+"""Every impossible or pointless setting is refused before any job, naming the key and the value.
+
+One parametrised table, run through the validation entry point that the Snakefile calls
+(hcs_pipeline.validation.validate_config); a few go through 'snakemake -n' to show that no job ran.
+"""
+import copy
+import json
+import subprocess
+import sys
+
+import pytest
+import yaml
+from snakemake.exceptions import WorkflowError
+
+from hcs_pipeline.config import ConfigError
+from hcs_pipeline.contact import MIN_STEPS_PER_COLLISION
+from hcs_pipeline.initial_state import MAX_PACKING_FRACTION
+from hcs_pipeline.validation import (DELTA_MAX, NAME_PATTERN, SCHEMA, duplicate_keys, min_steps_per_collision,
+                                     preflight, validate_config)
+from paths import ROOT
+from theory.sonine import A2_RANGE
+
+BASE = {
+    "material": {"youngs_modulus": 1e9, "poisson_ratio": 0.3, "density": 2500.0, "diameter": 1e-3},
+    "cases": [{"name": "a", "delta": 0.1, "packing_fraction": 0.05, "particles": 300, "seeds": [1, 2], "t_max": 5}],
+}
+NAN, INF = float("nan"), float("inf")
+
+
+def _set(path, value):
+    def mutate(config):
+        *keys, last = path
+        target = config
+        for key in keys:
+            target = target.setdefault(key, {}) if isinstance(key, str) else target[key]
+        target[last] = value
+    return mutate
+
+
+def _case(**kw):
+    return lambda c: c["cases"][0].update(kw)
+
+
+# (mutation, fragments the message must contain: the key and the value)
+BAD = {
+    # not finite
+    "NaN Young's modulus": (_set(["material", "youngs_modulus"], NAN), ["material.youngs_modulus", "nan"]),
+    "inf density": (_set(["material", "density"], INF), ["material.density", "inf"]),
+    "NaN delta": (_case(delta=NAN), ["cases[0].delta", "nan"]),
+    "-inf t_max": (_case(t_max=-INF), ["cases[0].t_max", "-inf"]),
+    "NaN sampling interval": (_set(["sampling_interval"], NAN), ["sampling_interval", "nan"]),
+    "inf thermal speed": (_set(["initial_thermal_speed"], INF), ["initial_thermal_speed", "inf"]),
+    "NaN a2_initial": (_case(a2_initial=NAN), ["cases[0].a2_initial", "nan"]),
+    "NaN in the time-step study": (_set(["binary_collisions", "timestep_study"], [25, NAN]),
+                                   ["binary_collisions.timestep_study[1]", "nan"]),
+    "inf budget": (_set(["budget", "memory_gb"], INF), ["budget.memory_gb", "inf"]),
+    # types and ranges (schema)
+    "string modulus": (_set(["material", "youngs_modulus"], "1.0e9"), ["youngs_modulus", "'1.0e9'"]),
+    "Poisson ratio 0.5": (_set(["material", "poisson_ratio"], 0.5), ["poisson_ratio", "0.5"]),
+    "modulus beyond diamond": (_set(["material", "youngs_modulus"], 1e14), ["youngs_modulus", "100000000000000.0"]),
+    "diameter 10 m": (_set(["material", "diameter"], 10.0), ["diameter", "10.0"]),
+    "negative density": (_set(["material", "density"], -1.0), ["density", "-1.0"]),
+    "thermal speed 1 km/s": (_set(["initial_thermal_speed"], 1000.0), ["initial_thermal_speed", "1000.0"]),
+    "one particle": (_case(particles=1), ["particles", "1 is less than the minimum of 2"]),
+    "1e8 particles": (_case(particles=10 ** 8), ["particles", "100000000"]),
+    "fractional particles": (_case(particles=300.5), ["particles", "300.5"]),
+    "dense packing": (_case(packing_fraction=MAX_PACKING_FRACTION + 0.01), ["packing_fraction", "0.31"]),
+    "zero packing": (_case(packing_fraction=0.0), ["packing_fraction", "0.0"]),
+    "delta 0.8": (_case(delta=0.8), ["delta", "0.8"]),
+    "negative delta": (_case(delta=-0.1), ["delta", "-0.1"]),
+    "delta and A": (_case(A=1e-7), ["A", "valid under each of"]),
+    "a2 out of range": (_case(a2_initial=A2_RANGE[1] + 0.1), ["a2_initial", "0.7"]),
+    "duplicate seeds": (_case(seeds=[1, 1]), ["seeds", "[1, 1]"]),
+    "negative seed": (_case(seeds=[-1]), ["seeds", "-1"]),
+    "no seeds": (_case(seeds=[]), ["seeds", "[]"]),
+    "typo in a key": (_case(tmax=3), ["tmax", "unexpected"]),
+    "n_dt 5": (_set(["steps_per_collision"], 5), ["steps_per_collision", "5"]),
+    "n_dt 1e6": (_set(["steps_per_collision"], 1e6), ["steps_per_collision", "1000000.0"]),
+    "g_max 100": (_set(["g_max_over_thermal_speed"], 100.0), ["g_max_over_thermal_speed", "100.0"]),
+    "mpi_ranks 0": (_set(["mpi_ranks"], 0), ["mpi_ranks", "0"]),
+    "negative vtk": (_set(["vtk_every"], -5), ["vtk_every", "-5"]),
+    "1000 binary speeds": (_set(["binary_collisions", "speeds"], 1000), ["speeds", "1000"]),
+    "DSMC with 10 particles": (_set(["dsmc", "particles"], 10), ["particles", "10"]),
+    "DSMC with one seed": (_set(["dsmc", "seeds"], 1), ["seeds", "1"]),
+    # whole-string names
+    "name with a newline": (_case(name="a\n"), ["cases[0].name", "'a\\n'"]),
+    "name with a semicolon": (_case(name="x;rm"), ["name", "'x;rm'"]),
+    # cross-field and physics (check_config)
+    "duplicate names": (lambda c: c["cases"].append(copy.deepcopy(c["cases"][0])), ["cases", "duplicate name 'a'"]),
+    "A beyond delta 0.6": (lambda c: (c["cases"][0].pop("delta"), c["cases"][0].update(A=1e-4)),
+                           ["cases[0] (a): A = 0.0001", "delta = "]),
+    "n_dt below the Rayleigh guard": (_set(["steps_per_collision"], 10), ["steps_per_collision = 10", "13.54"]),
+    "box too small": (_case(particles=2), ["particles = 2", "packing_fraction = 0.05"]),
+    "t_max shorter than two samples": (_case(t_max=0.3), ["t_max = 0.3", "sampling intervals"]),
+    "more steps than LIGGGHTS counts": (lambda c: (c.update(steps_per_collision=5000), c["cases"][0].update(t_max=9000)),
+                                        ["t_max = 9000", "steps"]),
+    "too many samples": (lambda c: (c.update(sampling_interval=0.001), c["cases"][0].update(t_max=200)),
+                         ["sampling_interval = 0.001", "samples"]),
+    "too many VTK files": (_set(["vtk_every"], 1), ["vtk_every = 1", "VTK files"]),
+    "memory beyond the budget": (_case(particles=5_000_000), ["particles = 5000000", "budget.memory_gb = 4.0"]),
+    "tiny packing, huge box": (_case(packing_fraction=1e-7), ["packing_fraction = 1e-07", "GB"]),
+    "speed range reversed": (lambda c: c.setdefault("binary_collisions", {}).update(speed_min=6.0),
+                             ["speed_min (6.0)", "speed_max"]),
+    "windows reversed": (_set(["comparison", "early_window"], 30.0), ["early_window (30.0)", "late_window_start"]),
+}
+
+
+@pytest.mark.parametrize("name", BAD)
+def test_bad_configuration_is_refused_naming_key_and_value(name):
+    mutate, fragments = BAD[name]
+    config = copy.deepcopy(BASE)
+    mutate(config)
+    with pytest.raises((ConfigError, WorkflowError)) as err:
+        validate_config(config)
+    message = str(err.value)
+    for fragment in fragments:
+        assert fragment in message, f"{fragment!r} not in {message!r}"
+
+
+def test_at_least_forty_cases():
+    assert len(BAD) >= 40
+
+
+def test_schema_bounds_are_the_code_constants():
+    schema = yaml.safe_load(SCHEMA.read_text())
+    case = schema["properties"]["cases"]["items"]["properties"]
+    assert case["packing_fraction"]["maximum"] == MAX_PACKING_FRACTION
+    assert (case["a2_initial"]["minimum"], case["a2_initial"]["maximum"]) == A2_RANGE
+    assert case["delta"]["maximum"] == DELTA_MAX == schema["properties"]["binary_collisions"]["properties"]["delta"]["maximum"]
+    assert case["name"]["pattern"] == f"^{NAME_PATTERN}$"
+    assert schema["properties"]["steps_per_collision"]["minimum"] == MIN_STEPS_PER_COLLISION
+    assert (schema["properties"]["binary_collisions"]["properties"]["timestep_study"]["items"]["minimum"]
+            == MIN_STEPS_PER_COLLISION)
+
+
+def test_default_material_needs_14_steps_per_collision():
+    # measured with LIGGGHTS: n_dt = 13 stops on the Rayleigh guard (20.8 % of t_Rayleigh), 14 runs
+    config = copy.deepcopy(BASE)
+    validate_config(config)
+    assert 13 < min_steps_per_collision(config) < 14
+    config["steps_per_collision"] = 14
+    assert validate_config(config) is not None
+
+
+def test_duplicate_yaml_keys_are_found(tmp_path):
+    path = tmp_path / "c.yaml"
+    path.write_text("material:\n  density: 1.0\n  density: 2.0\nmpi_ranks: 1\nmpi_ranks: 2\n")
+    assert duplicate_keys(path) == ["'density' (line 3)", "'mpi_ranks' (line 5)"]
+    assert duplicate_keys(ROOT / "config" / "config.yaml") == []
+
+
+def test_preflight(tmp_path, monkeypatch):
+    config = copy.deepcopy(BASE)
+    validate_config(config)
+    preflight(config, tmp_path / "results")
+    with pytest.raises(ConfigError, match="mpi_ranks = 3: this machine has 2 cores"):
+        preflight({**config, "mpi_ranks": 3}, tmp_path / "results", cores=2)
+    with pytest.raises(ConfigError, match="not writable"):  # not even root can create folders in /proc
+        preflight(config, "/proc/results")
+    monkeypatch.setenv("PATH", str(tmp_path))
+    with pytest.raises(ConfigError, match="'liggghts' is not on PATH"):
+        preflight(config, tmp_path / "results")
+
+
+@pytest.mark.parametrize("name", ["NaN delta", "name with a newline", "n_dt below the Rayleigh guard",
+                                  "memory beyond the budget"])
+def test_snakemake_refuses_before_any_job(tmp_path, name):
+    mutate, fragments = BAD[name]
+    config = copy.deepcopy(BASE)
+    mutate(config)
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps(config, allow_nan=True))
+    proc = subprocess.run([sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"), "--directory",
+                           str(tmp_path), "--configfile", str(path), "--cores", "1"], capture_output=True, text=True)
+    assert proc.returncode != 0
+    assert fragments[0] in proc.stderr + proc.stdout
+    assert not (tmp_path / "results").exists() and not (tmp_path / "logs").exists()
