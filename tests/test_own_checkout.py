@@ -65,3 +65,15 @@ def test_two_checkouts_run_their_own_code(tmp_path):
     assert json.loads((a / TARGET).read_text())["procs"] == 1
     assert "checkout-b" in (b / "results/hcs/tiny/seed1/log.liggghts").read_text()
     assert "checkout-b" not in (a / "results/hcs/tiny/seed1/log.liggghts").read_text()
+
+
+@pytest.mark.liggghts
+def test_editing_a_liggghts_input_reruns_what_depends_on_it(tmp_path):
+    a = _copy_checkout(tmp_path / "a")
+    decoy = _decoy_install(tmp_path / "site-packages")
+    _run(a, decoy)
+    _edit(a / "liggghts_inputs/contact_model.in", "# Contact model", "# Contact model (edited)")
+    proc = subprocess.run([sys.executable, "-m", "snakemake", TARGET, "--configfile", "tiny.yaml", "-n", "--quiet",
+                           "rules"], cwd=a, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert "run_hcs" in proc.stdout and "make_initial_state" not in proc.stdout
