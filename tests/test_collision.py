@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from theory import Material, delta, delta_prime, dissipation_for_delta, epsilon_exact, epsilon_series
-from theory import hertz_collision_time, temperature_from_thermal_speed, thermal_speed
+from theory import hertz_contact_time, temperature_from_thermal_speed, thermal_speed
 from theory.coefficients import C1
 from theory import collision_duration_exact
 
@@ -52,9 +52,9 @@ def test_epsilon_vectorised_and_elastic_limit():
 def test_hertz_time_matches_elastic_collision_duration():
     elastic = GLASS.with_A(0.0)
     for g in (0.01, 1.0, 30.0):
-        assert collision_duration_exact(g, elastic) == pytest.approx(hertz_collision_time(g, elastic), rel=1e-8)
+        assert collision_duration_exact(g, elastic) == pytest.approx(hertz_contact_time(g, elastic), rel=1e-8)
     # t_H ~ 3.218 (m_eff / rho_H)^(2/5) g^(-1/5)
-    assert hertz_collision_time(1.0, elastic) == pytest.approx(
+    assert hertz_contact_time(1.0, elastic) == pytest.approx(
         3.2181 * (elastic.effective_mass / elastic.rho_hertz) ** 0.4, rel=1e-4)
 
 
@@ -91,7 +91,7 @@ def test_bad_material_names_field_and_value(field, value):
 @pytest.mark.parametrize("call, name", [
     (lambda: epsilon_exact(0.0, GLASS), "g"),
     (lambda: epsilon_series(-1.0, GLASS), "g"),
-    (lambda: hertz_collision_time(float("nan"), GLASS), "g"),
+    (lambda: hertz_contact_time(float("nan"), GLASS), "g"),
     (lambda: delta(GLASS, 0.0), "T0"),
     (lambda: delta_prime(GLASS, -1.0), "T"),
     (lambda: dissipation_for_delta(-0.1, GLASS, 1.0), "delta"),

@@ -5,7 +5,7 @@ import pytest
 import yaml
 from snakemake.utils import validate
 
-from hcs_pipeline.config import ConfigError, case_setup
+from hcs_pipeline.config import CASE_KEYS, ConfigError, case_settings, case_setup
 from hcs_pipeline.validation import SCHEMA, check_config
 from paths import ROOT
 
@@ -102,3 +102,21 @@ def test_case_setup_time_step_and_sampling():
     assert setup.sample_every * setup.dt / setup.tauc0 == pytest.approx(0.25, rel=1e-3)
     assert setup.steps * setup.dt / setup.tauc0 == pytest.approx(5, rel=1e-3)
     assert setup.collision_to_free_time < 0.01
+
+
+def test_case_setup_reads_only_the_case_keys():
+    # the params of every case rule carry CASE_KEYS: a setting case_setup reads beyond them would not
+    # rerun the case when it changes
+    class Recorder(dict):
+        def __init__(self, *a):
+            super().__init__(*a)
+            self.read = set()
+
+        def __getitem__(self, key):
+            self.read.add(key)
+            return super().__getitem__(key)
+    config = valid_config()
+    recorder = Recorder(config)
+    full = case_setup(recorder, config["cases"][0])
+    assert recorder.read <= set(CASE_KEYS)
+    assert case_setup(case_settings(config, config["cases"][0]), config["cases"][0]) == full

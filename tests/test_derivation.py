@@ -121,7 +121,7 @@ def test_derived_matrices_equal_package_matrices(derived):
 
 def test_derived_3d_matches_printed_closed_forms_exactly():
     result = D.paper_form(D.derive(3))
-    w0, w1, s = D.OMEGA0, D.OMEGA1, sp.sqrt(2 * sp.pi)
+    w0, w1, s = D.OMEGA0_SYMBOL, D.OMEGA1_SYMBOL, sp.sqrt(2 * sp.pi)
     R = sp.Rational
     expected = {  # Eqs. eq:A, eq:Omega_www, eq:u0u1u2_kappa_vis, a2adiab, eta1eta2, kappa12visco
         "A": [[0, 0, 0], [w0, R(6, 25) * w0, R(21, 2500) * w0], [-w1, -R(119, 400) * w1, -R(4641, 640000) * w1]],

@@ -5,9 +5,9 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from theory import Material, hcs, hcs_reduced, tau0, temperature_from_thermal_speed
+from theory import Material, hcs_reduced, homogeneous_cooling, tau0, temperature_from_thermal_speed
 from theory.coefficients import A21, A22, OMEGA0, Q0
-from theory.hcs import (T_da2_dT, T_dzeta_dT, a2_adiabatic, carnahan_starling, collision_time,
+from theory.hcs import (T_da2_dT, T_dzeta_dT, a2_adiabatic, carnahan_starling, mean_free_time,
                         contact_value, cooling_rate, henderson, packing_fraction)
 
 
@@ -115,12 +115,12 @@ def test_physical_time_matches_reduced():
     material = Material(1e9, 0.3, 2500.0, 1e-3, 5e-7)
     T0 = temperature_from_thermal_speed(1.0, material.mass)
     n = 0.05 / (math.pi * 1e-9 / 6)
-    tauc = collision_time(n, 1e-3, material.mass, T0)
+    tauc = mean_free_time(n, 1e-3, material.mass, T0)
     # tau_c^-1 = 4 sqrt(pi) g2 n sigma^2 sqrt(T/m)
     assert 1 / tauc == pytest.approx(4 * math.sqrt(math.pi) * carnahan_starling(0.05) * n * 1e-6
                                      * math.sqrt(T0 / material.mass))
     t = np.linspace(0, 50 * tauc, 6)
-    df = hcs(material, n, T0, t)
+    df = homogeneous_cooling(material, n, T0, t)
     assert df["t_over_tauc0"].to_numpy() == pytest.approx(t / tauc)
     assert df["T"].to_numpy() == pytest.approx(df["T_over_T0"].to_numpy() * T0)
 
@@ -151,9 +151,9 @@ def test_bad_input(kwargs, message):
 def test_bad_physical_input():
     material = Material(1e9, 0.3, 2500.0, 1e-3, 5e-7)
     with pytest.raises(ValueError, match="n must be > 0, got 0"):
-        hcs(material, 0.0, 1.0, [0.0, 1.0])
+        homogeneous_cooling(material, 0.0, 1.0, [0.0, 1.0])
     with pytest.raises(ValueError, match="T0 must be > 0, got -1.0"):
-        hcs(material, 1e6, -1.0, [0.0, 1.0])
+        homogeneous_cooling(material, 1e6, -1.0, [0.0, 1.0])
 
 
 def test_two_dimensional_ode_relaxes_to_two_dimensional_adiabatic_a2():

@@ -11,7 +11,7 @@ from hcs_pipeline.binary import RESTITUTION_TOLERANCE, restitution_from_final_st
 from hcs_pipeline.contact import contact_parameters, time_step
 from hcs_pipeline.liggghts import LiggghtsError, check_log, liggghts_command, require_liggghts, run_liggghts
 from paths import IN_BINARY
-from theory import Material, dissipation_for_delta, hertz_collision_time, temperature_from_thermal_speed
+from theory import Material, dissipation_for_delta, hertz_contact_time, temperature_from_thermal_speed
 
 
 def _material(Y=1e9, delta=0.2):
@@ -32,7 +32,7 @@ def test_hertz_stiffness_reproduces_viscoelastic_force():
 
 def test_time_step_from_hertz_time():
     m = _material()
-    assert time_step(m, 5.0, 50) == pytest.approx(hertz_collision_time(5.0, m) / 50)
+    assert time_step(m, 5.0, 50) == pytest.approx(hertz_contact_time(5.0, m) / 50)
     for bad in (9, 0, -5, float("nan"), "50", True):
         with pytest.raises(ValueError, match="n_dt"):
             time_step(m, 5.0, bad)

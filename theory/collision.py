@@ -20,7 +20,7 @@ from scipy.integrate import solve_ivp
 from ._checks import non_negative, open_interval, positive
 from .coefficients import C1
 
-__all__ = ["Material", "epsilon_series", "epsilon_exact", "hertz_collision_time",
+__all__ = ["Material", "epsilon_series", "epsilon_exact", "hertz_contact_time",
            "collision_duration_exact", "delta", "delta_prime", "dissipation_for_delta",
            "thermal_speed", "temperature_from_thermal_speed"]
 
@@ -189,7 +189,7 @@ def _head_on(g, material, which):
     return float(out[0]) if np.ndim(g) == 0 else out.reshape(np.shape(g))
 
 
-def hertz_collision_time(g, material):
+def hertz_contact_time(g, material):
     r"""Duration of an elastic Hertz collision at normal impact speed ``g``.
 
     .. math:: t_H = \frac45 B\!\left(\tfrac25,\tfrac12\right)
@@ -210,7 +210,7 @@ def hertz_collision_time(g, material):
     Examples
     --------
     >>> m = Material(1e9, 0.3, 2500.0, 0.01)
-    >>> round(hertz_collision_time(1.0, m) * 1e6, 2)  # microseconds
+    >>> round(hertz_contact_time(1.0, m) * 1e6, 2)  # microseconds
     161.59
     """
     g = positive("g", g)

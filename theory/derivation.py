@@ -36,7 +36,7 @@ from functools import lru_cache
 import sympy as sp
 
 __all__ = ["RestitutionLaw", "VISCOELASTIC", "ELASTIC", "j_integral", "derive", "derived_constants",
-           "paper_form", "evaluate", "OMEGA0", "OMEGA1"]
+           "paper_form", "evaluate", "OMEGA0_SYMBOL", "OMEGA1_SYMBOL"]
 
 _R = sp.Rational
 
@@ -47,7 +47,7 @@ OMEGA0_VALUE = 2 * sp.sqrt(2 * sp.pi) * 2 ** _R(1, 10) * sp.gamma(_R(21, 10)) * 
 #: :math:`\omega_1` of Eq. ``eq:omegadef``.
 OMEGA1_VALUE = sp.sqrt(2 * sp.pi) * 2 ** _R(1, 5) * sp.gamma(_R(16, 5)) * C1_VALUE ** 2
 #: Symbols in which :func:`paper_form` writes the results, as the paper does.
-OMEGA0, OMEGA1 = sp.symbols("omega0 omega1", positive=True)
+OMEGA0_SYMBOL, OMEGA1_SYMBOL = sp.symbols("omega0 omega1", positive=True)
 
 
 @dataclass(frozen=True)
@@ -73,9 +73,9 @@ class RestitutionLaw:
 
 #: :math:`C_1` as a symbol: results for :data:`VISCOELASTIC` are expressed in
 #: :math:`\omega_0 \propto C_1`, :math:`\omega_1 \propto C_1^2`, in which it cancels.
-C1 = sp.Symbol("C1", positive=True)
+C1_SYMBOL = sp.Symbol("C1", positive=True)
 #: Eq. ``epsc12``: :math:`\varepsilon = 1 - C_1 x + \frac35 C_1^2 x^2`, :math:`x=\delta'|\vec c_{12}\cdot\vec e|^{1/5}`.
-VISCOELASTIC = RestitutionLaw(_R(1, 5), (-C1, _R(3, 5) * C1 ** 2))
+VISCOELASTIC = RestitutionLaw(_R(1, 5), (-C1_SYMBOL, _R(3, 5) * C1_SYMBOL ** 2))
 #: Elastic spheres, :math:`\varepsilon = 1`.
 ELASTIC = RestitutionLaw(_R(1, 5), (0, 0))
 
@@ -375,7 +375,7 @@ def evaluate(expr, law=VISCOELASTIC):
     if isinstance(expr, (list, tuple)):
         return [evaluate(v, law) for v in expr]
     values = _reference_values(law.exponent)
-    values[C1] = C1_VALUE
+    values[C1_SYMBOL] = C1_VALUE
     return float(sp.N(sp.sympify(expr).subs(values), 20))
 
 
@@ -384,7 +384,7 @@ def derived_constants():
     paper defines through the 3D moment :math:`\mu_2 = \omega_0\delta' - \omega_1\delta'^2 + \dots`
     (:math:`\mathcal A_{10}` and :math:`-\mathcal A_{20}` of Eq. ``eq:A``), derived from the integrals."""
     A = derive(3)["A"]
-    return {"C1": evaluate(C1), "omega0": evaluate(A[1][0]), "omega1": -evaluate(A[2][0])}
+    return {"C1": evaluate(C1_SYMBOL), "omega0": evaluate(A[1][0]), "omega1": -evaluate(A[2][0])}
 
 
 def paper_form(expr):
@@ -402,5 +402,5 @@ def paper_form(expr):
     rho0 = sp.simplify(sp.gammasimp(sp.sqrt(2 * sp.pi) / ref[X[0]]))
     rho1 = sp.simplify(sp.gammasimp(OMEGA0_VALUE / (C1_VALUE * ref[X[1]])))
     rho2 = sp.simplify(sp.gammasimp(OMEGA1_VALUE / (C1_VALUE ** 2 * ref[X[2]])))
-    sub = {X[0]: sp.sqrt(2 * sp.pi) / rho0, X[1]: OMEGA0 / (C1 * rho1), X[2]: OMEGA1 / (C1 ** 2 * rho2)}
+    sub = {X[0]: sp.sqrt(2 * sp.pi) / rho0, X[1]: OMEGA0_SYMBOL / (C1_SYMBOL * rho1), X[2]: OMEGA1_SYMBOL / (C1_SYMBOL ** 2 * rho2)}
     return sp.simplify(sp.expand(sp.sympify(expr).subs(sub)))

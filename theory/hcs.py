@@ -52,8 +52,8 @@ from .laws import restitution_law
 from .moments import moment_matrices, mu2, mu4
 
 __all__ = ["carnahan_starling", "henderson", "contact_value", "packing_fraction",
-           "collision_time", "tau0", "a2_adiabatic", "T_da2_dT", "T_dzeta_dT",
-           "cooling_rate", "hcs_reduced", "hcs", "hcs_variants", "applicable_variants", "VARIANTS"]
+           "mean_free_time", "tau0", "a2_adiabatic", "T_da2_dT", "T_dzeta_dT",
+           "cooling_rate", "hcs_reduced", "homogeneous_cooling", "hcs_variants", "applicable_variants", "VARIANTS"]
 
 VARIANTS = ("numerical", "adiabatic", "linear", "sonine_exact", "sonine_series", "sonine3_exact")
 
@@ -107,7 +107,7 @@ def _collision_units(dim):
     return sqrt(2 * pi) / _surface(dim)
 
 
-def collision_time(n, diameter, mass, T, g2=None, dim=3):
+def mean_free_time(n, diameter, mass, T, g2=None, dim=3):
     r"""Mean time between collisions of one particle, :math:`\tau_c`, [s].
 
     :math:`\tau_c^{-1} = 4\sqrt\pi g_2 n\sigma^2\sqrt{T/m}` in 3D (the
@@ -335,7 +335,7 @@ def hcs_reduced(delta, t_over_tauc0, variant="numerical", a2_0=0.0, dim=3, a3_0=
     return pd.DataFrame({"t_over_tauc0": s, "T_over_T0": theta[keep], "a2": a2[keep]})
 
 
-def hcs(material, n, T0, t, variant="numerical", a2_0=0.0, g2=None, dim=3):
+def homogeneous_cooling(material, n, T0, t, variant="numerical", a2_0=0.0, g2=None, dim=3):
     r"""Homogeneous cooling state in physical time.
 
     Parameters
@@ -362,7 +362,7 @@ def hcs(material, n, T0, t, variant="numerical", a2_0=0.0, g2=None, dim=3):
         Columns ``t`` [s], ``t_over_tauc0``, ``T`` [J], ``T_over_T0``, ``a2``.
     """
     T0 = positive("T0", T0)
-    tauc0 = collision_time(n, material.diameter, material.mass, T0, g2, dim)
+    tauc0 = mean_free_time(n, material.diameter, material.mass, T0, g2, dim)
     t = np.asarray(finite("t", t), dtype=float)
     df = hcs_reduced(delta_of(material, T0), t / tauc0, variant, a2_0, dim)
     df.insert(0, "t", t)

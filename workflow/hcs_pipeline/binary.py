@@ -9,7 +9,8 @@ from theory import Material, collision_duration_exact, epsilon_exact, epsilon_se
 from .contact import contact_parameters, time_step
 from .liggghts import LiggghtsError, loop_timing, run_liggghts
 
-__all__ = ["binary_variables", "restitution_from_final_state", "run_binary", "sweep", "RESTITUTION_TOLERANCE"]
+__all__ = ["binary_variables", "restitution_from_final_state", "run_binary", "sweep", "timestep_summary",
+           "RESTITUTION_TOLERANCE"]
 
 #: LIGGGHTS's restitution must match the exact force law to this relative error over the speed range.
 RESTITUTION_TOLERANCE = 1e-3
@@ -72,3 +73,11 @@ def sweep(script, material, speeds, workdir, steps_per_collision=50, log=None):
     df["eps_series"] = epsilon_series(df["g"].to_numpy(), material)
     df["rel_err"] = df["eps_liggghts"] / df["eps_exact"] - 1
     return df[["g", "eps_liggghts", "eps_exact", "eps_series", "rel_err", "wall_s"]]
+
+
+def timestep_summary(sweeps):
+    """Per n_dt: the largest |rel_err| over the speeds, the LIGGGHTS wall time and the number of runs."""
+    study = pd.concat(sweeps)
+    return (study.assign(abs_rel_err=study["rel_err"].abs())
+            .groupby("steps_per_collision", as_index=False)
+            .agg(max_abs_rel_err=("abs_rel_err", "max"), liggghts_wall_s=("wall_s", "sum"), runs=("g", "size")))

@@ -4,14 +4,18 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from theory import (Material, collision_time, contact_value, dissipation_for_delta, delta,
-                    epsilon_exact, hertz_collision_time, temperature_from_thermal_speed)
+from theory import (Material, mean_free_time, contact_value, dissipation_for_delta, delta,
+                    epsilon_exact, hertz_contact_time, temperature_from_thermal_speed)
 from .contact import time_step
 from .initial_state import box_length
 from .moments import read_ensemble
 
 __all__ = ["ConfigError", "CaseSetup", "case_setup", "base_material", "binary_material", "binary_speeds",
-           "case_ensemble", "initial_temperature"]
+           "case_ensemble", "initial_temperature", "CASE_KEYS", "case_settings"]
+
+#: The global settings a case depends on: :func:`case_setup` reads these (and the case) and nothing else.
+CASE_KEYS = ("material", "initial_thermal_speed", "g_max_over_thermal_speed", "steps_per_collision",
+             "sampling_interval")
 
 
 class ConfigError(ValueError):
@@ -51,7 +55,7 @@ class CaseSetup:
     def collision_to_free_time(self):
         """Duration of a collision at the thermal speed over tau_c(0) (the theory wants << 1)."""
         v_T = (2 * self.T0 / self.material.mass) ** 0.5
-        return hertz_collision_time(v_T, self.material) / self.tauc0
+        return hertz_contact_time(v_T, self.material) / self.tauc0
 
     @property
     def initial_restitution(self):
@@ -70,7 +74,7 @@ def case_setup(config, case):
     phi = case["packing_fraction"]
     n = phi / (math.pi * material.diameter ** 3 / 6)
     g2 = float(contact_value(n, material.diameter))
-    tauc0 = float(collision_time(n, material.diameter, material.mass, T0, g2))
+    tauc0 = float(mean_free_time(n, material.diameter, material.mass, T0, g2))
     g_max = config["g_max_over_thermal_speed"] * config["initial_thermal_speed"]
     dt = time_step(material, g_max, config["steps_per_collision"])
     sample_every = max(1, round(config["sampling_interval"] * tauc0 / dt))
@@ -78,6 +82,12 @@ def case_setup(config, case):
     return CaseSetup(case["name"], material, T0, delta(material, T0), n, phi, g2, tauc0, dt, steps,
                      sample_every, box_length(case["particles"], material.diameter, phi),
                      case["particles"], case.get("a2_initial", 0.0))
+
+
+def case_settings(config, case):
+    """What one case depends on: :data:`CASE_KEYS` and the case itself (a rule's params, so that changing
+    any of it reruns the case; :func:`case_setup` accepts it in place of the whole config)."""
+    return {**{key: config[key] for key in CASE_KEYS}, "case": case}
 
 
 def case_ensemble(path, config, case):

@@ -6,7 +6,7 @@ when kn = (2/3) Y/(1-nu^2) and gamman = (3/2) A kn / M*.
 """
 from dataclasses import dataclass
 
-from theory import Material, hertz_collision_time
+from theory import Material, hertz_contact_time
 
 from math import pi, sqrt
 
@@ -49,7 +49,7 @@ def time_step(material: Material, g_max, steps_per_collision=50):
             or not steps_per_collision >= MIN_STEPS_PER_COLLISION:
         raise ValueError(f"steps_per_collision (n_dt) must be a number >= {MIN_STEPS_PER_COLLISION}, "
                          f"got {steps_per_collision!r}")
-    return hertz_collision_time(g_max, material) / steps_per_collision
+    return hertz_contact_time(g_max, material) / steps_per_collision
 
 
 def rayleigh_time(material: Material):

@@ -15,9 +15,11 @@ from theory.coefficients import table
 from .attribution import PARTS, summary_sentence
 from .binary import RESTITUTION_TOLERANCE
 from .compare import A2_Z_LIMIT, T_Z_LIMIT
+from .config import case_setup
 from theory.printed import compare_with_print
 
-__all__ = ["liggghts_version", "git_commit", "run_statistics", "theory_table", "errata_table", "build_report"]
+__all__ = ["liggghts_version", "git_commit", "run_statistics", "case_table", "theory_table", "errata_table",
+           "attribution_section", "build_report"]
 
 _CSS = """body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}
 table{border-collapse:collapse;margin:1em 0;font-size:0.85em}td,th{border:1px solid #bbb;padding:3px 6px}
@@ -50,6 +52,21 @@ def run_statistics(stats_paths, benchmark_paths):
                      "steps": stats["steps"], "ranks": stats["procs"], "liggghts_s": stats["wall_s"],
                      "job_s": job_s, "overhead_s": job_s - stats["wall_s"],
                      "particle_steps_per_s": stats["particle_steps_per_s"]})
+    return pd.DataFrame(rows)
+
+
+def case_table(config, ensembles):
+    """One row per case: its set-up and what was measured (``ensembles``: verified ensemble.csv frames)."""
+    rows = []
+    for case, ensemble in zip(config["cases"], ensembles):
+        setup = case_setup(config, case)
+        rows.append({"case": setup.name, "delta": setup.delta, "A [s]": setup.material.A,
+                     "packing fraction": setup.packing_fraction, "g2": setup.g2, "N": setup.particles,
+                     "seeds": len(case["seeds"]), "t_max [tau_c(0)]": case["t_max"], "dt [s]": setup.dt,
+                     "steps": setup.steps, "eps(v_T(0))": setup.initial_restitution,
+                     "collision / free time": setup.collision_to_free_time,
+                     "contact fraction": ensemble["contact_fraction"].mean(),
+                     "a2(0) measured": ensemble["a2"].iloc[0], "T/T0 at end": ensemble["T_over_T0"].iloc[-1]})
     return pd.DataFrame(rows)
 
 

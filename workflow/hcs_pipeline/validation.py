@@ -21,7 +21,7 @@ from pathlib import Path
 import yaml
 
 from theory import delta as delta_of
-from theory import hertz_collision_time
+from theory import hertz_contact_time
 from theory.moments import mu2_expansion_ratio
 from .config import ConfigError, base_material, case_setup, initial_temperature
 from .contact import rayleigh_time, RAYLEIGH_FRACTION
@@ -123,7 +123,7 @@ def min_steps_per_collision(config):
     """Smallest n_dt that passes LIGGGHTS's Rayleigh guard for this material (fix check/timestep/gran)."""
     material = base_material(config)
     g_max = config["g_max_over_thermal_speed"] * config["initial_thermal_speed"]
-    return hertz_collision_time(g_max, material) / (RAYLEIGH_FRACTION * rayleigh_time(material))
+    return hertz_contact_time(g_max, material) / (RAYLEIGH_FRACTION * rayleigh_time(material))
 
 
 def estimate_cost(config, setup, case):

@@ -14,6 +14,7 @@ from snakemake.exceptions import WorkflowError
 
 from hcs_pipeline.boltzmann import DSMC_LAWS
 from hcs_pipeline.config import ConfigError, binary_material, binary_speeds
+from hcs_pipeline.config import case_settings as settings_of_case
 from hcs_pipeline.liggghts import INPUT_FILES
 from hcs_pipeline.validation import duplicate_keys, preflight, validate_config
 
@@ -51,10 +52,8 @@ def seeds_of(case):
 
 
 def case_settings(wildcards):
-    """The configuration one case depends on (a params entry, so that changing any of it reruns the case)."""
-    keys = ("material", "initial_thermal_speed", "g_max_over_thermal_speed", "steps_per_collision",
-            "sampling_interval")
-    return {**{key: config[key] for key in keys}, "case": CASES[wildcards.case]}
+    """Params entry: the configuration one case depends on (hcs_pipeline.config.case_settings)."""
+    return settings_of_case(config, CASES[wildcards.case])
 
 
 def runs_of(pattern):
