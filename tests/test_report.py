@@ -9,7 +9,7 @@ from hcs_pipeline.report import errata_table, liggghts_version, run_statistics, 
 def test_errata_table_lists_every_erratum():
     df = errata_table()
     assert list(df.columns) == ["#", "where", "printed", "correct", "evidence"]
-    assert df["#"].tolist() == [f"E{i}" for i in range(1, 14)]
+    assert df["#"].tolist() == [f"E{i}" for i in range(1, 16)]
 
 
 def test_theory_table_flags_the_wrong_decimal():

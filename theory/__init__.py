@@ -1,19 +1,30 @@
 """Kinetic theory of granular gases of viscoelastic particles.
 
 An implementation of N. V. Brilliantov and T. Pöschel, "Hydrodynamics and
-transport coefficients for granular gases": the impact-speed dependent
-restitution coefficient, the homogeneous cooling state (numerical, adiabatic
-and linear theory) and the Navier-Stokes transport coefficients in 3D and 2D.
+transport coefficients for granular gases", Phys. Rev. E 67, 061304 (2003),
+doi:10.1103/PhysRevE.67.061304: the impact-speed dependent restitution
+coefficient, the homogeneous cooling state (numerical, adiabatic and linear
+theory) and the Navier-Stokes transport coefficients in 3D and 2D; and, beyond
+the paper, the same moment equations without the expansion in delta' and a DSMC
+of the Boltzmann equation, to say which approximation fails where.
+
+Equation labels (``Eq. label``) refer to the paper's LaTeX source;
+``theory/EQUATIONS.md`` lists each label with its number in the paper and the
+functions that use it.
 
 Modules
 -------
 collision     material constants, restitution coefficient, collision times, delta
 coefficients  C1, omega0, omega1, omega2, q0, a21, a22 and Table I, from closed forms
 moments       collision moments mu2, mu4 (Eqs. mu2A, eq:A)
-hcs           homogeneous cooling state T(t), a2(t)
+hcs           homogeneous cooling state T(t), a2(t) (and a3), every variant
 transport     eta, kappa, mu, zeta
 printed       the paper's printed decimals, for comparison
 derivation    every coefficient re-derived from its defining integrals (needs sympy)
+laws          restitution laws (exact, series, constant) of x = delta' g^(1/5)
+collision_quadrature  mu2, mu4, mu6 by quadrature, without the delta' expansion
+sonine        Sonine coefficients from moments, velocity samples with a given a2
+dsmc          DSMC of the homogeneous Boltzmann-Enskog equation
 
 The discrepancies found in the paper are listed in ``theory/ERRATA.md``.
 All quantities are SI; temperature is an energy (k_B = 1).

@@ -6,7 +6,7 @@ import sys
 import numpy as np
 import pandas as pd
 
-from .coefficients import TABLE_KEYS, table
+from .coefficients import TABLE_KEYS, label, table
 from .hcs import hcs_variants
 from .printed import PRINTED_CLOSED_FORM, compare_with_print
 
@@ -23,7 +23,7 @@ def _cmd_table(args):
     rows = []
     for key in TABLE_KEYS:
         text, ok = compare_with_print(args.dim, key, values[key])
-        rows.append({"quantity": key, "value": f"{values[key]:.6f}", "paper": text or "-",
+        rows.append({"quantity": label(key, args.dim), "value": f"{values[key]:.6f}", "paper": text or "-",
                      "agree": _verdict(ok)})
     print(f"Coefficients for d = {args.dim} (closed forms, corrected where the paper errs)")
     print(pd.DataFrame(rows).to_string(index=False))

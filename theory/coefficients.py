@@ -16,7 +16,7 @@ from math import gamma, pi, sqrt
 from ._checks import dimension
 
 __all__ = ["C1", "OMEGA0", "OMEGA1", "OMEGA2", "OMEGA2_2D", "Q0", "A21", "A22",
-           "A21_2D", "A22_2D", "Q0_2D", "table", "TABLE_KEYS"]
+           "A21_2D", "A22_2D", "Q0_2D", "table", "TABLE_KEYS", "label"]
 
 _S = sqrt(2 * pi)
 
@@ -130,3 +130,19 @@ def table(dim=3):
         common.update(omega2=OMEGA2_2D, q0=Q0_2D, a21=A21_2D, a22=A22_2D)
     common.update(_TABLE[dim])
     return {key: common[key] for key in TABLE_KEYS}
+
+
+#: The 2D entries of :func:`table` that are this package's analogues, not numbers of the paper.
+_NOT_IN_PAPER_2D = {"q0": "2D analogue, 3/2 of the paper's q0", "a21": "2D, derived", "a22": "2D, derived"}
+
+
+def label(key, dim=3):
+    """Name of a :func:`table` entry for display, saying when a 2D value is not the paper's.
+
+    Examples
+    --------
+    >>> label("q0", 2)
+    "q0 (2D analogue, 3/2 of the paper's q0)"
+    """
+    note = _NOT_IN_PAPER_2D.get(key) if dimension(dim) == 2 else None
+    return f"{key} ({note})" if note else key

@@ -255,6 +255,18 @@ def delta_prime(material, T):
     r"""Time-dependent dissipative parameter :math:`\delta' = A\alpha^{2/5}(2T/m)^{1/10}`, Eq. ``deltaprime``.
 
     Equal to :math:`\delta\,(2T/T_0)^{1/10}`, i.e. :math:`A\alpha^{2/5}v_T^{1/5}`.
+
+    Parameters
+    ----------
+    material : Material
+        Including the dissipative constant A.
+    T : float or array
+        Temperature [J], > 0.
+
+    Returns
+    -------
+    float or ndarray
+        :math:`\delta'` [-].
     """
     T = positive("T", T)
     return material.A * material.alpha ** 0.4 * (2 * T / material.mass) ** 0.1

@@ -74,7 +74,13 @@ def carnahan_starling(phi):
 
 
 def henderson(phi):
-    r"""Contact value :math:`g_2(\sigma) = (1-7\phi/16)/(1-\phi)^2` of hard disks (2D)."""
+    r"""Contact value :math:`g_2(\sigma) = (1-7\phi/16)/(1-\phi)^2` of hard disks (2D, Henderson 1975).
+
+    Parameters
+    ----------
+    phi : float or array
+        Area fraction, in [0, 1).
+    """
     phi = _packing("phi", phi)
     return (1 - 7 * phi / 16) / (1 - phi) ** 2
 
@@ -136,6 +142,16 @@ def tau0(delta):
 
     :math:`\tau_0/\tau_c(0) = 5/(16 q_0\delta)` (3D).  The second expression of
     Eq. ``tau0`` carries a spurious factor 3 (erratum E5).
+
+    Parameters
+    ----------
+    delta : float
+        Dissipative parameter :math:`\delta` (Eq. ``deltaprime``), > 0.
+
+    Returns
+    -------
+    float
+        :math:`\tau_0/\tau_c(0)` [-].
     """
     return 5 / (16 * Q0 * positive("delta", delta))
 
@@ -158,7 +174,15 @@ def a2_adiabatic(delta_prime, dim=3):
 
 
 def T_da2_dT(delta_prime, dim=3):
-    r""":math:`T\,\partial a_2/\partial T = \frac{1}{10}a_{21}\delta' + \frac15 a_{22}\delta'^2`, Eq. ``eq:Tda2dT``."""
+    r""":math:`T\,\partial a_2/\partial T = \frac{1}{10}a_{21}\delta' + \frac15 a_{22}\delta'^2`, Eq. ``eq:Tda2dT``.
+
+    Parameters
+    ----------
+    delta_prime : float or array
+        :math:`\delta'` [-], >= 0.
+    dim : int
+        2 or 3 (the 2D a21, a22 of ``theory.coefficients``).
+    """
     dp = non_negative("delta_prime", delta_prime)
     a21, a22 = _adiabatic_coefficients(dimension(dim))
     return a21 * dp / 10 + a22 * dp ** 2 / 5

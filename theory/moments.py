@@ -87,6 +87,15 @@ def mu2(delta_prime, a2, dim=3):
 def mu4(delta_prime, a2, dim=3):
     r"""Fourth collision moment :math:`\mu_4(\delta', a_2)`, Eq. ``mu2A``.
 
+    Parameters
+    ----------
+    delta_prime : float or array
+        :math:`\delta'` (Eq. ``deltaprime``) [-].
+    a2 : float or array
+        Second Sonine coefficient [-].
+    dim : int
+        2 or 3.
+
     Examples
     --------
     >>> round(float(mu4(0.0, 0.01)), 4)  # 4 sqrt(2 pi) a2 + sqrt(2 pi)/8 a2^2

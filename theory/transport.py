@@ -72,7 +72,20 @@ def viscosity(T, material, dim=3):
 
 
 def thermal_conductivity(T, material, dim=3):
-    r"""Thermal conductivity :math:`\kappa(T)`, Eqs. ``eq:kappa_fin`` (3D), ``eq:kappa_2D_visco`` (2D)."""
+    r"""Thermal conductivity :math:`\kappa(T)`, Eqs. ``eq:kappa_fin`` (3D), ``eq:kappa_2D_visco`` (2D).
+
+    Parameters
+    ----------
+    T : float or array
+        Temperature [J], > 0.
+    material : theory.collision.Material
+    dim : int
+
+    Returns
+    -------
+    float or ndarray
+        [1/(m s)] in 3D, [1/s] in 2D (heat flux per temperature gradient, :math:`k_B = 1`).
+    """
     return kappa0(T, material, dim) * _series(T, material, dim, "kappa1", "kappa2")
 
 

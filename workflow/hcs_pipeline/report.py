@@ -10,7 +10,7 @@ import pandas as pd
 import yaml
 
 import theory
-from theory.coefficients import table
+from theory.coefficients import label, table
 
 from .attribution import PARTS, summary_sentence
 from .binary import RESTITUTION_TOLERANCE
@@ -74,7 +74,7 @@ def theory_table(dim):
     rows = []
     for key, value in table(dim).items():
         text, ok = compare_with_print(dim, key, value)
-        rows.append({"quantity": key, "value": f"{value:.6f}", "paper": text or "-",
+        rows.append({"quantity": label(key, dim), "value": f"{value:.6f}", "paper": text or "-",
                      "agrees": {True: "yes", False: "no: erratum", None: "-"}[ok]})
     return pd.DataFrame(rows)
 
@@ -169,8 +169,11 @@ def build_report(*, config, warnings, cases, comparison, figures, restitution, r
               _img(restitution_png), _table(restitution, "{:.6g}"),
               "<p>Time-step study (dt = t_col / n_dt):</p>", _table(timestep)]
     parts += ["<h2>Theory coefficients (Table I and constants)</h2>",
-              "<p>Computed from closed forms and re-derived from the defining integrals "
-              "(<code>python -m theory derive</code>); 'paper' is the printed decimal.</p>",
+              "<p>Values from the closed forms of <code>theory.coefficients</code> (corrected where the paper errs); "
+              "'paper' is the printed decimal. The re-derivation of every coefficient from its defining integrals "
+              "(<code>python -m theory derive</code>) is not run by the pipeline; the test-suite checks that it "
+              "reproduces these values exactly. In 2D, q0, a21 and a22 are this package's 2D analogues (the paper's "
+              "linear theory is 3D; the 2D q0 is 3/2 of the paper's q0).</p>",
               "<h3>3D</h3>", _table(theory_table(3)), "<h3>2D</h3>", _table(theory_table(2)),
               "<h3>Errata of the paper (theory/ERRATA.md)</h3>", _table(errata_table())]
     totals = runs[["liggghts_s", "job_s"]].sum()
