@@ -1,4 +1,5 @@
 """Paths of the checkout under test (tests run its own code and its own LIGGGHTS inputs)."""
+
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -1,4 +1,5 @@
 """The split of DEM - paper into its parts, on constructed inputs where each part is known."""
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -10,8 +11,17 @@ S = np.linspace(0.0, 30.0, 121)
 
 
 def _curve(T_factor, a2, err=0.0, n_seeds=None):
-    df = pd.DataFrame({"t_over_tauc0": S, "T_over_T0": T_factor / (1 + S / 10) ** 2, "a2": a2 + 0 * S,
-                       "a3": 0 * S, "T_over_T0_err": err + 0 * S, "a2_err": err + 0 * S, "a3_err": err + 0 * S})
+    df = pd.DataFrame(
+        {
+            "t_over_tauc0": S,
+            "T_over_T0": T_factor / (1 + S / 10) ** 2,
+            "a2": a2 + 0 * S,
+            "a3": 0 * S,
+            "T_over_T0_err": err + 0 * S,
+            "a2_err": err + 0 * S,
+            "a3_err": err + 0 * S,
+        }
+    )
     if n_seeds:
         df["n_seeds"] = n_seeds
     return df
@@ -58,8 +68,9 @@ def test_times_and_sentence_flag_a_cancellation():
     row = attribution("c", dem, theory, _curve(1.0, 0.0, 0.001), _curve(1.05, 0.0, 0.001)).iloc[-1]
     text = summary_sentence(row, 0.1)
     assert "cancellation" in text and "-5 points from the series for epsilon(g)" in text
-    calm = attribution("c", dem, _theory((1.0, 0.0), (1.0, 0.0), (1.0, 0.0)), _curve(1.0, 0.0, 0.001),
-                       _curve(1.0, 0.0, 0.001)).iloc[-1]
+    calm = attribution(
+        "c", dem, _theory((1.0, 0.0), (1.0, 0.0), (1.0, 0.0)), _curve(1.0, 0.0, 0.001), _curve(1.0, 0.0, 0.001)
+    ).iloc[-1]
     assert "cancellation" not in summary_sentence(calm, 0.1)
 
 

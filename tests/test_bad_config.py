@@ -3,6 +3,7 @@
 One parametrised table, run through the validation entry point that the Snakefile calls
 (hcs_pipeline.validation.validate_config); a few go through 'snakemake -n' to show that no job ran.
 """
+
 import copy
 import json
 import subprocess
@@ -15,10 +16,18 @@ from snakemake.exceptions import WorkflowError
 from hcs_pipeline.config import ConfigError
 from hcs_pipeline.contact import MIN_STEPS_PER_COLLISION
 from hcs_pipeline.initial_state import MAX_PACKING_FRACTION
-from hcs_pipeline.validation import (DELTA_MAX, NAME_PATTERN, SCHEMA, duplicate_keys, min_steps_per_collision,
-                                     preflight, validate_config)
-from paths import ROOT
+from hcs_pipeline.validation import (
+    DELTA_MAX,
+    NAME_PATTERN,
+    SCHEMA,
+    duplicate_keys,
+    min_steps_per_collision,
+    preflight,
+    validate_config,
+)
 from theory.sonine import A2_RANGE
+
+from paths import ROOT
 
 BASE = {
     "material": {"youngs_modulus": 1e9, "poisson_ratio": 0.3, "density": 2500.0, "diameter": 1e-3},
@@ -34,6 +43,7 @@ def _set(path, value):
         for key in keys:
             target = target.setdefault(key, {}) if isinstance(key, str) else target[key]
         target[last] = value
+
     return mutate
 
 
@@ -51,8 +61,10 @@ BAD = {
     "NaN sampling interval": (_set(["sampling_interval"], NAN), ["sampling_interval", "nan"]),
     "inf thermal speed": (_set(["initial_thermal_speed"], INF), ["initial_thermal_speed", "inf"]),
     "NaN a2_initial": (_case(a2_initial=NAN), ["cases[0].a2_initial", "nan"]),
-    "NaN in the time-step study": (_set(["binary_collisions", "timestep_study"], [25, NAN]),
-                                   ["binary_collisions.timestep_study[1]", "nan"]),
+    "NaN in the time-step study": (
+        _set(["binary_collisions", "timestep_study"], [25, NAN]),
+        ["binary_collisions.timestep_study[1]", "nan"],
+    ),
     "inf budget": (_set(["budget", "memory_gb"], INF), ["budget.memory_gb", "inf"]),
     # types and ranges (schema)
     "string modulus": (_set(["material", "youngs_modulus"], "1.0e9"), ["youngs_modulus", "'1.0e9'"]),
@@ -62,7 +74,7 @@ BAD = {
     "negative density": (_set(["material", "density"], -1.0), ["density", "-1.0"]),
     "thermal speed 1 km/s": (_set(["initial_thermal_speed"], 1000.0), ["initial_thermal_speed", "1000.0"]),
     "one particle": (_case(particles=1), ["particles", "1 is less than the minimum of 2"]),
-    "1e8 particles": (_case(particles=10 ** 8), ["particles", "100000000"]),
+    "1e8 particles": (_case(particles=10**8), ["particles", "100000000"]),
     "fractional particles": (_case(particles=300.5), ["particles", "300.5"]),
     "dense packing": (_case(packing_fraction=MAX_PACKING_FRACTION + 0.01), ["packing_fraction", "0.31"]),
     "zero packing": (_case(packing_fraction=0.0), ["packing_fraction", "0.0"]),
@@ -87,20 +99,28 @@ BAD = {
     "name with a semicolon": (_case(name="x;rm"), ["name", "'x;rm'"]),
     # cross-field and physics (check_config)
     "duplicate names": (lambda c: c["cases"].append(copy.deepcopy(c["cases"][0])), ["cases", "duplicate name 'a'"]),
-    "A beyond delta 0.6": (lambda c: (c["cases"][0].pop("delta"), c["cases"][0].update(A=1e-4)),
-                           ["cases[0] (a): A = 0.0001", "delta = "]),
+    "A beyond delta 0.6": (
+        lambda c: (c["cases"][0].pop("delta"), c["cases"][0].update(A=1e-4)),
+        ["cases[0] (a): A = 0.0001", "delta = "],
+    ),
     "n_dt below the Rayleigh guard": (_set(["steps_per_collision"], 10), ["steps_per_collision = 10", "13.54"]),
     "box too small": (_case(particles=2), ["particles = 2", "packing_fraction = 0.05"]),
     "t_max shorter than two samples": (_case(t_max=0.3), ["t_max = 0.3", "sampling intervals"]),
-    "more steps than LIGGGHTS counts": (lambda c: (c.update(steps_per_collision=5000), c["cases"][0].update(t_max=9000)),
-                                        ["t_max = 9000", "steps"]),
-    "too many samples": (lambda c: (c.update(sampling_interval=0.001), c["cases"][0].update(t_max=200)),
-                         ["sampling_interval = 0.001", "samples"]),
+    "more steps than LIGGGHTS counts": (
+        lambda c: (c.update(steps_per_collision=5000), c["cases"][0].update(t_max=9000)),
+        ["t_max = 9000", "steps"],
+    ),
+    "too many samples": (
+        lambda c: (c.update(sampling_interval=0.001), c["cases"][0].update(t_max=200)),
+        ["sampling_interval = 0.001", "samples"],
+    ),
     "too many VTK files": (_set(["vtk_every"], 1), ["vtk_every = 1", "VTK files"]),
     "memory beyond the budget": (_case(particles=5_000_000), ["particles = 5000000", "budget.memory_gb = 4.0"]),
     "tiny packing, huge box": (_case(packing_fraction=1e-7), ["packing_fraction = 1e-07", "GB"]),
-    "speed range reversed": (lambda c: c.setdefault("binary_collisions", {}).update(speed_min=6.0),
-                             ["speed_min (6.0)", "speed_max"]),
+    "speed range reversed": (
+        lambda c: c.setdefault("binary_collisions", {}).update(speed_min=6.0),
+        ["speed_min (6.0)", "speed_max"],
+    ),
     "windows reversed": (_set(["comparison", "early_window"], 30.0), ["early_window (30.0)", "late_window_start"]),
 }
 
@@ -126,11 +146,17 @@ def test_schema_bounds_are_the_code_constants():
     case = schema["properties"]["cases"]["items"]["properties"]
     assert case["packing_fraction"]["maximum"] == MAX_PACKING_FRACTION
     assert (case["a2_initial"]["minimum"], case["a2_initial"]["maximum"]) == A2_RANGE
-    assert case["delta"]["maximum"] == DELTA_MAX == schema["properties"]["binary_collisions"]["properties"]["delta"]["maximum"]
+    assert (
+        case["delta"]["maximum"]
+        == DELTA_MAX
+        == schema["properties"]["binary_collisions"]["properties"]["delta"]["maximum"]
+    )
     assert case["name"]["pattern"] == f"^{NAME_PATTERN}$"
     assert schema["properties"]["steps_per_collision"]["minimum"] == MIN_STEPS_PER_COLLISION
-    assert (schema["properties"]["binary_collisions"]["properties"]["timestep_study"]["items"]["minimum"]
-            == MIN_STEPS_PER_COLLISION)
+    assert (
+        schema["properties"]["binary_collisions"]["properties"]["timestep_study"]["items"]["minimum"]
+        == MIN_STEPS_PER_COLLISION
+    )
 
 
 def test_default_material_needs_14_steps_per_collision():
@@ -162,16 +188,32 @@ def test_preflight(tmp_path, monkeypatch):
         preflight(config, tmp_path / "results")
 
 
-@pytest.mark.parametrize("name", ["NaN delta", "name with a newline", "n_dt below the Rayleigh guard",
-                                  "memory beyond the budget"])
+@pytest.mark.parametrize(
+    "name", ["NaN delta", "name with a newline", "n_dt below the Rayleigh guard", "memory beyond the budget"]
+)
 def test_snakemake_refuses_before_any_job(tmp_path, name):
     mutate, fragments = BAD[name]
     config = copy.deepcopy(BASE)
     mutate(config)
     path = tmp_path / "bad.json"
     path.write_text(json.dumps(config, allow_nan=True))
-    proc = subprocess.run([sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"), "--directory",
-                           str(tmp_path), "--configfile", str(path), "--cores", "1"], capture_output=True, text=True)
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "snakemake",
+            "--snakefile",
+            str(ROOT / "Snakefile"),
+            "--directory",
+            str(tmp_path),
+            "--configfile",
+            str(path),
+            "--cores",
+            "1",
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert proc.returncode != 0
     assert fragments[0] in proc.stderr + proc.stdout
     assert not (tmp_path / "results").exists() and not (tmp_path / "logs").exists()

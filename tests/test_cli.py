@@ -1,4 +1,5 @@
 """python -m theory: table, hcs, derive."""
+
 import json
 import subprocess
 import sys
@@ -10,14 +11,33 @@ import pytest
 from theory.cli import main
 from theory.coefficients import TABLE_KEYS, table
 
-REQUIRED = {"C1", "omega0", "omega1", "omega2", "q0", "a21", "a22", "eta1", "eta2",
-            "kappa1", "kappa2", "mu1", "mu2", "zeta1", "zeta2"}
+REQUIRED = {
+    "C1",
+    "omega0",
+    "omega1",
+    "omega2",
+    "q0",
+    "a21",
+    "a22",
+    "eta1",
+    "eta2",
+    "kappa1",
+    "kappa2",
+    "mu1",
+    "mu2",
+    "zeta1",
+    "zeta2",
+}
 
 
 @pytest.mark.parametrize("dim", [2, 3])
 def test_table_json_as_subprocess(dim):
-    out = subprocess.run([sys.executable, "-m", "theory", "table", "--dim", str(dim), "--json"],
-                         check=True, capture_output=True, text=True).stdout
+    out = subprocess.run(
+        [sys.executable, "-m", "theory", "table", "--dim", str(dim), "--json"],
+        check=True,
+        capture_output=True,
+        text=True,
+    ).stdout
     values = json.loads(out)
     assert REQUIRED <= set(values)
     assert values == pytest.approx(table(dim))
@@ -34,10 +54,22 @@ def test_hcs_csv(tmp_path):
     path = tmp_path / "hcs.csv"
     assert main(["hcs", "--delta", "0.1", "--t-max", "100", "--points", "11", "--csv", str(path)]) == 0
     df = pd.read_csv(path)
-    assert list(df.columns) == ["t_over_tauc0", "T_over_T0_numerical", "a2_numerical",
-                                "T_over_T0_adiabatic", "a2_adiabatic", "T_over_T0_linear", "a2_linear",
-                                "T_over_T0_sonine_exact", "a2_sonine_exact", "T_over_T0_sonine_series",
-                                "a2_sonine_series", "T_over_T0_sonine3_exact", "a2_sonine3_exact", "a3_sonine3_exact"]
+    assert list(df.columns) == [
+        "t_over_tauc0",
+        "T_over_T0_numerical",
+        "a2_numerical",
+        "T_over_T0_adiabatic",
+        "a2_adiabatic",
+        "T_over_T0_linear",
+        "a2_linear",
+        "T_over_T0_sonine_exact",
+        "a2_sonine_exact",
+        "T_over_T0_sonine_series",
+        "a2_sonine_series",
+        "T_over_T0_sonine3_exact",
+        "a2_sonine3_exact",
+        "a3_sonine3_exact",
+    ]
     assert df["t_over_tauc0"].iloc[-1] == 100 and len(df) == 11
     assert df["T_over_T0_numerical"].iloc[0] == 1.0
 
@@ -82,15 +114,24 @@ def test_dsmc_csv(tmp_path, capsys):
     assert "collisions" in capsys.readouterr().err
 
 
-@pytest.mark.parametrize("args, message", [
-    (["--law", "constant"], "the constant law needs epsilon"),
-    (["--law", "exact", "--epsilon", "0.9"], "--epsilon is for --law constant only"),
-    (["--law", "constant", "--epsilon", "1.2"], "epsilon must lie in [0, 1]"),
-    (["--particles", "1"], "particles must be an integer >= 2"),
-    (["--seeds", "0"], "--seeds must be >= 1"),
-    (["--delta", "-0.1"], "delta must be >= 0"),
-])
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["--law", "constant"], "the constant law needs epsilon"),
+        (["--law", "exact", "--epsilon", "0.9"], "--epsilon is for --law constant only"),
+        (["--law", "constant", "--epsilon", "1.2"], "epsilon must lie in [0, 1]"),
+        (["--particles", "1"], "particles must be an integer >= 2"),
+        (["--seeds", "0"], "--seeds must be >= 1"),
+        (["--delta", "-0.1"], "delta must be >= 0"),
+    ],
+)
 def test_dsmc_bad_arguments(args, message, capsys):
-    assert main(["dsmc", "--t-max", "1", "--particles", "100", *args] if "--particles" not in args
-                else ["dsmc", "--t-max", "1", *args]) == 2
+    assert (
+        main(
+            ["dsmc", "--t-max", "1", "--particles", "100", *args]
+            if "--particles" not in args
+            else ["dsmc", "--t-max", "1", *args]
+        )
+        == 2
+    )
     assert message in capsys.readouterr().err

@@ -1,13 +1,23 @@
 """Collision model: material constants, restitution coefficient, collision time, delta."""
+
 import math
 
 import numpy as np
 import pytest
 
-from theory import Material, delta, delta_prime, dissipation_for_delta, epsilon_exact, epsilon_series
-from theory import hertz_contact_time, temperature_from_thermal_speed, thermal_speed
+from theory import (
+    Material,
+    collision_duration_exact,
+    delta,
+    delta_prime,
+    dissipation_for_delta,
+    epsilon_exact,
+    epsilon_series,
+    hertz_contact_time,
+    temperature_from_thermal_speed,
+    thermal_speed,
+)
 from theory.coefficients import C1
-from theory import collision_duration_exact
 
 GLASS = Material(63e9, 0.23, 2500.0, 1e-3, 2e-8)
 
@@ -16,29 +26,29 @@ def test_material_constants():
     m = GLASS
     assert m.mass == pytest.approx(2500 * math.pi * 1e-9 / 6, rel=1e-14)
     # rho_H = (2/3) Y sqrt(R_eff) / (1 - nu^2), R_eff = sigma/4
-    assert m.rho_hertz == pytest.approx(2 / 3 * 63e9 * math.sqrt(2.5e-4) / (1 - 0.23 ** 2), rel=1e-14)
+    assert m.rho_hertz == pytest.approx(2 / 3 * 63e9 * math.sqrt(2.5e-4) / (1 - 0.23**2), rel=1e-14)
     # alpha = (3/2)^(3/2) Y sqrt(R_eff) / (m_eff (1 - nu^2)) = (3/2)^(5/2) rho_H / m_eff
-    assert m.alpha == pytest.approx(1.5 ** 2.5 * m.rho_hertz / m.effective_mass, rel=1e-14)
+    assert m.alpha == pytest.approx(1.5**2.5 * m.rho_hertz / m.effective_mass, rel=1e-14)
 
 
 def test_exact_epsilon_approaches_series_with_cubic_difference():
     # x = A alpha^(2/5) g^(1/5); halving x must shrink |eps_exact - eps_series| eightfold
     material = Material(1e9, 0.3, 2500.0, 0.01, 1.0)
     xs = np.array([0.04, 0.02, 0.01])
-    g = (xs / (material.A * material.alpha ** 0.4)) ** 5
+    g = (xs / (material.A * material.alpha**0.4)) ** 5
     diff = np.abs(epsilon_exact(g, material) - epsilon_series(g, material))
     ratios = diff[:-1] / diff[1:]
     assert ratios == pytest.approx([8.0, 8.0], rel=0.06)
-    assert np.all(diff / xs ** 3 < 1.0)
+    assert np.all(diff / xs**3 < 1.0)
 
 
 def test_exact_epsilon_first_order_coefficient_is_C1():
     # (1 - eps)/x -> C1 as x -> 0 (Eq. epsilon); the correction is -(3/5) C1^2 x
     material = Material(1e9, 0.3, 2500.0, 0.01, 1.0)
     x = 1e-4
-    g = (x / (material.A * material.alpha ** 0.4)) ** 5
+    g = (x / (material.A * material.alpha**0.4)) ** 5
     estimate = (1 - epsilon_exact(g, material)) / x
-    assert estimate == pytest.approx(C1 - 0.6 * C1 ** 2 * x, rel=1e-6)
+    assert estimate == pytest.approx(C1 - 0.6 * C1**2 * x, rel=1e-6)
 
 
 def test_epsilon_vectorised_and_elastic_limit():
@@ -55,18 +65,19 @@ def test_hertz_time_matches_elastic_collision_duration():
         assert collision_duration_exact(g, elastic) == pytest.approx(hertz_contact_time(g, elastic), rel=1e-8)
     # t_H ~ 3.218 (m_eff / rho_H)^(2/5) g^(-1/5)
     assert hertz_contact_time(1.0, elastic) == pytest.approx(
-        3.2181 * (elastic.effective_mass / elastic.rho_hertz) ** 0.4, rel=1e-4)
+        3.2181 * (elastic.effective_mass / elastic.rho_hertz) ** 0.4, rel=1e-4
+    )
 
 
 def test_delta_and_delta_prime():
     T0 = temperature_from_thermal_speed(0.5, GLASS.mass)
     assert thermal_speed(T0, GLASS.mass) == pytest.approx(0.5)
     d = delta(GLASS, T0)
-    assert delta_prime(GLASS, T0) == pytest.approx(2 ** 0.1 * d, rel=1e-14)
+    assert delta_prime(GLASS, T0) == pytest.approx(2**0.1 * d, rel=1e-14)
     # delta' = delta (2T/T0)^(1/10)
     assert delta_prime(GLASS, T0 / 7) == pytest.approx(d * (2 / 7) ** 0.1, rel=1e-14)
     # delta'(T) = A alpha^(2/5) v_T^(1/5): the restitution parameter at the thermal speed
-    assert delta_prime(GLASS, T0) == pytest.approx(GLASS.A * GLASS.alpha ** 0.4 * 0.5 ** 0.2, rel=1e-14)
+    assert delta_prime(GLASS, T0) == pytest.approx(GLASS.A * GLASS.alpha**0.4 * 0.5**0.2, rel=1e-14)
 
 
 def test_dissipation_for_delta_round_trip():
@@ -76,11 +87,21 @@ def test_dissipation_for_delta_round_trip():
         assert delta(GLASS.with_A(A), T0) == pytest.approx(target, rel=1e-13)
 
 
-@pytest.mark.parametrize("field, value", [
-    ("youngs_modulus", 0.0), ("youngs_modulus", -1.0), ("youngs_modulus", float("nan")),
-    ("poisson_ratio", 0.5), ("poisson_ratio", -1.0), ("poisson_ratio", float("inf")),
-    ("density", 0.0), ("diameter", -1e-3), ("A", -1e-9), ("A", float("nan")),
-])
+@pytest.mark.parametrize(
+    "field, value",
+    [
+        ("youngs_modulus", 0.0),
+        ("youngs_modulus", -1.0),
+        ("youngs_modulus", float("nan")),
+        ("poisson_ratio", 0.5),
+        ("poisson_ratio", -1.0),
+        ("poisson_ratio", float("inf")),
+        ("density", 0.0),
+        ("diameter", -1e-3),
+        ("A", -1e-9),
+        ("A", float("nan")),
+    ],
+)
 def test_bad_material_names_field_and_value(field, value):
     kwargs = dict(youngs_modulus=1e9, poisson_ratio=0.3, density=2500.0, diameter=0.01, A=1e-6)
     kwargs[field] = value
@@ -88,14 +109,17 @@ def test_bad_material_names_field_and_value(field, value):
         Material(**kwargs)
 
 
-@pytest.mark.parametrize("call, name", [
-    (lambda: epsilon_exact(0.0, GLASS), "g"),
-    (lambda: epsilon_series(-1.0, GLASS), "g"),
-    (lambda: hertz_contact_time(float("nan"), GLASS), "g"),
-    (lambda: delta(GLASS, 0.0), "T0"),
-    (lambda: delta_prime(GLASS, -1.0), "T"),
-    (lambda: dissipation_for_delta(-0.1, GLASS, 1.0), "delta"),
-])
+@pytest.mark.parametrize(
+    "call, name",
+    [
+        (lambda: epsilon_exact(0.0, GLASS), "g"),
+        (lambda: epsilon_series(-1.0, GLASS), "g"),
+        (lambda: hertz_contact_time(float("nan"), GLASS), "g"),
+        (lambda: delta(GLASS, 0.0), "T0"),
+        (lambda: delta_prime(GLASS, -1.0), "T"),
+        (lambda: dissipation_for_delta(-0.1, GLASS, 1.0), "delta"),
+    ],
+)
 def test_bad_arguments_name_the_argument(call, name):
     with pytest.raises(ValueError, match=rf"^{name} must"):
         call()

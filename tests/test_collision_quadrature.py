@@ -1,10 +1,11 @@
 """Collision moments by quadrature, restitution laws, and the HCS variants without the delta' expansion."""
+
 import math
 
 import numpy as np
 import pytest
 
-from theory import epsilon_exact, Material
+from theory import Material, epsilon_exact
 from theory.collision_quadrature import MomentTable, moment_basis, mu, sonine_moment_matrix
 from theory.hcs import _moment_ode, hcs_reduced
 from theory.laws import X_MAX, ConstantLaw, ExactLaw, SeriesLaw, restitution_law
@@ -16,7 +17,7 @@ S = math.sqrt(2 * math.pi)
 def test_exact_law_interpolates_the_collision_ode():
     m = Material(1e9, 0.3, 2500.0, 1e-3, 3e-6)
     g = np.geomspace(1e-3, 30.0, 9)
-    x = m.A * m.alpha ** 0.4 * g ** 0.2
+    x = m.A * m.alpha**0.4 * g**0.2
     assert ExactLaw().epsilon(x) == pytest.approx(epsilon_exact(g, m), abs=1e-10)
     with pytest.raises(ValueError, match="x = delta' g"):
         ExactLaw().epsilon(X_MAX * 1.01)
@@ -26,8 +27,9 @@ def test_exact_law_interpolates_the_collision_ode():
 def test_constant_law_mu2_closed_form(eps):
     # Brilliantov & Poeschel, Kinetic Theory of Granular Gases (2004): mu2 = sqrt(2 pi)(1-e^2)(1 + 3a2/16 + 9a2^2/1024)
     for a2 in (-0.1, 0.0, 0.2):
-        assert mu(2, 0.0, a2, ConstantLaw(eps)) == pytest.approx(S * (1 - eps ** 2) * (1 + 3 * a2 / 16 + 9 * a2 ** 2 / 1024),
-                                                                 abs=1e-13)
+        assert mu(2, 0.0, a2, ConstantLaw(eps)) == pytest.approx(
+            S * (1 - eps**2) * (1 + 3 * a2 / 16 + 9 * a2**2 / 1024), abs=1e-13
+        )
 
 
 @pytest.mark.parametrize("dim", [2, 3])
@@ -39,7 +41,7 @@ def test_constant_law_adiabatic_a2_is_van_noije_ernst(dim, eps):
     m20, m21 = M2[0, 0], M2[0, 1] + M2[1, 0]
     m40, m41 = M4[0, 0], M4[0, 1] + M4[1, 0]
     a2 = (m40 - (dim + 2) * m20) / ((dim + 2) * (m20 + m21) - m41)
-    vne = 16 * (1 - eps) * (1 - 2 * eps ** 2) / (9 + 24 * dim - eps * (41 - 8 * dim) + 30 * eps ** 2 * (1 - eps))
+    vne = 16 * (1 - eps) * (1 - 2 * eps**2) / (9 + 24 * dim - eps * (41 - 8 * dim) + 30 * eps**2 * (1 - eps))
     assert a2 == pytest.approx(vne, rel=1e-12)
 
 

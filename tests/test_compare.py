@@ -1,4 +1,5 @@
 """Theory on the simulation grid, comparison statistics and verdicts."""
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -8,10 +9,16 @@ from theory.hcs import VARIANTS
 
 
 def _ensemble(theory, variant, T_shift=0.0, a2_shift=0.0, n_seeds=4):
-    return pd.DataFrame({
-        "t_over_tauc0": theory["t_over_tauc0"],
-        "T_over_T0": theory[f"T_over_T0_{variant}"] * (1 + T_shift), "T_over_T0_err": 1e-3,
-        "a2": theory[f"a2_{variant}"] + a2_shift, "a2_err": 0.005, "n_seeds": n_seeds})
+    return pd.DataFrame(
+        {
+            "t_over_tauc0": theory["t_over_tauc0"],
+            "T_over_T0": theory[f"T_over_T0_{variant}"] * (1 + T_shift),
+            "T_over_T0_err": 1e-3,
+            "a2": theory[f"a2_{variant}"] + a2_shift,
+            "a2_err": 0.005,
+            "n_seeds": n_seeds,
+        }
+    )
 
 
 def test_predict_columns_and_initial_values():

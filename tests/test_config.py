@@ -1,4 +1,5 @@
 """Configuration: schema (types, ranges, defaults) and the cross-field checks, each bad input named."""
+
 import copy
 
 import pytest
@@ -7,6 +8,7 @@ from snakemake.utils import validate
 
 from hcs_pipeline.config import CASE_KEYS, ConfigError, case_settings, case_setup
 from hcs_pipeline.validation import SCHEMA, check_config
+
 from paths import ROOT
 
 SCHEMA = str(SCHEMA)
@@ -15,8 +17,7 @@ SCHEMA = str(SCHEMA)
 def valid_config():
     config = {
         "material": {"youngs_modulus": 1e9, "poisson_ratio": 0.3, "density": 2500.0, "diameter": 1e-3},
-        "cases": [{"name": "a", "delta": 0.1, "packing_fraction": 0.05, "particles": 300, "seeds": [1, 2],
-                   "t_max": 5}],
+        "cases": [{"name": "a", "delta": 0.1, "packing_fraction": 0.05, "particles": 300, "seeds": [1, 2], "t_max": 5}],
     }
     validate(config, SCHEMA)
     return config
@@ -46,21 +47,24 @@ def _schema_error(mutate):
     return str(info.value) + str(getattr(info.value, "args", ""))
 
 
-@pytest.mark.parametrize("mutate, fragment", [
-    (lambda c: c["material"].pop("density"), "'density' is a required property"),
-    (lambda c: c["material"].update(youngs_modulus="1.0e9"), "'1.0e9' is not of type 'number'"),
-    (lambda c: c["material"].update(poisson_ratio=0.5), "poisson_ratio"),
-    (lambda c: c["cases"][0].update(particles=1), "1 is less than the minimum of 2"),
-    (lambda c: c["cases"][0].update(packing_fraction=0.0), "packing_fraction"),
-    (lambda c: c["cases"][0].update(packing_fraction=0.45), "0.45 is greater than the maximum of 0.3"),
-    (lambda c: c["cases"][0].update(delta=-0.1), "-0.1 is less than the minimum of 0"),
-    (lambda c: c["cases"][0].update(seeds=[1, 1]), "has non-unique elements"),
-    (lambda c: c["cases"][0].update(name="a b;shell"), "does not match"),
-    (lambda c: c["cases"][0].update(A=1e-7), "is valid under each of"),
-    (lambda c: c["cases"][0].pop("delta"), "is not valid under any of the given schemas"),
-    (lambda c: c.update(steps_per_collision=5), "5 is less than the minimum of 10"),
-    (lambda c: c["cases"][0].update(tmax=3), "Additional properties are not allowed ('tmax' was unexpected)"),
-])
+@pytest.mark.parametrize(
+    "mutate, fragment",
+    [
+        (lambda c: c["material"].pop("density"), "'density' is a required property"),
+        (lambda c: c["material"].update(youngs_modulus="1.0e9"), "'1.0e9' is not of type 'number'"),
+        (lambda c: c["material"].update(poisson_ratio=0.5), "poisson_ratio"),
+        (lambda c: c["cases"][0].update(particles=1), "1 is less than the minimum of 2"),
+        (lambda c: c["cases"][0].update(packing_fraction=0.0), "packing_fraction"),
+        (lambda c: c["cases"][0].update(packing_fraction=0.45), "0.45 is greater than the maximum of 0.3"),
+        (lambda c: c["cases"][0].update(delta=-0.1), "-0.1 is less than the minimum of 0"),
+        (lambda c: c["cases"][0].update(seeds=[1, 1]), "has non-unique elements"),
+        (lambda c: c["cases"][0].update(name="a b;shell"), "does not match"),
+        (lambda c: c["cases"][0].update(A=1e-7), "is valid under each of"),
+        (lambda c: c["cases"][0].pop("delta"), "is not valid under any of the given schemas"),
+        (lambda c: c.update(steps_per_collision=5), "5 is less than the minimum of 10"),
+        (lambda c: c["cases"][0].update(tmax=3), "Additional properties are not allowed ('tmax' was unexpected)"),
+    ],
+)
 def test_schema_rejects(mutate, fragment):
     assert fragment in _schema_error(mutate)
 
@@ -115,6 +119,7 @@ def test_case_setup_reads_only_the_case_keys():
         def __getitem__(self, key):
             self.read.add(key)
             return super().__getitem__(key)
+
     config = valid_config()
     recorder = Recorder(config)
     full = case_setup(recorder, config["cases"][0])

@@ -1,4 +1,5 @@
 """DSMC of the homogeneous Boltzmann equation: exact bookkeeping, known limits, step and N independence."""
+
 import math
 
 import numpy as np
@@ -12,7 +13,7 @@ from theory.laws import ConstantLaw, ExactLaw, SeriesLaw
 
 def _vne(eps, dim):
     # van Noije & Ernst (1998), first Sonine approximation of the HCS a2 for constant restitution
-    return 16 * (1 - eps) * (1 - 2 * eps ** 2) / (9 + 24 * dim - eps * (41 - 8 * dim) + 30 * eps ** 2 * (1 - eps))
+    return 16 * (1 - eps) * (1 - 2 * eps**2) / (9 + 24 * dim - eps * (41 - 8 * dim) + 30 * eps**2 * (1 - eps))
 
 
 def _second_sonine(eps, s, dim):
@@ -30,7 +31,7 @@ def test_collision_rule_conserves_momentum_and_removes_the_normal_energy():
     assert w1 + w2 == pytest.approx(v1 + v2, abs=1e-15)
     assert (w1 - w2) @ e == pytest.approx(0.7 * g, rel=1e-14)  # normal relative speed reversed, times eps
     loss = 0.5 * (v1 @ v1 + v2 @ v2 - w1 @ w1 - w2 @ w2)
-    assert loss == pytest.approx(0.25 * (1 - 0.7 ** 2) * g ** 2, rel=1e-13)  # (m/4)(1 - eps^2) g^2
+    assert loss == pytest.approx(0.25 * (1 - 0.7**2) * g**2, rel=1e-13)  # (m/4)(1 - eps^2) g^2
     with pytest.raises(ValueError, match="not approaching"):
         dsmc.collide(v2, v1, e, 0.7)
 
@@ -70,7 +71,7 @@ def test_constant_restitution_haff_law_and_a2_plateau(dim, eps):
     # in 3D and sqrt(pi/2)(1-eps^2)(1 + 3a2/16) in 2D (van Noije & Ernst 1998), at the VNE a2
     a_vne = _vne(eps, dim)
     k = math.sqrt(2 * math.pi) / (2 * math.pi ** (dim / 2) / math.gamma(dim / 2))
-    mu2 = math.sqrt(2 * math.pi) * (1 - eps ** 2) * (1 + 3 * a_vne / 16) * (1 if dim == 3 else 0.5)
+    mu2 = math.sqrt(2 * math.pi) * (1 - eps**2) * (1 + 3 * a_vne / 16) * (1 if dim == 3 else 0.5)
     haff = (1 + s * k * mu2 / dim) ** -2
     late = s >= 5
     T, T_err = ens["T_over_T0"].to_numpy(), ens["T_over_T0_err"].to_numpy()
@@ -79,7 +80,7 @@ def test_constant_restitution_haff_law_and_a2_plateau(dim, eps):
     plateau = ens.loc[ens["t_over_tauc0"] >= 10, "a2"].mean()
     err = ens.loc[ens["t_over_tauc0"] >= 10, "a2_err"].mean()
     assert abs(plateau - a2_2[-1]) < 0.05 * abs(a2_2[-1]) + 4 * err  # second Sonine: a few %
-    assert abs(plateau - a_vne) < 0.15 * abs(a_vne) + 4 * err          # first Sonine: up to ~10 %
+    assert abs(plateau - a_vne) < 0.15 * abs(a_vne) + 4 * err  # first Sonine: up to ~10 %
 
 
 def test_result_does_not_depend_on_the_step():
@@ -111,15 +112,18 @@ def test_reproducible_from_seed_and_n():
     assert a.equals(b) and not a.equals(c)
 
 
-@pytest.mark.parametrize("kwargs, message", [
-    (dict(particles=1), "particles must be an integer >= 2"),
-    (dict(particles=2.5), "particles must be an integer >= 2"),
-    (dict(t_max=-1.0), "t_max must be > 0"),
-    (dict(delta=float("nan")), "delta must be finite"),
-    (dict(law="exact"), "law must be a theory.laws law"),
-    (dict(dim=4), "dim must be 2 or 3"),
-    (dict(a2_0=0.9), "a2_initial must lie in"),
-])
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        (dict(particles=1), "particles must be an integer >= 2"),
+        (dict(particles=2.5), "particles must be an integer >= 2"),
+        (dict(t_max=-1.0), "t_max must be > 0"),
+        (dict(delta=float("nan")), "delta must be finite"),
+        (dict(law="exact"), "law must be a theory.laws law"),
+        (dict(dim=4), "dim must be 2 or 3"),
+        (dict(a2_0=0.9), "a2_initial must lie in"),
+    ],
+)
 def test_bad_arguments(kwargs, message):
     args = dict(delta=0.1, t_max=1.0, particles=100, seed=1, law=ExactLaw())
     args.update(kwargs)

@@ -1,4 +1,5 @@
 """theory/EQUATIONS.md is current: regenerated from the paper and the package, it is unchanged."""
+
 import importlib.util
 
 import pytest

@@ -1,4 +1,5 @@
 """Homogeneous cooling state: ODE, adiabatic approximation and linear theory."""
+
 import math
 
 import numpy as np
@@ -7,8 +8,17 @@ from scipy.integrate import solve_ivp
 
 from theory import Material, hcs_reduced, homogeneous_cooling, tau0, temperature_from_thermal_speed
 from theory.coefficients import A21, A22, OMEGA0, Q0
-from theory.hcs import (T_da2_dT, T_dzeta_dT, a2_adiabatic, carnahan_starling, mean_free_time,
-                        contact_value, cooling_rate, henderson, packing_fraction)
+from theory.hcs import (
+    T_da2_dT,
+    T_dzeta_dT,
+    a2_adiabatic,
+    carnahan_starling,
+    contact_value,
+    cooling_rate,
+    henderson,
+    mean_free_time,
+    packing_fraction,
+)
 
 
 def test_linear_theory_is_small_delta_limit():
@@ -69,6 +79,7 @@ def test_linear_a2_solves_linearised_equation():
         theta = (1 + s / s0) ** (-5 / 3)
         dp = delta * (2 * theta) ** 0.1
         return [k * math.sqrt(theta) * (-12 / 75 * OMEGA0 * dp - 16 / 15 * math.sqrt(2 * math.pi) * y[0])]
+
     s = np.linspace(0, 5 * s0, 200)
     ref = solve_ivp(rhs, (0, s[-1]), [a2_0], t_eval=s, rtol=1e-11, atol=1e-13).y[0]
     lin = hcs_reduced(delta, s, "linear", a2_0=a2_0)["a2"].to_numpy()
@@ -93,9 +104,9 @@ def test_temperature_derivatives_by_finite_differences():
     fd = (a2_adiabatic(dp * (1 + h) ** 0.1) - a2_adiabatic(dp * (1 - h) ** 0.1)) / (2 * h)
     assert T_da2_dT(dp) == pytest.approx(fd, rel=1e-6)
     # zeta ~ B(T) (omega0 delta' - omega2 delta'^2), B ~ sqrt(T)
-    zeta = lambda f: cooling_rate(math.sqrt(f), dp * f ** 0.1)  # noqa: E731
+    zeta = lambda f: cooling_rate(math.sqrt(f), dp * f**0.1)  # noqa: E731
     assert T_dzeta_dT(1.0, dp) == pytest.approx((zeta(1 + h) - zeta(1 - h)) / (2 * h), rel=1e-6)
-    assert A21 * dp / 10 + A22 * dp ** 2 / 5 == pytest.approx(T_da2_dT(dp))
+    assert A21 * dp / 10 + A22 * dp**2 / 5 == pytest.approx(T_da2_dT(dp))
 
 
 def test_tau0_from_q0():
@@ -107,8 +118,8 @@ def test_contact_values():
     assert carnahan_starling(0.2) == pytest.approx(0.9 / 0.512)
     assert henderson(0.2) == pytest.approx((1 - 1.4 / 16) / 0.64)
     n, sigma = 1e6, 1e-3
-    assert packing_fraction(n, sigma) == pytest.approx(n * math.pi * sigma ** 3 / 6)
-    assert contact_value(n, sigma) == pytest.approx(carnahan_starling(n * math.pi * sigma ** 3 / 6))
+    assert packing_fraction(n, sigma) == pytest.approx(n * math.pi * sigma**3 / 6)
+    assert contact_value(n, sigma) == pytest.approx(carnahan_starling(n * math.pi * sigma**3 / 6))
 
 
 def test_physical_time_matches_reduced():
@@ -117,8 +128,9 @@ def test_physical_time_matches_reduced():
     n = 0.05 / (math.pi * 1e-9 / 6)
     tauc = mean_free_time(n, 1e-3, material.mass, T0)
     # tau_c^-1 = 4 sqrt(pi) g2 n sigma^2 sqrt(T/m)
-    assert 1 / tauc == pytest.approx(4 * math.sqrt(math.pi) * carnahan_starling(0.05) * n * 1e-6
-                                     * math.sqrt(T0 / material.mass))
+    assert 1 / tauc == pytest.approx(
+        4 * math.sqrt(math.pi) * carnahan_starling(0.05) * n * 1e-6 * math.sqrt(T0 / material.mass)
+    )
     t = np.linspace(0, 50 * tauc, 6)
     df = homogeneous_cooling(material, n, T0, t)
     assert df["t_over_tauc0"].to_numpy() == pytest.approx(t / tauc)
@@ -132,15 +144,18 @@ def test_two_dimensional_ode_runs_and_cools_faster_per_collision():
     assert df2["T_over_T0"].iloc[-1] < df3["T_over_T0"].iloc[-1]
 
 
-@pytest.mark.parametrize("kwargs, message", [
-    (dict(delta=-0.1), "delta must be >= 0, got -0.1"),
-    (dict(delta=float("nan")), "delta must be finite"),
-    (dict(t_over_tauc0=[0.0, 2.0, 1.0]), "t_over_tauc0 must be increasing"),
-    (dict(variant="exact"), "variant must be one of"),
-    (dict(dim=4), "dim must be 2 or 3, got 4"),
-    (dict(variant="linear", dim=2), "3D only"),
-    (dict(a2_0=2.0), "a2_0 must lie in"),
-])
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        (dict(delta=-0.1), "delta must be >= 0, got -0.1"),
+        (dict(delta=float("nan")), "delta must be finite"),
+        (dict(t_over_tauc0=[0.0, 2.0, 1.0]), "t_over_tauc0 must be increasing"),
+        (dict(variant="exact"), "variant must be one of"),
+        (dict(dim=4), "dim must be 2 or 3, got 4"),
+        (dict(variant="linear", dim=2), "3D only"),
+        (dict(a2_0=2.0), "a2_0 must lie in"),
+    ],
+)
 def test_bad_input(kwargs, message):
     args = dict(delta=0.1, t_over_tauc0=[0.0, 1.0])
     args.update(kwargs)

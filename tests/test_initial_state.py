@@ -1,12 +1,19 @@
 """Initial state: positions without overlaps, exact T0, zero momentum, requested a2(0), determinism."""
+
 import filecmp
 import math
 
 import numpy as np
 import pytest
 
-from hcs_pipeline.initial_state import (a2_standard_error, box_length, random_positions, sonine_a2, velocities,
-                                    write_data_file)
+from hcs_pipeline.initial_state import (
+    a2_standard_error,
+    box_length,
+    random_positions,
+    sonine_a2,
+    velocities,
+    write_data_file,
+)
 
 SIGMA = 1e-3
 
@@ -15,7 +22,7 @@ SIGMA = 1e-3
 def test_no_overlaps_in_periodic_box(phi):
     pos, L = random_positions(800, SIGMA, phi, np.random.default_rng(3))
     assert L == pytest.approx(box_length(800, SIGMA, phi))
-    assert 800 * math.pi * SIGMA ** 3 / 6 / L ** 3 == pytest.approx(phi)
+    assert 800 * math.pi * SIGMA**3 / 6 / L**3 == pytest.approx(phi)
     assert np.all((pos >= 0) & (pos < L))
     d = pos[:, None, :] - pos[None, :, :]
     d -= L * np.round(d / L)
@@ -30,8 +37,9 @@ def test_uniform_positions():
     assert chi2 < 30  # 9 degrees of freedom: P(chi2 > 30) ~ 4e-4
 
 
-@pytest.mark.parametrize("phi, message", [(0.35, "random insertion cannot reach"), (0.0, "packing_fraction"),
-                                          (-0.1, "packing_fraction")])
+@pytest.mark.parametrize(
+    "phi, message", [(0.35, "random insertion cannot reach"), (0.0, "packing_fraction"), (-0.1, "packing_fraction")]
+)
 def test_refuses_unreachable_packing(phi, message):
     with pytest.raises(ValueError, match=message):
         random_positions(100, SIGMA, phi, np.random.default_rng(0))

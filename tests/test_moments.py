@@ -1,4 +1,5 @@
 """Moment extraction (a2, a3 from the reduced sums) and the seed average."""
+
 import math
 
 import numpy as np
@@ -7,8 +8,9 @@ import pytest
 
 from hcs_pipeline.config import case_setup
 from hcs_pipeline.cooling import velocity_sums
-from hcs_pipeline.moments import MomentError, ensemble, timeseries
+from hcs_pipeline.moments import ensemble, timeseries
 from theory.sonine import sonine_coefficient
+
 from test_config import valid_config
 
 
@@ -45,7 +47,7 @@ def test_timeseries_temperature_and_a2():
     assert ts["T_over_T0"].iloc[1] / ts["T_over_T0"].iloc[0] == pytest.approx(0.5, rel=1e-12)
     assert ts["T_over_T0"].iloc[0] == pytest.approx(T0_sample / setup.T0)
     v2 = np.sum(v0 * v0, axis=1)
-    assert ts["a2"].iloc[0] == pytest.approx(0.6 * np.mean(v2 ** 2) / np.mean(v2) ** 2 - 1, rel=1e-10)
+    assert ts["a2"].iloc[0] == pytest.approx(0.6 * np.mean(v2**2) / np.mean(v2) ** 2 - 1, rel=1e-10)
     assert ts["a2"].iloc[1] == pytest.approx(ts["a2"].iloc[0], rel=1e-10)
     assert ts["t_over_tauc0"].iloc[1] == pytest.approx(setup.sample_every * setup.dt / setup.tauc0)
     assert ts["contact_fraction"].iloc[1] == pytest.approx(3 / setup.particles)
@@ -53,8 +55,19 @@ def test_timeseries_temperature_and_a2():
 
 def test_ensemble_mean_and_standard_error():
     grid = np.linspace(0, 1, 5)
-    runs = [pd.DataFrame({"t": grid, "t_over_tauc0": grid, "T_over_T0": 1 - k * grid, "a2": k * grid,
-                          "a3": 0 * grid, "contact_fraction": 0 * grid}) for k in (0.1, 0.2, 0.3)]
+    runs = [
+        pd.DataFrame(
+            {
+                "t": grid,
+                "t_over_tauc0": grid,
+                "T_over_T0": 1 - k * grid,
+                "a2": k * grid,
+                "a3": 0 * grid,
+                "contact_fraction": 0 * grid,
+            }
+        )
+        for k in (0.1, 0.2, 0.3)
+    ]
     df = ensemble(runs)
     assert df["T_over_T0"].to_numpy() == pytest.approx(1 - 0.2 * grid)
     assert df["a2_err"].to_numpy() == pytest.approx(0.1 * grid / math.sqrt(3))

@@ -1,4 +1,5 @@
 """Contact model mapping, time step, safe LIGGGHTS invocation, and real binary collisions."""
+
 import io
 import math
 import os
@@ -10,8 +11,9 @@ import pytest
 from hcs_pipeline.binary import RESTITUTION_TOLERANCE, restitution_from_final_state, run_binary, sweep
 from hcs_pipeline.contact import contact_parameters, time_step
 from hcs_pipeline.liggghts import LiggghtsError, check_log, liggghts_command, require_liggghts, run_liggghts
-from paths import IN_BINARY
 from theory import Material, dissipation_for_delta, hertz_contact_time, temperature_from_thermal_speed
+
+from paths import IN_BINARY
 
 
 def _material(Y=1e9, delta=0.2):
@@ -26,7 +28,7 @@ def test_hertz_stiffness_reproduces_viscoelastic_force():
     R, M = m.effective_radius, m.effective_mass
     for xi, xidot in [(1e-7, 0.3), (2e-6, -0.8), (5e-6, 0.0)]:
         liggghts = p.kn * math.sqrt(R * xi) * xi + p.gamman * M * math.sqrt(R * xi) * xidot
-        paper = m.rho_hertz * (xi ** 1.5 + 1.5 * m.A * math.sqrt(xi) * xidot)
+        paper = m.rho_hertz * (xi**1.5 + 1.5 * m.A * math.sqrt(xi) * xidot)
         assert liggghts == pytest.approx(paper, rel=1e-13)
 
 
@@ -42,8 +44,14 @@ def test_liggghts_command_accepts_only_numbers_and_plain_paths():
     argv = liggghts_command(Path("/x/in.hcs"), {"dt": 1e-7, "steps": 10, "inputs": Path("/a/b_c-1")})
     assert argv[:3] == ["liggghts", "-in", "/x/in.hcs"]
     assert ["-var", "dt", "1e-07"] == argv[7:10] and ["-var", "steps", "10"] == argv[10:13]
-    for name, value in [("dt", "1e-7; shell rm -rf /"), ("dt", float("inf")), ("dt", None), ("bad name", 1.0),
-                        ("inputs", Path("/tmp/x y")), ("inputs", Path("/tmp/$(x)"))]:
+    for name, value in [
+        ("dt", "1e-7; shell rm -rf /"),
+        ("dt", float("inf")),
+        ("dt", None),
+        ("bad name", 1.0),
+        ("inputs", Path("/tmp/x y")),
+        ("inputs", Path("/tmp/$(x)")),
+    ]:
         with pytest.raises(ValueError):
             liggghts_command(Path("in.hcs"), {name: value})
     assert liggghts_command(Path("in"), {}, mpi="mpirun", tasks=4)[:3] == ["mpirun", "-n", "4"]
@@ -97,8 +105,8 @@ def test_oblique_impact_gives_head_on_restitution(tmp_path):
         oblique = run_binary(IN_BINARY, m, 1.0, tmp_path / f"o{Y:g}", offset=0.5)[0]
         xi_max = (1.25 * m.effective_mass / m.rho_hertz) ** 0.4
         gaps.append(oblique / head_on - 1)
-        assert abs(gaps[-1]) < (0.5 ** 2 / 0.75) * xi_max / m.diameter
-    assert gaps[1] / gaps[0] == pytest.approx(100 ** -0.4, rel=0.1)
+        assert abs(gaps[-1]) < (0.5**2 / 0.75) * xi_max / m.diameter
+    assert gaps[1] / gaps[0] == pytest.approx(100**-0.4, rel=0.1)
 
 
 def test_a_killed_liggghts_says_which_signal(tmp_path, monkeypatch):

@@ -1,4 +1,5 @@
 """The paper's printed decimals against the package's closed forms, errata included."""
+
 import pytest
 
 from theory.coefficients import TABLE_KEYS, table
@@ -19,15 +20,15 @@ def test_printed_decimal(dim, key, printed, where):
 
 def test_erratum_E1_omega0_closed_form_lacks_C1():
     printed_form = PRINTED_CLOSED_FORM[(3, "omega0")]
-    assert printed_form == pytest.approx(5.622847, abs=1e-6)   # as printed: 2 sqrt(2pi) 2^(1/10) Gamma(21/10)
-    assert not agrees(printed_form, "6.485")                   # disagrees with its own decimal
+    assert printed_form == pytest.approx(5.622847, abs=1e-6)  # as printed: 2 sqrt(2pi) 2^(1/10) Gamma(21/10)
+    assert not agrees(printed_form, "6.485")  # disagrees with its own decimal
     assert table(3)["omega0"] == pytest.approx(printed_form * table(3)["C1"], rel=1e-14)
     assert agrees(table(3)["omega0"], "6.485")
 
 
 def test_erratum_E2_mu2_closed_form_sign():
     printed_form = PRINTED_CLOSED_FORM[(3, "mu2")]
-    assert printed_form == pytest.approx(1.045193, abs=1e-6)   # the printed closed form, evaluated
+    assert printed_form == pytest.approx(1.045193, abs=1e-6)  # the printed closed form, evaluated
     assert not agrees(printed_form, "1.415")
     assert table(3)["mu2"] == pytest.approx(1.415643, abs=1e-6)  # Table I prints 1.415
 

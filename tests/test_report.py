@@ -1,4 +1,5 @@
 """Report helpers: errata and theory tables, run statistics, LIGGGHTS version."""
+
 import json
 
 import pytest
@@ -20,13 +21,24 @@ def test_theory_table_flags_the_wrong_decimal():
 
 def test_run_statistics(tmp_path):
     stats, bench = tmp_path / "run.json", tmp_path / "b.tsv"
-    stats.write_text(json.dumps({"case": "c", "seed": 1, "atoms": 100, "steps": 1000, "procs": 1, "wall_s": 2.0,
-                                 "particle_steps_per_s": 5e4}))
+    stats.write_text(
+        json.dumps(
+            {
+                "case": "c",
+                "seed": 1,
+                "atoms": 100,
+                "steps": 1000,
+                "procs": 1,
+                "wall_s": 2.0,
+                "particle_steps_per_s": 5e4,
+            }
+        )
+    )
     bench.write_text("s\th:m:s\n2.5\t0:00:02\n")
     row = run_statistics([stats], [bench]).iloc[0]
     assert row["overhead_s"] == pytest.approx(0.5) and row["particle_steps_per_s"] == 5e4
 
 
 def test_liggghts_version_from_log_header():
-    assert liggghts_version("LIGGGHTS (Version LIGGGHTS-PUBLIC 3.8.0, compiled ...)\nmore") .startswith("LIGGGHTS")
+    assert liggghts_version("LIGGGHTS (Version LIGGGHTS-PUBLIC 3.8.0, compiled ...)\nmore").startswith("LIGGGHTS")
     assert liggghts_version("") == "unknown"

@@ -1,5 +1,6 @@
 """Every run's data is verified before anything downstream uses it: corrupt, truncated or
 unwritten files stop the rule, naming the file, the line and the check."""
+
 import dataclasses
 import json
 import math
@@ -13,8 +14,16 @@ import pytest
 from hcs_pipeline import cooling
 from hcs_pipeline.config import case_setup
 from hcs_pipeline.cooling import make_initial_state, run_hcs, velocity_sums
-from hcs_pipeline.moments import (MOMENT_COLUMNS, MomentError, ensemble, read_ensemble, read_moments,
-                                  read_timeseries, timeseries)
+from hcs_pipeline.moments import (
+    MOMENT_COLUMNS,
+    MomentError,
+    ensemble,
+    read_ensemble,
+    read_moments,
+    read_timeseries,
+    timeseries,
+)
+
 from paths import IN_HCS
 from test_config import valid_config
 
@@ -31,7 +40,7 @@ def run(tmp_path):
     initial = velocity_sums(v)
     lines = [" ".join(MOMENT_COLUMNS)]
     for k in range(1, 5):
-        s = velocity_sums(v * 0.95 ** k)
+        s = velocity_sums(v * 0.95**k)
         lines.append(" ".join([str(k * setup.sample_every), *(repr(s[c]) for c in MOMENT_COLUMNS[1:7]), "2"]))
     moments = tmp_path / "moments.txt"
     moments.write_text("\n".join(lines) + "\n")
@@ -89,7 +98,7 @@ def test_unwritten_and_oversized_moments_are_refused(run):
         read_moments(full, setup, initial)
     with pytest.raises(MomentError, match="not a regular file"):
         read_moments(folder / "missing.txt", setup, initial)
-    (folder / "big.txt").write_text("x" * 10 ** 5)
+    (folder / "big.txt").write_text("x" * 10**5)
     with pytest.raises(MomentError, match="file size"):
         read_moments(folder / "big.txt", setup, initial)
 
@@ -107,8 +116,10 @@ TABLE_CORRUPTIONS = {
 def test_corrupt_timeseries_and_ensemble_are_refused(run, name):
     setup, _, folder = run
     edit, message = TABLE_CORRUPTIONS[name]
-    for file, reader in (("timeseries.csv", lambda p: read_timeseries(p, setup)),
-                         ("ensemble.csv", lambda p: read_ensemble(p, setup, 2))):
+    for file, reader in (
+        ("timeseries.csv", lambda p: read_timeseries(p, setup)),
+        ("ensemble.csv", lambda p: read_ensemble(p, setup, 2)),
+    ):
         edit(pd.read_csv(folder / file)).to_csv(folder / file, index=False)
         with pytest.raises(MomentError, match=re.escape(message)):
             reader(folder / file)
@@ -137,8 +148,14 @@ def test_full_disk_during_a_liggghts_run_is_detected(tmp_path, monkeypatch):
     (scratch / "moments.txt").symlink_to("/dev/full")
     monkeypatch.setattr(cooling.tempfile, "mkdtemp", lambda **kw: str(scratch))
     with pytest.raises(MomentError, match="not a regular file"):
-        run_hcs(IN_HCS, setup, tmp_path / "initial.data", initial, tmp_path / "out/moments.txt",
-                tmp_path / "out/log.liggghts")
+        run_hcs(
+            IN_HCS,
+            setup,
+            tmp_path / "initial.data",
+            initial,
+            tmp_path / "out/moments.txt",
+            tmp_path / "out/log.liggghts",
+        )
     assert not (tmp_path / "out/moments.txt").exists()
 
 

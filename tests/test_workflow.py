@@ -1,27 +1,27 @@
 """End to end: a tiny case through Snakemake with real LIGGGHTS; bad configs stop before any job."""
+
 import dataclasses
 import json
 import subprocess
 import sys
-from pathlib import Path
 
 import pandas as pd
 import pytest
 import yaml
 
+from hcs_pipeline.attribution import PARTS
+from hcs_pipeline.binary import RESTITUTION_TOLERANCE
 from hcs_pipeline.config import case_setup
 from hcs_pipeline.cooling import make_initial_state, run_hcs
 from hcs_pipeline.liggghts import LiggghtsError
-from hcs_pipeline.attribution import PARTS
-from hcs_pipeline.binary import RESTITUTION_TOLERANCE
 from theory.hcs import VARIANTS
+
 from paths import IN_HCS, ROOT
 from test_config import valid_config
 
 TINY = {
     "material": {"youngs_modulus": 1e9, "poisson_ratio": 0.3, "density": 2500.0, "diameter": 1e-3},
-    "cases": [{"name": "tiny", "delta": 0.1, "packing_fraction": 0.05, "particles": 200, "seeds": [1, 2],
-               "t_max": 3}],
+    "cases": [{"name": "tiny", "delta": 0.1, "packing_fraction": 0.05, "particles": 200, "seeds": [1, 2], "t_max": 3}],
     "comparison": {"early_window": 1.0, "late_window_start": 2.0},
     "binary_collisions": {"speeds": 3, "timestep_study": [50]},
 }
@@ -30,8 +30,20 @@ TINY = {
 def _snakemake(workdir, config, *args):
     path = workdir / "config.yaml"
     path.write_text(yaml.safe_dump(config))
-    cmd = [sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"), "--directory",
-           str(workdir), "--configfile", str(path), "--cores", "2", *args]
+    cmd = [
+        sys.executable,
+        "-m",
+        "snakemake",
+        "--snakefile",
+        str(ROOT / "Snakefile"),
+        "--directory",
+        str(workdir),
+        "--configfile",
+        str(path),
+        "--cores",
+        "2",
+        *args,
+    ]
     return subprocess.run(cmd, capture_output=True, text=True)
 
 
@@ -82,23 +94,34 @@ def test_tiny_workflow_outputs(tiny_run):
 def test_rerun_after_interruption_redoes_only_what_is_missing(tiny_run):
     # as if the run had stopped while seed 2 was in LIGGGHTS: its outputs and everything downstream missing
     results = tiny_run / "results"
-    for path in ["hcs/tiny/seed2/moments.txt", "hcs/tiny/seed2/log.liggghts", "hcs/tiny/seed2/run.json",
-                 "hcs/tiny/ensemble.csv", "hcs/tiny/theory.csv", "hcs/tiny/evolution.png",
-                 "hcs/comparison.csv", "report/index.html"]:
+    for path in [
+        "hcs/tiny/seed2/moments.txt",
+        "hcs/tiny/seed2/log.liggghts",
+        "hcs/tiny/seed2/run.json",
+        "hcs/tiny/ensemble.csv",
+        "hcs/tiny/theory.csv",
+        "hcs/tiny/evolution.png",
+        "hcs/comparison.csv",
+        "report/index.html",
+    ]:
         (results / path).unlink()
     proc = _snakemake(tiny_run, TINY, "-n", "--quiet", "rules")
     assert proc.returncode == 0, proc.stderr
-    counts = dict(line.split() for line in proc.stdout.splitlines()
-                  if len(line.split()) == 2 and line.split()[1].isdigit())
+    counts = dict(
+        line.split() for line in proc.stdout.splitlines() if len(line.split()) == 2 and line.split()[1].isdigit()
+    )
     assert counts.get("run_hcs") == "1" and counts.get("extract_moments") == "1"
     assert "make_initial_state" not in counts and "sweep_restitution" not in counts
 
 
-@pytest.mark.parametrize("mutate, message", [
-    (lambda c: c["cases"][0].update(particles=1), "1 is less than the minimum of 2"),
-    (lambda c: c["cases"].append(dict(c["cases"][0])), "duplicate name 'tiny'"),
-    (lambda c: c["cases"][0].update(name="x;shell rm"), "does not match"),
-])
+@pytest.mark.parametrize(
+    "mutate, message",
+    [
+        (lambda c: c["cases"][0].update(particles=1), "1 is less than the minimum of 2"),
+        (lambda c: c["cases"].append(dict(c["cases"][0])), "duplicate name 'tiny'"),
+        (lambda c: c["cases"][0].update(name="x;shell rm"), "does not match"),
+    ],
+)
 def test_bad_config_stops_before_any_job(tmp_path, mutate, message):
     config = json.loads(json.dumps(TINY))
     mutate(config)
@@ -116,8 +139,14 @@ def test_liggghts_failure_quotes_log_and_leaves_nothing(tmp_path):
     initial = json.loads((tmp_path / "initial.json").read_text())
     too_coarse = dataclasses.replace(setup, dt=setup.dt * 40, steps=setup.sample_every)  # trips the dt guard
     with pytest.raises(LiggghtsError, match="ERROR: Fix check/timestep/gran"):
-        run_hcs(IN_HCS, too_coarse, tmp_path / "initial.data", initial, tmp_path / "out/moments.txt",
-                tmp_path / "out/log.liggghts")
+        run_hcs(
+            IN_HCS,
+            too_coarse,
+            tmp_path / "initial.data",
+            initial,
+            tmp_path / "out/moments.txt",
+            tmp_path / "out/log.liggghts",
+        )
     assert not (tmp_path / "out/moments.txt").exists() and list((tmp_path / "out").iterdir()) == []
 
 
@@ -133,8 +162,16 @@ def test_two_mpi_ranks(tmp_path):
     short = dataclasses.replace(setup, steps=4 * setup.sample_every)
     make_initial_state(short, 1, tmp_path / "initial.data", tmp_path / "initial.json")
     initial = json.loads((tmp_path / "initial.json").read_text())
-    stats = run_hcs(IN_HCS, short, tmp_path / "initial.data", initial, tmp_path / "moments.txt", tmp_path / "log.liggghts",
-                    mpi="mpirun", tasks=2)
+    stats = run_hcs(
+        IN_HCS,
+        short,
+        tmp_path / "initial.data",
+        initial,
+        tmp_path / "moments.txt",
+        tmp_path / "log.liggghts",
+        mpi="mpirun",
+        tasks=2,
+    )
     assert stats["procs"] == 2 and stats["atoms"] == setup.particles
     assert len((tmp_path / "moments.txt").read_text().splitlines()) == 1 + 4
 

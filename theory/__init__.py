@@ -29,17 +29,48 @@ dsmc          DSMC of the homogeneous Boltzmann-Enskog equation
 The discrepancies found in the paper are listed in ``theory/ERRATA.md``.
 All quantities are SI; temperature is an energy (k_B = 1).
 """
+
 from .coefficients import table
-from .collision import (Material, collision_duration_exact, delta, delta_prime, dissipation_for_delta, epsilon_exact,
-                        epsilon_series, hertz_contact_time, temperature_from_thermal_speed,
-                        thermal_speed)
+from .collision import (
+    Material,
+    collision_duration_exact,
+    delta,
+    delta_prime,
+    dissipation_for_delta,
+    epsilon_exact,
+    epsilon_series,
+    hertz_contact_time,
+    temperature_from_thermal_speed,
+    thermal_speed,
+)
 from .hcs import a2_adiabatic, contact_value, hcs_reduced, homogeneous_cooling, mean_free_time, tau0
 from .moments import mu2, mu4
-from .transport import (cooling_coefficient, eta0, kappa0, mu_coefficient, thermal_conductivity,
-                        viscosity)
+from .transport import cooling_coefficient, eta0, kappa0, mu_coefficient, thermal_conductivity, viscosity
 
-__all__ = ["table", "Material", "collision_duration_exact", "delta", "delta_prime", "dissipation_for_delta", "epsilon_exact",
-           "epsilon_series", "hertz_contact_time", "temperature_from_thermal_speed", "thermal_speed",
-           "a2_adiabatic", "mean_free_time", "contact_value", "homogeneous_cooling", "hcs_reduced", "tau0",
-           "mu2", "mu4", "cooling_coefficient", "eta0", "kappa0", "mu_coefficient",
-           "thermal_conductivity", "viscosity"]
+__all__ = [
+    "table",
+    "Material",
+    "collision_duration_exact",
+    "delta",
+    "delta_prime",
+    "dissipation_for_delta",
+    "epsilon_exact",
+    "epsilon_series",
+    "hertz_contact_time",
+    "temperature_from_thermal_speed",
+    "thermal_speed",
+    "a2_adiabatic",
+    "mean_free_time",
+    "contact_value",
+    "homogeneous_cooling",
+    "hcs_reduced",
+    "tau0",
+    "mu2",
+    "mu4",
+    "cooling_coefficient",
+    "eta0",
+    "kappa0",
+    "mu_coefficient",
+    "thermal_conductivity",
+    "viscosity",
+]

@@ -4,6 +4,7 @@ Every public function validates its physical inputs here, so that a bad value
 fails with a ``ValueError`` that names the argument and the value instead of
 producing NaN further down.
 """
+
 import numpy as np
 
 

@@ -1,4 +1,5 @@
 """Command line: ``python -m theory {table,hcs,derive,dsmc}``."""
+
 import argparse
 import json
 import sys
@@ -23,8 +24,14 @@ def _cmd_table(args):
     rows = []
     for key in TABLE_KEYS:
         text, ok = compare_with_print(args.dim, key, values[key])
-        rows.append({"quantity": label(key, args.dim), "value": f"{values[key]:.6f}", "paper": text or "-",
-                     "agree": _verdict(ok)})
+        rows.append(
+            {
+                "quantity": label(key, args.dim),
+                "value": f"{values[key]:.6f}",
+                "paper": text or "-",
+                "agree": _verdict(ok),
+            }
+        )
     print(f"Coefficients for d = {args.dim} (closed forms, corrected where the paper errs)")
     print(pd.DataFrame(rows).to_string(index=False))
 
@@ -48,9 +55,23 @@ def _cmd_derive(args):
         payload = dict(values)
         for key in ("A", "B", "w", "u"):
             payload[key] = derivation.evaluate(result[key])
-        payload["exact"] = {key: str(derivation.paper_form(result[key]))
-                            for key in ("a21", "a22", "eta1", "eta2", "kappa1", "kappa2", "mu1", "mu2",
-                                        "zeta1", "zeta2", "omega2", "q0")}
+        payload["exact"] = {
+            key: str(derivation.paper_form(result[key]))
+            for key in (
+                "a21",
+                "a22",
+                "eta1",
+                "eta2",
+                "kappa1",
+                "kappa2",
+                "mu1",
+                "mu2",
+                "zeta1",
+                "zeta2",
+                "omega2",
+                "q0",
+            )
+        }
         print(json.dumps(payload, indent=2))
         return
     closed = table(args.dim)
@@ -61,9 +82,15 @@ def _cmd_derive(args):
         ok_form = abs(printed_form - values[key]) <= 1e-10 * max(1.0, abs(values[key]))
         ok = ok_form and ok_decimal is not False
         label = "C1 (input: Eq. epsc12)" if key == "C1" else key
-        rows.append({"quantity": label, "paper decimal": text or "-",
-                     "paper closed form": f"{printed_form:.6f}", "derived": f"{values[key]:.6f}",
-                     "agree": "yes" if ok else "NO (see ERRATA.md)"})
+        rows.append(
+            {
+                "quantity": label,
+                "paper decimal": text or "-",
+                "paper closed form": f"{printed_form:.6f}",
+                "derived": f"{values[key]:.6f}",
+                "agree": "yes" if ok else "NO (see ERRATA.md)",
+            }
+        )
     print(f"Derived from the defining integrals, d = {args.dim}")
     print(pd.DataFrame(rows).to_string(index=False))
 
@@ -77,11 +104,23 @@ def _cmd_dsmc(args):
     if args.seeds < 1:
         raise ValueError(f"--seeds must be >= 1, got {args.seeds}")
     law = restitution_law(args.law, args.epsilon)
-    out = dsmc.ensemble(args.delta, args.t_max, args.particles, range(1, args.seeds + 1), law, args.a2_0,
-                        args.dim, args.sample_interval, args.step)
+    out = dsmc.ensemble(
+        args.delta,
+        args.t_max,
+        args.particles,
+        range(1, args.seeds + 1),
+        law,
+        args.a2_0,
+        args.dim,
+        args.sample_interval,
+        args.step,
+    )
     columns = ["t_over_tauc0", "T_over_T0", "T_over_T0_err", "a2", "a2_err", "a3", "a3_err"]
-    print(f"DSMC, law {args.law}: {out.attrs['collisions']} collisions, largest acceptance ratio "
-          f"{out.attrs['max_acceptance']:.3f}, {out.attrs['exceedances']} exceedances", file=sys.stderr)
+    print(
+        f"DSMC, law {args.law}: {out.attrs['collisions']} collisions, largest acceptance ratio "
+        f"{out.attrs['max_acceptance']:.3f}, {out.attrs['exceedances']} exceedances",
+        file=sys.stderr,
+    )
     if args.csv:
         out[columns].to_csv(args.csv, index=False)
     else:
@@ -89,8 +128,9 @@ def _cmd_dsmc(args):
 
 
 def build_parser():
-    parser = argparse.ArgumentParser(prog="python -m theory",
-                                     description="Kinetic theory of granular gases of viscoelastic particles")
+    parser = argparse.ArgumentParser(
+        prog="python -m theory", description="Kinetic theory of granular gases of viscoelastic particles"
+    )
     sub = parser.add_subparsers(dest="command", required=True)
 
     p = sub.add_parser("table", help="the coefficients of the paper (Table I and constants)")

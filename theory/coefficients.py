@@ -11,34 +11,49 @@ References
 N. V. Brilliantov and T. Pöschel, "Hydrodynamics and transport coefficients
 for granular gases" (the paper); equation labels refer to its LaTeX source.
 """
+
 from math import gamma, pi, sqrt
 
 from ._checks import dimension
 
-__all__ = ["C1", "OMEGA0", "OMEGA1", "OMEGA2", "OMEGA2_2D", "Q0", "A21", "A22",
-           "A21_2D", "A22_2D", "Q0_2D", "table", "TABLE_KEYS", "label"]
+__all__ = [
+    "C1",
+    "OMEGA0",
+    "OMEGA1",
+    "OMEGA2",
+    "OMEGA2_2D",
+    "Q0",
+    "A21",
+    "A22",
+    "A21_2D",
+    "A22_2D",
+    "Q0_2D",
+    "table",
+    "TABLE_KEYS",
+    "label",
+]
 
 _S = sqrt(2 * pi)
 
 #: :math:`C_1 = \frac{\sqrt\pi}{2^{1/5}5^{2/5}}\frac{\Gamma(3/5)}{\Gamma(21/10)}`, Eq. ``eq:coeffepsC1``.
-C1 = sqrt(pi) / (2 ** 0.2 * 5 ** 0.4) * gamma(3 / 5) / gamma(21 / 10)
+C1 = sqrt(pi) / (2**0.2 * 5**0.4) * gamma(3 / 5) / gamma(21 / 10)
 
 #: :math:`\omega_0 = 2\sqrt{2\pi}\,2^{1/10}\Gamma(21/10)\,C_1`, Eq. ``eq:omegadef``.
 #: The printed closed form lacks the factor :math:`C_1`; its printed decimal
 #: 6.485 includes it (erratum E1).
-OMEGA0 = 2 * _S * 2 ** 0.1 * gamma(21 / 10) * C1
+OMEGA0 = 2 * _S * 2**0.1 * gamma(21 / 10) * C1
 
 #: :math:`\omega_1 = \sqrt{2\pi}\,2^{1/5}\Gamma(16/5)\,C_1^2`, Eq. ``eq:omegadef``.
-OMEGA1 = _S * 2 ** 0.2 * gamma(16 / 5) * C1 ** 2
+OMEGA1 = _S * 2**0.2 * gamma(16 / 5) * C1**2
 
 #: :math:`\omega_2 = \omega_1 + \frac{9}{500}\omega_0^2\sqrt{2/\pi}`, text after Eq. ``zetavisco`` (3D).
-OMEGA2 = OMEGA1 + 9 / 500 * OMEGA0 ** 2 * sqrt(2 / pi)
+OMEGA2 = OMEGA1 + 9 / 500 * OMEGA0**2 * sqrt(2 / pi)
 
 #: :math:`\tilde\omega_2 = \frac12\omega_1 + \frac{9\sqrt{2\pi}}{500\pi}\omega_0^2`, Eq. ``eq:zeta0_2D_visco`` (2D).
-OMEGA2_2D = OMEGA1 / 2 + 9 * _S / (500 * pi) * OMEGA0 ** 2
+OMEGA2_2D = OMEGA1 / 2 + 9 * _S / (500 * pi) * OMEGA0**2
 
 #: :math:`q_0 = 2^{1/5}\Gamma(21/10)C_1/8`, text after Eq. ``tau0``.
-Q0 = 2 ** 0.2 * gamma(21 / 10) * C1 / 8
+Q0 = 2**0.2 * gamma(21 / 10) * C1 / 8
 
 #: 2D analogue of :math:`q_0`: :math:`\tau_c(0)/\tau_0 = \frac{16}{5}q_0\delta` with the 2D
 #: collision time; :math:`q_0^{2D} = \frac32 q_0`.  Not in the paper (its linear
@@ -48,8 +63,9 @@ Q0_2D = 1.5 * Q0
 #: :math:`a_{21} = -\frac{3\omega_0}{20\sqrt{2\pi}}`, Eq. ``a2adiab`` (3D).
 A21 = -3 * OMEGA0 / (20 * _S)
 
-#: :math:`a_{22} = \frac{12063}{640000}\frac{\omega_0^2}{\pi} + \frac{27}{40}\frac{\omega_1}{\sqrt{2\pi}}`, Eq. ``a2adiab`` (3D).
-A22 = 12063 / 640000 * OMEGA0 ** 2 / pi + 27 / 40 * OMEGA1 / _S
+#: :math:`a_{22} = \frac{12063}{640000}\frac{\omega_0^2}{\pi} + \frac{27}{40}\frac{\omega_1}{\sqrt{2\pi}}`,
+#: Eq. ``a2adiab`` (3D).
+A22 = 12063 / 640000 * OMEGA0**2 / pi + 27 / 40 * OMEGA1 / _S
 
 #: 2D adiabatic Sonine coefficient, first order, :math:`-\frac{3\omega_0}{10\sqrt{2\pi}}`.
 #: Not printed in the paper; derived by ``theory.derivation`` from
@@ -58,19 +74,19 @@ A21_2D = -3 * OMEGA0 / (10 * _S)
 
 #: 2D adiabatic Sonine coefficient, second order (derived as ``A21_2D``):
 #: :math:`\frac{20463}{160000}\frac{\omega_0^2}{\pi} + \frac{27}{20}\frac{\omega_1}{\sqrt{2\pi}}`.
-A22_2D = 20463 / 160000 * OMEGA0 ** 2 / pi + 27 / 20 * OMEGA1 / _S
+A22_2D = 20463 / 160000 * OMEGA0**2 / pi + 27 / 20 * OMEGA1 / _S
 
 _TABLE = {
     3: {
         # Eq. eta1eta2
         "eta1": 359 / 3840 * _S / pi * OMEGA0,
-        "eta2": 41881 / 2304000 * OMEGA0 ** 2 / pi - 567 / 28160 * OMEGA1 * _S / pi,
+        "eta2": 41881 / 2304000 * OMEGA0**2 / pi - 567 / 28160 * OMEGA1 * _S / pi,
         # Eq. kappa12visco
         "kappa1": 487 / 6400 * _S * OMEGA0 / pi,
-        "kappa2": (2872113 / 51200000 * OMEGA0 ** 2 + 78939 / 140800 * _S * OMEGA1) / pi,
+        "kappa2": (2872113 / 51200000 * OMEGA0**2 + 78939 / 140800 * _S * OMEGA1) / pi,
         # Eq. eq:mu_12, with the sign of the omega1 term corrected (erratum E2)
         "mu1": 19 / 80 * OMEGA0 * _S / pi,
-        "mu2": (58813 / 640000 * OMEGA0 ** 2 + 1 / 40 * _S * OMEGA1) / pi,
+        "mu2": (58813 / 640000 * OMEGA0**2 + 1 / 40 * _S * OMEGA1) / pi,
         # Eq. eq:zetax with zeta^(0) of Eq. zetavisco and eta0 of Eq. etaelastic:
         # zeta1 = (5/24) sqrt(2/pi) omega0, zeta2 = -(5/24) sqrt(2/pi) omega2
         "zeta1": 5 / 24 * sqrt(2 / pi) * OMEGA0,
@@ -79,13 +95,13 @@ _TABLE = {
     2: {
         # Eq. eq:eta012_2D_visco
         "eta1": 29 / 640 * _S / pi * OMEGA0,
-        "eta2": 111 / 160000 * OMEGA0 ** 2 / pi + 569 / 14080 * OMEGA1 * _S / pi,
+        "eta2": 111 / 160000 * OMEGA0**2 / pi + 569 / 14080 * OMEGA1 * _S / pi,
         # Eq. eq:kappa012_2D_visco
         "kappa1": -433 / 3200 * _S * OMEGA0 / pi,
-        "kappa2": (1749573 / 12800000 * OMEGA0 ** 2 + 95619 / 70400 * _S * OMEGA1) / pi,
+        "kappa2": (1749573 / 12800000 * OMEGA0**2 + 95619 / 70400 * _S * OMEGA1) / pi,
         # Eq. eq:MU12_2D_visco
         "mu1": 7 / 20 * OMEGA0 * _S / pi,
-        "mu2": (-7411 / 80000 * OMEGA0 ** 2 + 7 / 40 * _S * OMEGA1) / pi,
+        "mu2": (-7411 / 80000 * OMEGA0**2 + 7 / 40 * _S * OMEGA1) / pi,
         # Eq. eq:zetax with Eq. eq:zeta0_2D_visco and the 2D eta0:
         # zeta1 = omega0 / (2 sqrt(2 pi)), zeta2 = -omega2_2D / sqrt(2 pi)
         "zeta1": OMEGA0 / (2 * _S),
@@ -93,8 +109,23 @@ _TABLE = {
     },
 }
 
-TABLE_KEYS = ("C1", "omega0", "omega1", "omega2", "q0", "a21", "a22",
-              "eta1", "eta2", "kappa1", "kappa2", "mu1", "mu2", "zeta1", "zeta2")
+TABLE_KEYS = (
+    "C1",
+    "omega0",
+    "omega1",
+    "omega2",
+    "q0",
+    "a21",
+    "a22",
+    "eta1",
+    "eta2",
+    "kappa1",
+    "kappa2",
+    "mu1",
+    "mu2",
+    "zeta1",
+    "zeta2",
+)
 
 
 def table(dim=3):

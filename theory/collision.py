@@ -10,6 +10,7 @@ coefficient depends on the normal impact speed :math:`g` only through
 All functions take SI values: Y [Pa], density [kg/m^3], diameter [m],
 A [s], speeds [m/s], temperatures as energies [J] (:math:`k_B = 1`).
 """
+
 from dataclasses import dataclass
 from functools import cached_property
 from math import gamma, pi, sqrt
@@ -20,9 +21,18 @@ from scipy.integrate import solve_ivp
 from ._checks import non_negative, open_interval, positive
 from .coefficients import C1
 
-__all__ = ["Material", "epsilon_series", "epsilon_exact", "hertz_contact_time",
-           "collision_duration_exact", "delta", "delta_prime", "dissipation_for_delta",
-           "thermal_speed", "temperature_from_thermal_speed"]
+__all__ = [
+    "Material",
+    "epsilon_series",
+    "epsilon_exact",
+    "hertz_contact_time",
+    "collision_duration_exact",
+    "delta",
+    "delta_prime",
+    "dissipation_for_delta",
+    "thermal_speed",
+    "temperature_from_thermal_speed",
+]
 
 
 @dataclass(frozen=True)
@@ -69,7 +79,7 @@ class Material:
     @property
     def mass(self):
         """Particle mass m [kg]."""
-        return self.density * pi * self.diameter ** 3 / 6
+        return self.density * pi * self.diameter**3 / 6
 
     @property
     def effective_mass(self):
@@ -84,13 +94,20 @@ class Material:
     @property
     def rho_hertz(self):
         r""":math:`\rho_H = \frac23 Y\sqrt{R^{\rm eff}}/(1-\nu^2)` [N/m^{3/2}]."""
-        return 2 / 3 * self.youngs_modulus * sqrt(self.effective_radius) / (1 - self.poisson_ratio ** 2)
+        return 2 / 3 * self.youngs_modulus * sqrt(self.effective_radius) / (1 - self.poisson_ratio**2)
 
     @cached_property
     def alpha(self):
-        r""":math:`\alpha = (3/2)^{3/2} Y\sqrt{R^{\rm eff}}/(m^{\rm eff}(1-\nu^2))` [m^{-1/2} s^{-2}], Eq. after ``eq:gdef``."""
-        return (1.5 ** 1.5 * self.youngs_modulus * sqrt(self.effective_radius)
-                / (self.effective_mass * (1 - self.poisson_ratio ** 2)))
+        r""":math:`\alpha = (3/2)^{3/2} Y\sqrt{R^{\rm eff}}/(m^{\rm eff}(1-\nu^2))` [m^{-1/2} s^{-2}].
+
+        Defined after Eq. ``eq:gdef``.
+        """
+        return (
+            1.5**1.5
+            * self.youngs_modulus
+            * sqrt(self.effective_radius)
+            / (self.effective_mass * (1 - self.poisson_ratio**2))
+        )
 
     def with_A(self, A):
         """The same material with another dissipative constant."""
@@ -98,7 +115,7 @@ class Material:
 
 
 def _impact_parameter(material, g):
-    return material.A * material.alpha ** 0.4 * np.asarray(g, dtype=float) ** 0.2
+    return material.A * material.alpha**0.4 * np.asarray(g, dtype=float) ** 0.2
 
 
 def epsilon_series(g, material):
@@ -125,15 +142,16 @@ def epsilon_series(g, material):
 
 def _epsilon_reduced(b):
     """Exact restitution of x'' = -(x^1.5 + 1.5 b x^0.5 x'), x(0)=0, x'(0)=1 (b = (2/3) A alpha^0.4 g^0.2)."""
+
     def rhs(_, y):
         x = max(y[0], 0.0)
-        return [y[1], -(x ** 1.5 + 1.5 * b * np.sqrt(x) * y[1])]
+        return [y[1], -(x**1.5 + 1.5 * b * np.sqrt(x) * y[1])]
 
     def separated(_, y):
         return y[0]
+
     separated.terminal, separated.direction = True, -1
-    sol = solve_ivp(rhs, (0.0, 50.0), [0.0, 1.0], method="DOP853", events=separated,
-                    rtol=1e-12, atol=1e-14)
+    sol = solve_ivp(rhs, (0.0, 50.0), [0.0, 1.0], method="DOP853", events=separated, rtol=1e-12, atol=1e-14)
     if not sol.t_events[0].size:
         raise RuntimeError(f"collision did not end (reduced damping b={b})")
     return -sol.y_events[0][0][1], sol.t_events[0][0]
@@ -175,7 +193,10 @@ def epsilon_exact(g, material):
 
 
 def collision_duration_exact(g, material):
-    """Exact duration of a viscoelastic head-on collision at normal speed ``g`` [s] (same ODE as :func:`epsilon_exact`)."""
+    """Exact duration of a viscoelastic head-on collision at normal speed ``g`` [s].
+
+    The same ODE as :func:`epsilon_exact`.
+    """
     scale = (material.effective_mass / material.rho_hertz) ** 0.4 * np.asarray(positive("g", g)) ** -0.2
     return _head_on(g, material, 1) * scale
 
@@ -215,7 +236,7 @@ def hertz_contact_time(g, material):
     """
     g = positive("g", g)
     beta = gamma(0.4) * gamma(0.5) / gamma(0.9)
-    return 0.8 * beta * (1.25 * material.effective_mass / material.rho_hertz) ** 0.4 * g ** -0.2
+    return 0.8 * beta * (1.25 * material.effective_mass / material.rho_hertz) ** 0.4 * g**-0.2
 
 
 def thermal_speed(T, mass):
@@ -248,7 +269,7 @@ def delta(material, T0):
     0.0279
     """
     T0 = positive("T0", T0)
-    return material.A * material.alpha ** 0.4 * (T0 / material.mass) ** 0.1
+    return material.A * material.alpha**0.4 * (T0 / material.mass) ** 0.1
 
 
 def delta_prime(material, T):
@@ -269,7 +290,7 @@ def delta_prime(material, T):
         :math:`\delta'` [-].
     """
     T = positive("T", T)
-    return material.A * material.alpha ** 0.4 * (2 * T / material.mass) ** 0.1
+    return material.A * material.alpha**0.4 * (2 * T / material.mass) ** 0.1
 
 
 def dissipation_for_delta(target_delta, material, T0):
@@ -288,4 +309,4 @@ def dissipation_for_delta(target_delta, material, T0):
     """
     target_delta = non_negative("delta", target_delta)
     T0 = positive("T0", T0)
-    return target_delta / (material.alpha ** 0.4 * (T0 / material.mass) ** 0.1)
+    return target_delta / (material.alpha**0.4 * (T0 / material.mass) ** 0.1)

@@ -44,7 +44,8 @@ Because :math:`\mu_p` is bilinear in :math:`(1, a_2, a_3)`,
 :class:`MomentTable` tabulates the :math:`M_{p,kl}` on Chebyshev nodes in :math:`\delta'` so that an
 ODE can evaluate them in microseconds.
 """
-from functools import lru_cache
+
+from functools import cache
 from math import gamma, pi, sqrt
 
 import numpy as np
@@ -57,16 +58,16 @@ __all__ = ["mu", "moment_basis", "MomentTable", "SONINE_ORDERS", "sonine_moment_
 
 #: Sonine coefficients a_k the distribution may carry: k = 2, 3 (a_1 = 0 by the definition of T).
 SONINE_ORDERS = (2, 3)
-_U_MAX, _N_U = 1.6, 160          # g = u^5 in [0, 10.5]
-_N_S, _N_Z = 6, 12               # exact for the degrees in s (<= 9) and Z (<= 18) that occur
-_TABLE_NODES = 24                # Chebyshev nodes in delta' per table (error < 1e-11, see the tests)
+_U_MAX, _N_U = 1.6, 160  # g = u^5 in [0, 10.5]
+_N_S, _N_Z = 6, 12  # exact for the degrees in s (<= 9) and Z (<= 18) that occur
+_TABLE_NODES = 24  # Chebyshev nodes in delta' per table (error < 1e-11, see the tests)
 
 
 def _surface(dim):
     return 2 * pi ** (dim / 2) / gamma(dim / 2)
 
 
-@lru_cache(maxsize=None)
+@cache
 def _inner_rule(dim):
     """Nodes and weights (s1, s2, Z, w) of the expectation over s_i ~ Gamma((d-1)/2) and Z ~ N(0, 1/4)."""
     alpha = (dim - 3) / 2
@@ -79,13 +80,13 @@ def _inner_rule(dim):
     return s1, s2, Z, w
 
 
-@lru_cache(maxsize=None)
+@cache
 def _outer_rule():
     """Nodes g and weights of int_0^inf dg g e^{-g^2/2} (...), through g = u^5."""
     u, wu = roots_legendre(_N_U)
     u, wu = (u + 1) * _U_MAX / 2, wu * _U_MAX / 2
-    g = u ** 5
-    return g, wu * 5 * u ** 4 * g * np.exp(-g * g / 2)
+    g = u**5
+    return g, wu * 5 * u**4 * g * np.exp(-g * g / 2)
 
 
 def _sonine(k, x, dim):
@@ -98,10 +99,10 @@ def _basis_integrands(p, eps, dim):
     s1, s2, Z, w = _inner_rule(dim)
     g, eps = g[:, None], np.broadcast_to(eps, g.shape)[:, None]
     z1, z2 = Z - g / 2, Z + g / 2
-    c1, c2 = s1 + z1 ** 2, s2 + z2 ** 2
+    c1, c2 = s1 + z1**2, s2 + z2**2
     c1p, c2p = s1 + (Z + eps * g / 2) ** 2, s2 + (Z - eps * g / 2) ** 2
     half = p // 2
-    dpsi = c1p ** half + c2p ** half - c1 ** half - c2 ** half
+    dpsi = c1p**half + c2p**half - c1**half - c2**half
     orders = (0, *SONINE_ORDERS)
     S1 = [_sonine(k, c1, dim) for k in orders]
     S2 = [_sonine(k, c2, dim) for k in orders]
@@ -129,7 +130,7 @@ def moment_basis(p, delta_prime, law, dim=3):
     dim = dimension(dim)
     dp = non_negative("delta_prime", delta_prime)
     g, weight = _outer_rule()
-    eps = law.epsilon(dp * g ** 0.2) if law.depends_on_delta else law.epsilon(g)
+    eps = law.epsilon(dp * g**0.2) if law.depends_on_delta else law.epsilon(g)
     return -_surface(dim) / (2 * sqrt(2 * pi)) * (_basis_integrands(p, eps, dim) @ weight)
 
 
@@ -160,7 +161,7 @@ def mu(p, delta_prime, a2, law, a3=0.0, dim=3):
     return float(a @ moment_basis(p, delta_prime, law, dim) @ a)
 
 
-@lru_cache(maxsize=None)
+@cache
 def sonine_moment_matrix(dim, n_max=3):
     r""":math:`L_{nk} = \langle x^n S_k(x)\rangle_0` for n = 0..n_max and k in (0, 2, 3), x = c^2.
 
@@ -172,7 +173,7 @@ def sonine_moment_matrix(dim, n_max=3):
     alpha = dim / 2 - 1
     x, w = roots_genlaguerre(8, alpha)
     w = w / gamma(alpha + 1)
-    return np.array([[(x ** n * _sonine(k, x, dim)) @ w for k in (0, *SONINE_ORDERS)] for n in range(n_max + 1)])
+    return np.array([[(x**n * _sonine(k, x, dim)) @ w for k in (0, *SONINE_ORDERS)] for n in range(n_max + 1)])
 
 
 class MomentTable:
@@ -197,8 +198,9 @@ class MomentTable:
         self._constant = None
         k = np.arange(_TABLE_NODES)
         t = -np.cos(np.pi * (k + 0.5) / _TABLE_NODES)
-        values = np.array([[moment_basis(p, (ti + 1) / 2 * self.delta_prime_max, law, dim) for p in self.orders]
-                           for ti in t])  # (nodes, orders, 3, 3)
+        values = np.array(
+            [[moment_basis(p, (ti + 1) / 2 * self.delta_prime_max, law, dim) for p in self.orders] for ti in t]
+        )  # (nodes, orders, 3, 3)
         self._coef = chebyshev.chebfit(t, values.reshape(len(t), -1), _TABLE_NODES - 1)
 
     def basis(self, delta_prime):

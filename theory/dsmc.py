@@ -25,6 +25,7 @@ pair found above it (``exceedances``) raises it.  The counters are part of the o
 Finite N: the N-particle process tends to the Boltzmann equation as N grows, with O(1/N)
 corrections (``tests/test_dsmc.py`` shows the convergence in N and in h).
 """
+
 from dataclasses import dataclass
 from math import gamma, pi, sqrt
 
@@ -35,7 +36,7 @@ import pandas as pd
 from ._checks import finite, non_negative, positive
 from .coefficients import C1
 from .laws import X_MAX, ConstantLaw, ExactLaw, SeriesLaw
-from .sonine import A2_RANGE, sonine_coefficient, velocities
+from .sonine import sonine_coefficient, velocities
 
 __all__ = ["run", "ensemble", "collide", "pair_rate_constant", "DsmcRun", "DEFAULT_STEP"]
 
@@ -101,7 +102,7 @@ def _restitution(g, law, eps_const, dp0, cheb, counters):
     """epsilon at normal impact speed g (in v_T(0)): x = delta'(0) g^(1/5) (theory.laws)."""
     if law == 2:
         return eps_const
-    x = dp0 * g ** 0.2
+    x = dp0 * g**0.2
     if x > X_MAX:
         counters[4] += 1
         x = X_MAX
@@ -252,8 +253,8 @@ class DsmcRun:
     max_acceptance: float
     exceedances: int
     clipped: int
-    energy_removed: float   # by the collision rule, in units of m v_T(0)^2 (mass 1)
-    energy_lost: float      # measured change of the kinetic energy, same units
+    energy_removed: float  # by the collision rule, in units of m v_T(0)^2 (mass 1)
+    energy_lost: float  # measured change of the kinetic energy, same units
 
 
 def run(delta, t_max, particles, seed, law, a2_0=0.0, dim=3, sample_interval=0.25, step=DEFAULT_STEP):
@@ -282,8 +283,9 @@ def run(delta, t_max, particles, seed, law, a2_0=0.0, dim=3, sample_interval=0.2
         (|sum of velocities| / N, in v_T(0)).
     """
     delta = non_negative("delta", delta)
-    t_max, sample_interval, step = (positive(n, x) for n, x in
-                                    (("t_max", t_max), ("sample_interval", sample_interval), ("step", step)))
+    t_max, sample_interval, step = (
+        positive(n, x) for n, x in (("t_max", t_max), ("sample_interval", sample_interval), ("step", step))
+    )
     if isinstance(particles, bool) or not isinstance(particles, (int, np.integer)) or particles < 2:
         raise ValueError(f"particles must be an integer >= 2, got {particles!r}")
     finite("a2_0", a2_0)
@@ -292,9 +294,9 @@ def run(delta, t_max, particles, seed, law, a2_0=0.0, dim=3, sample_interval=0.2
     code, eps_const, cheb = _law_arguments(law)
     rng = np.random.default_rng(seed)
     v = velocities(int(particles), 1.0, 0.5, rng, a2_0, dim)  # T0 = m v_T(0)^2 / 2 with m = v_T(0) = 1
-    state = rng.integers(1, 2 ** 63, size=4, dtype=np.uint64)
+    state = rng.integers(1, 2**63, size=4, dtype=np.uint64)
     counters = np.zeros(_N_COUNTERS)
-    rate, dp0 = pair_rate_constant(dim), delta * 2 ** 0.1
+    rate, dp0 = pair_rate_constant(dim), delta * 2**0.1
     n_samples = max(1, int(round(t_max / sample_interval)))
     rows = []
     for k in range(n_samples + 1):
@@ -305,13 +307,27 @@ def run(delta, t_max, particles, seed, law, a2_0=0.0, dim=3, sample_interval=0.2
             _advance(v, t_max / n_samples, step, rate, u_bound, code, eps_const, dp0, cheb, counters, state)
             s1, s2, s3, momentum, u_bound = _reduce(v)
         vt2 = 2 * s1 / particles / dim  # v_T(t)^2 in units of v_T(0)^2, i.e. T/T0
-        moments = np.array([1.0, s1 / particles / vt2, s2 / particles / vt2 ** 2, s3 / particles / vt2 ** 3])
-        rows.append({"t_over_tauc0": k * t_max / n_samples, "T_over_T0": vt2,
-                     "a2": float(sonine_coefficient(2, moments, dim)),
-                     "a3": float(sonine_coefficient(3, moments, dim)),
-                     "collisions_per_particle": 2 * counters[0] / particles, "momentum": momentum / particles})
-    return DsmcRun(pd.DataFrame(rows), int(counters[0]), int(counters[1]), float(counters[2]),
-                   int(counters[3]), int(counters[4]), float(counters[5]), energy0 - 0.5 * s1)
+        moments = np.array([1.0, s1 / particles / vt2, s2 / particles / vt2**2, s3 / particles / vt2**3])
+        rows.append(
+            {
+                "t_over_tauc0": k * t_max / n_samples,
+                "T_over_T0": vt2,
+                "a2": float(sonine_coefficient(2, moments, dim)),
+                "a3": float(sonine_coefficient(3, moments, dim)),
+                "collisions_per_particle": 2 * counters[0] / particles,
+                "momentum": momentum / particles,
+            }
+        )
+    return DsmcRun(
+        pd.DataFrame(rows),
+        int(counters[0]),
+        int(counters[1]),
+        float(counters[2]),
+        int(counters[3]),
+        int(counters[4]),
+        float(counters[5]),
+        energy0 - 0.5 * s1,
+    )
 
 
 def ensemble(delta, t_max, particles, seeds, law, a2_0=0.0, dim=3, sample_interval=0.25, step=DEFAULT_STEP):
@@ -329,12 +345,17 @@ def ensemble(delta, t_max, particles, seeds, law, a2_0=0.0, dim=3, sample_interv
     for col in ("T_over_T0", "a2", "a3"):
         stack = np.stack([r.samples[col].to_numpy() for r in runs])
         out[col] = stack.mean(axis=0)
-        out[f"{col}_err"] = (stack.std(axis=0, ddof=1) / sqrt(len(runs)) if len(runs) > 1
-                             else np.full(stack.shape[1], np.nan))
+        out[f"{col}_err"] = (
+            stack.std(axis=0, ddof=1) / sqrt(len(runs)) if len(runs) > 1 else np.full(stack.shape[1], np.nan)
+        )
     out["collisions_per_particle"] = np.mean([r.samples["collisions_per_particle"] for r in runs], axis=0)
     df = pd.DataFrame(out)
-    df.attrs = {"collisions": sum(r.collisions for r in runs), "candidates": sum(r.candidates for r in runs),
-                "max_acceptance": max(r.max_acceptance for r in runs),
-                "exceedances": sum(r.exceedances for r in runs), "clipped": sum(r.clipped for r in runs),
-                "max_momentum": max(float(r.samples["momentum"].max()) for r in runs)}
+    df.attrs = {
+        "collisions": sum(r.collisions for r in runs),
+        "candidates": sum(r.candidates for r in runs),
+        "max_acceptance": max(r.max_acceptance for r in runs),
+        "exceedances": sum(r.exceedances for r in runs),
+        "clipped": sum(r.clipped for r in runs),
+        "max_momentum": max(float(r.samples["momentum"].max()) for r in runs),
+    }
     return df

@@ -37,6 +37,7 @@ which for d = 3 are Eqs. ``dTdt`` and ``eqa2``.  They are the n = 2 member of th
 (:math:`4\sqrt\pi g_2 n\sigma^2\sqrt{T/m}` in 3D), so
 :math:`B(0)\tau_c(0) = \sqrt{2\pi}/\Omega_d`.
 """
+
 from math import gamma, pi, sqrt
 
 import numpy as np
@@ -45,15 +46,30 @@ from scipy.integrate import solve_ivp
 from scipy.special import expi
 
 from ._checks import dimension, finite, non_negative, open_interval, positive
-from .coefficients import OMEGA2, OMEGA2_2D, Q0, A21, A22, A21_2D, A22_2D
-from .collision import delta as delta_of, thermal_speed
+from .coefficients import A21, A21_2D, A22, A22_2D, OMEGA2, OMEGA2_2D, Q0
+from .collision import delta as delta_of
+from .collision import thermal_speed
 from .collision_quadrature import MomentTable, sonine_moment_matrix
 from .laws import restitution_law
 from .moments import moment_matrices, mu2, mu4
 
-__all__ = ["carnahan_starling", "henderson", "contact_value", "packing_fraction",
-           "mean_free_time", "tau0", "a2_adiabatic", "T_da2_dT", "T_dzeta_dT",
-           "cooling_rate", "hcs_reduced", "homogeneous_cooling", "hcs_variants", "applicable_variants", "VARIANTS"]
+__all__ = [
+    "carnahan_starling",
+    "henderson",
+    "contact_value",
+    "packing_fraction",
+    "mean_free_time",
+    "tau0",
+    "a2_adiabatic",
+    "T_da2_dT",
+    "T_dzeta_dT",
+    "cooling_rate",
+    "hcs_reduced",
+    "homogeneous_cooling",
+    "hcs_variants",
+    "applicable_variants",
+    "VARIANTS",
+]
 
 VARIANTS = ("numerical", "adiabatic", "linear", "sonine_exact", "sonine_series", "sonine3_exact")
 
@@ -95,7 +111,7 @@ def _packing(name, phi):
 def packing_fraction(n, diameter, dim=3):
     r"""Packing fraction :math:`\phi = n\pi\sigma^3/6` (3D) or :math:`n\pi\sigma^2/4` (2D)."""
     n, diameter, dim = positive("n", n), positive("diameter", diameter), dimension(dim)
-    return n * pi * diameter ** 3 / 6 if dim == 3 else n * pi * diameter ** 2 / 4
+    return n * pi * diameter**3 / 6 if dim == 3 else n * pi * diameter**2 / 4
 
 
 def contact_value(n, diameter, dim=3):
@@ -170,7 +186,7 @@ def a2_adiabatic(delta_prime, dim=3):
     """
     dp = non_negative("delta_prime", delta_prime)
     a21, a22 = _adiabatic_coefficients(dimension(dim))
-    return a21 * dp + a22 * dp ** 2
+    return a21 * dp + a22 * dp**2
 
 
 def T_da2_dT(delta_prime, dim=3):
@@ -185,7 +201,7 @@ def T_da2_dT(delta_prime, dim=3):
     """
     dp = non_negative("delta_prime", delta_prime)
     a21, a22 = _adiabatic_coefficients(dimension(dim))
-    return a21 * dp / 10 + a22 * dp ** 2 / 5
+    return a21 * dp / 10 + a22 * dp**2 / 5
 
 
 def _cooling_coefficients(dim):
@@ -196,7 +212,7 @@ def _cooling_coefficients(dim):
 def _zeta_series(delta_prime, dim):
     """omega0' delta' - omega2 delta'^2: mu2 at the adiabatic a2 to second order (Eqs. zetavisco, eq:zeta0_2D_visco)."""
     omega0_d, omega2_d = _cooling_coefficients(dim)
-    return omega0_d * delta_prime - omega2_d * delta_prime ** 2
+    return omega0_d * delta_prime - omega2_d * delta_prime**2
 
 
 def cooling_rate(B, delta_prime, dim=3):
@@ -224,7 +240,7 @@ def T_dzeta_dT(B, delta_prime, dim=3):
     dim = dimension(dim)
     dp = non_negative("delta_prime", delta_prime)
     omega0_d, omega2_d = _cooling_coefficients(dim)
-    return 2 / dim * positive("B", B) * (0.6 * omega0_d * dp - 0.7 * omega2_d * dp ** 2)
+    return 2 / dim * positive("B", B) * (0.6 * omega0_d * dp - 0.7 * omega2_d * dp**2)
 
 
 def _exp_scaled_ei(x):
@@ -268,14 +284,15 @@ def _moment_ode(delta, s, a_init, dim, collision_moments):
     k = _collision_units(dim)
     n_a = len(a_init)
     L = sonine_moment_matrix(dim)
-    L0, La = L[2:2 + n_a, 0], L[2:2 + n_a, 1:1 + n_a]  # <x^n> = L0 + La a, n = 2 .. n_a + 1
+    L0, La = L[2 : 2 + n_a, 0], L[2 : 2 + n_a, 1 : 1 + n_a]  # <x^n> = L0 + La a, n = 2 .. n_a + 1
     n = np.arange(2, n_a + 2)
 
     def rhs(_, y):
         theta, a = max(y[0], 1e-300), y[1:]
         m = collision_moments(delta * (2 * theta) ** 0.1, a)
         dx_ds = k * np.sqrt(theta) * (2 * n / dim * m[0] * (L0 + La @ a) - m[1:])
-        return [-2 / dim * k * theta ** 1.5 * m[0], *np.linalg.solve(La, dx_ds)]
+        return [-2 / dim * k * theta**1.5 * m[0], *np.linalg.solve(La, dx_ds)]
+
     y = _integrate(rhs, [1.0, *a_init], s)
     return y[0], y[1:]
 
@@ -287,7 +304,7 @@ def _numerical(delta, s, a2_0, dim):
 
 def _quadrature(variant, delta, s, a2_0, a3_0, dim):
     law_name, n_a = _QUADRATURE[variant]
-    table = MomentTable(restitution_law(law_name), delta * 2 ** 0.1, orders=(2, 4, 6)[:n_a + 1], dim=dim)
+    table = MomentTable(restitution_law(law_name), delta * 2**0.1, orders=(2, 4, 6)[: n_a + 1], dim=dim)
     a_init = [a2_0, a3_0][:n_a]
     return _moment_ode(delta, s, a_init, dim, lambda dp, a: table.moments(dp, *a))
 
@@ -297,7 +314,8 @@ def _adiabatic(delta, s, dim):
 
     def rhs(_, y):
         theta = max(y[0], 1e-300)
-        return [-2 / dim * k * theta ** 1.5 * _zeta_series(delta * (2 * theta) ** 0.1, dim)]
+        return [-2 / dim * k * theta**1.5 * _zeta_series(delta * (2 * theta) ** 0.1, dim)]
+
     theta = _integrate(rhs, [1.0], s)[0]
     return theta, a2_adiabatic(delta * (2 * theta) ** 0.1, dim)
 

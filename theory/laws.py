@@ -11,6 +11,7 @@ For viscoelastic spheres the restitution coefficient depends on the normal impac
 * :class:`SeriesLaw`: the paper's second-order series, Eq. ``epsilon``;
 * :class:`ConstantLaw`: a constant :math:`\varepsilon`, independent of x (the classic granular gas).
 """
+
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -42,8 +43,9 @@ def _exact_chebyshev():
 def _check_x(x):
     x = np.asarray(finite("x", x), dtype=float)
     if np.any(x < 0) or np.any(x > X_MAX):
-        raise ValueError(f"reduced impact parameter x = delta' g^(1/5) must lie in [0, {X_MAX}], "
-                         f"got up to {np.max(x):.4g}")
+        raise ValueError(
+            f"reduced impact parameter x = delta' g^(1/5) must lie in [0, {X_MAX}], got up to {np.max(x):.4g}"
+        )
     return x
 
 

@@ -5,12 +5,14 @@ with the matrices of Eq. ``eq:A`` in 3D.  The 2D matrices are not printed in
 the paper; they come from ``theory.derivation`` (the same code reproduces the
 3D matrices of Eq. ``eq:A`` exactly).
 """
-from math import sqrt, pi
+
+from math import pi, sqrt
 
 import numpy as np
 
 from ._checks import dimension, finite, non_negative
-from .coefficients import OMEGA0 as W0, OMEGA1 as W1
+from .coefficients import OMEGA0 as W0
+from .coefficients import OMEGA1 as W1
 
 __all__ = ["moment_matrices", "mu2", "mu4", "mu2_expansion_ratio"]
 
@@ -18,20 +20,26 @@ _S = sqrt(2 * pi)
 
 _MATRICES = {
     3: (  # Eq. eq:A
-        np.array([[0.0, 0.0, 0.0],
-                  [W0, 6 / 25 * W0, 21 / 2500 * W0],
-                  [-W1, -119 / 400 * W1, -4641 / 640000 * W1]]),
-        np.array([[0.0, 4 * _S, _S / 8],
-                  [28 / 5 * W0, 903 / 125 * W0, -567 / 12500 * W0],
-                  [-77 / 10 * W1, -476973 / 44000 * W1, 4459833 / 70400000 * W1]]),
+        np.array([[0.0, 0.0, 0.0], [W0, 6 / 25 * W0, 21 / 2500 * W0], [-W1, -119 / 400 * W1, -4641 / 640000 * W1]]),
+        np.array(
+            [
+                [0.0, 4 * _S, _S / 8],
+                [28 / 5 * W0, 903 / 125 * W0, -567 / 12500 * W0],
+                [-77 / 10 * W1, -476973 / 44000 * W1, 4459833 / 70400000 * W1],
+            ]
+        ),
     ),
     2: (  # theory.derivation.derive(2)
-        np.array([[0.0, 0.0, 0.0],
-                  [W0 / 2, 3 / 25 * W0, 21 / 5000 * W0],
-                  [-W1 / 2, -119 / 800 * W1, -4641 / 1280000 * W1]]),
-        np.array([[0.0, _S, _S / 32],
-                  [23 / 10 * W0, 1671 / 500 * W0, -369 / 50000 * W0],
-                  [-67 / 20 * W1, -438483 / 88000 * W1, 2895543 / 140800000 * W1]]),
+        np.array(
+            [[0.0, 0.0, 0.0], [W0 / 2, 3 / 25 * W0, 21 / 5000 * W0], [-W1 / 2, -119 / 800 * W1, -4641 / 1280000 * W1]]
+        ),
+        np.array(
+            [
+                [0.0, _S, _S / 32],
+                [23 / 10 * W0, 1671 / 500 * W0, -369 / 50000 * W0],
+                [-67 / 20 * W1, -438483 / 88000 * W1, 2895543 / 140800000 * W1],
+            ]
+        ),
     ),
 }
 
@@ -105,7 +113,7 @@ def mu4(delta_prime, a2, dim=3):
 
 
 def mu2_expansion_ratio(delta_prime, dim=3):
-    r"""Size of the last kept term of :math:`\mu_2` relative to the first, :math:`|\mathcal A_{20}|\delta'/\mathcal A_{10}`.
+    r"""Last kept term of :math:`\mu_2` relative to the first, :math:`|\mathcal A_{20}|\delta'/\mathcal A_{10}`.
 
     The paper truncates :math:`\mu_2` (Eq. ``mu2A``) after :math:`\delta'^2`; where this ratio is not
     small, the dropped orders matter (it is :math:`(\omega_1/\omega_0)\delta' = 1.43\,\delta'` in 3D).

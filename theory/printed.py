@@ -3,6 +3,7 @@
 Used to compare, never to compute: the package's values come from
 ``theory.coefficients`` (closed forms) and ``theory.derivation`` (integrals).
 """
+
 from decimal import Decimal
 from math import gamma, pi, sqrt
 
@@ -15,10 +16,12 @@ __all__ = ["PRINTED", "PRINTED_CLOSED_FORM", "printed_values", "agrees", "compar
 PRINTED = [
     (d, key, text, where)
     for d in (2, 3)
-    for key, text, where in (("C1", "1.15344", "Eq. eq:coeffepsC1"),
-                             ("omega0", "6.485", "Eq. eq:omegadef"),
-                             ("omega1", "9.285", "Eq. eq:omegadef"),
-                             ("q0", "0.173", "text after Eq. tau0"))
+    for key, text, where in (
+        ("C1", "1.15344", "Eq. eq:coeffepsC1"),
+        ("omega0", "6.485", "Eq. eq:omegadef"),
+        ("omega1", "9.285", "Eq. eq:omegadef"),
+        ("q0", "0.173", "text after Eq. tau0"),
+    )
     if not (d == 2 and key == "q0")  # q0 belongs to the 3D linear theory
 ] + [
     (3, "a21", "-0.388", "Eq. a2adiab"),
@@ -50,10 +53,10 @@ _S = sqrt(2 * pi)
 #: Every other printed closed form equals the one in ``theory.coefficients``.
 PRINTED_CLOSED_FORM = {
     # Eq. eq:omegadef without the factor C1 (erratum E1)
-    (2, "omega0"): 2 * _S * 2 ** 0.1 * gamma(21 / 10),
-    (3, "omega0"): 2 * _S * 2 ** 0.1 * gamma(21 / 10),
+    (2, "omega0"): 2 * _S * 2**0.1 * gamma(21 / 10),
+    (3, "omega0"): 2 * _S * 2**0.1 * gamma(21 / 10),
     # Eq. eq:mu_12 with "- 1/40 sqrt(2 pi) omega1" (erratum E2)
-    (3, "mu2"): (58813 / 640000 * OMEGA0 ** 2 - 1 / 40 * _S * OMEGA1) / pi,
+    (3, "mu2"): (58813 / 640000 * OMEGA0**2 - 1 / 40 * _S * OMEGA1) / pi,
 }
 
 

@@ -5,6 +5,7 @@ of the distribution onto the Sonine (generalised Laguerre) polynomials :math:`S_
 :math:`a_p = \langle S_p(x)\rangle / \langle S_p(x)^2\rangle_0` (Eq. ``genSoninexp``); for p = 2 this is
 Eq. ``eq:SonineMoments``, :math:`a_2 = \langle c^4\rangle/\langle c^4\rangle_0 - 1`.
 """
+
 import math
 
 import numpy as np

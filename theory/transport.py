@@ -15,6 +15,7 @@ Units: T [J], n [m^-3] (3D) or [m^-2] (2D); :math:`\eta` [Pa s] (3D) or
 [Pa s m] (2D); :math:`\kappa` [1/(m s)] (3D, heat flux per temperature
 gradient in J/m, :math:`k_B = 1`); :math:`\mu` [J m^2/s] (3D); :math:`\zeta` [1/s].
 """
+
 from math import pi
 
 import numpy as np
@@ -34,7 +35,7 @@ def eta0(T, material, dim=3):
     :math:`\frac{1}{2\sigma}\sqrt{mT/\pi}` (2D, Eq. ``eq:eta012_2D_visco``)."""
     T, dim = positive("T", T), dimension(dim)
     sigma, m = material.diameter, material.mass
-    return (5 / (16 * sigma ** 2) if dim == 3 else 1 / (2 * sigma)) * np.sqrt(m * T / pi)
+    return (5 / (16 * sigma**2) if dim == 3 else 1 / (2 * sigma)) * np.sqrt(m * T / pi)
 
 
 def kappa0(T, material, dim=3):
@@ -42,13 +43,13 @@ def kappa0(T, material, dim=3):
     :math:`\frac{2}{\sigma}\sqrt{T/(\pi m)}` (2D, Eq. ``eq:kappa012_2D_visco``)."""
     T, dim = positive("T", T), dimension(dim)
     sigma, m = material.diameter, material.mass
-    return (75 / (64 * sigma ** 2) if dim == 3 else 2 / sigma) * np.sqrt(T / (pi * m))
+    return (75 / (64 * sigma**2) if dim == 3 else 2 / sigma) * np.sqrt(T / (pi * m))
 
 
 def _series(T, material, dim, first, second, constant=1.0):
     dp = delta_prime(material, T)
     c = _TABLES[dimension(dim)]
-    return constant + c[first] * dp + c[second] * dp ** 2
+    return constant + c[first] * dp + c[second] * dp**2
 
 
 def viscosity(T, material, dim=3):

@@ -4,8 +4,10 @@ functions of the theory package that cite it.
 The numbers follow revtex's rules: one per equation or multline environment (split has none of
 its own), one per eqnarray row, none for \\nonumber rows; the appendix numbers (A1), (A2), ...
 
-Run: python tools/equation_index.py [PAPER.tex]   (default ../shared/paper/hydrodynamics-viscoelastic-granular-gases.tex)
+Run: python tools/equation_index.py [PAPER.tex]
+(default: ../shared/paper/hydrodynamics-viscoelastic-granular-gases.tex beside the checkout)
 """
+
 import ast
 import re
 import sys
@@ -49,7 +51,7 @@ def citations(package):
         lines = text.splitlines()
         for i, line in enumerate(lines):  # "#:" comments document the constant assigned after them
             if line.startswith("#:"):
-                following = next((l for l in lines[i + 1:] if not l.startswith("#:")), "")
+                following = next((text for text in lines[i + 1 :] if not text.startswith("#:")), "")
                 target = following.split("=")[0].strip()
                 if target.isidentifier():
                     places.append((f"{path.stem}.{target}", line))
@@ -64,12 +66,19 @@ def citations(package):
 def index_markdown(tex, package):
     numbers = equation_numbers(tex)
     cited = citations(package)
-    lines = ["# Equation index", "",
-             "N. V. Brilliantov and T. Pöschel, \"Hydrodynamics and transport coefficients for granular gases\",",
-             "Phys. Rev. E **67**, 061304 (2003), doi:10.1103/PhysRevE.67.061304.", "",
-             "Each label of the paper's LaTeX source, the equation's number in the paper, and where the",
-             "`theory` package uses it. Written by `python tools/equation_index.py`; a test checks that it",
-             "is current.", "", "| label | paper Eq. | cited in |", "|---|---|---|"]
+    lines = [
+        "# Equation index",
+        "",
+        'N. V. Brilliantov and T. Pöschel, "Hydrodynamics and transport coefficients for granular gases",',
+        "Phys. Rev. E **67**, 061304 (2003), doi:10.1103/PhysRevE.67.061304.",
+        "",
+        "Each label of the paper's LaTeX source, the equation's number in the paper, and where the",
+        "`theory` package uses it. Written by `python tools/equation_index.py`; a test checks that it",
+        "is current.",
+        "",
+        "| label | paper Eq. | cited in |",
+        "|---|---|---|",
+    ]
     for label, number in numbers.items():
         where = ", ".join(f"`{w}`" for w in cited.get(label, [])) or "-"
         lines.append(f"| `{label}` | ({number}) | {where} |")

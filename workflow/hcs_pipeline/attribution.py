@@ -19,7 +19,6 @@ differences.  Standard errors: DEM and DSMC errors over independent seeds, combi
 (theory curves have none); the DSMC runs of the two laws share seeds, so the residual's error is
 conservative.
 """
-import math
 
 import numpy as np
 import pandas as pd
@@ -27,11 +26,13 @@ import pandas as pd
 __all__ = ["attribution", "attribution_times", "PARTS", "summary_sentence"]
 
 #: Column stem and meaning of each part, in the order (i)-(iv).
-PARTS = {"eps_series": "the series for epsilon(g)",
-         "delta_expansion": "the delta' expansion of the collision moments",
-         "sonine_truncation": "the Sonine truncation (a2 only)",
-         "beyond_boltzmann": "effects beyond the Boltzmann-Enskog equation (finite collision time, density, "
-                             "correlations, finite N)"}
+PARTS = {
+    "eps_series": "the series for epsilon(g)",
+    "delta_expansion": "the delta' expansion of the collision moments",
+    "sonine_truncation": "the Sonine truncation (a2 only)",
+    "beyond_boltzmann": "effects beyond the Boltzmann-Enskog equation (finite collision time, density, "
+    "correlations, finite N)",
+}
 _FIXED_TIMES = (5.0, 10.0, 20.0)
 
 
@@ -56,11 +57,21 @@ def attribution(case, ensemble, theory, dsmc_exact, dsmc_series, times=None):
         ds, ds_err = _at(dsmc_series, q, times), _at(dsmc_series, f"{q}_err", times)
         se, ss, paper = (_at(theory, f"{q}_{v}", times) for v in ("sonine_exact", "sonine_series", "numerical"))
         scale = paper if q == "T_over_T0" else 1.0
-        values = {"dem": dem, "dsmc_exact": de, "dsmc_series": ds, "sonine_exact": se, "sonine_series": ss,
-                  "paper": paper}
+        values = {
+            "dem": dem,
+            "dsmc_exact": de,
+            "dsmc_series": ds,
+            "sonine_exact": se,
+            "sonine_series": ss,
+            "paper": paper,
+        }
         none = np.zeros_like(dem)
-        parts = {"eps_series": (se - ss, none), "delta_expansion": (ss - paper, none),
-                 "sonine_truncation": (ds - ss, ds_err), "beyond_boltzmann": (dem - de, np.hypot(dem_err, de_err))}
+        parts = {
+            "eps_series": (se - ss, none),
+            "delta_expansion": (ss - paper, none),
+            "sonine_truncation": (ds - ss, ds_err),
+            "beyond_boltzmann": (dem - de, np.hypot(dem_err, de_err)),
+        }
         total = dem - paper
         residual = total - sum(v for v, _ in parts.values())
         for name, v in values.items():
@@ -81,17 +92,26 @@ def summary_sentence(row, delta):
     """One sentence in words from one attribution row (numbers computed, never typed in)."""
     t = row["t_over_tauc0"]
     parts = sorted(PARTS, key=lambda p: -abs(row[f"T_over_T0_{p}"]))
-    text = (f"At delta = {delta:.3g} and t = {t:g} tau_c(0) the paper's ODE is {_pct(row['T_over_T0_total'])} % "
-            f"(+- {100 * row['T_over_T0_total_err']:.2g}) off the simulated T: "
-            + "; ".join(f"{_pct(row[f'T_over_T0_{p}'])} points from {PARTS[p]}"
-                        + (f" (+- {100 * row[f'T_over_T0_{p}_err']:.2g})" if row[f"T_over_T0_{p}_err"] > 0 else "")
-                        for p in parts)
-            + f"; residual {_pct(row['T_over_T0_residual'])} (+- {100 * row['T_over_T0_residual_err']:.2g}). ")
-    text += (f"In a2 the gap is {row['a2_total']:+.3f} (+- {row['a2_total_err']:.3f}), of which "
-             + ", ".join(f"{row[f'a2_{p}']:+.3f} from {p.replace('_', ' ')}" for p in PARTS) + ".")
+    text = (
+        f"At delta = {delta:.3g} and t = {t:g} tau_c(0) the paper's ODE is {_pct(row['T_over_T0_total'])} % "
+        f"(+- {100 * row['T_over_T0_total_err']:.2g}) off the simulated T: "
+        + "; ".join(
+            f"{_pct(row[f'T_over_T0_{p}'])} points from {PARTS[p]}"
+            + (f" (+- {100 * row[f'T_over_T0_{p}_err']:.2g})" if row[f"T_over_T0_{p}_err"] > 0 else "")
+            for p in parts
+        )
+        + f"; residual {_pct(row['T_over_T0_residual'])} (+- {100 * row['T_over_T0_residual_err']:.2g}). "
+    )
+    text += (
+        f"In a2 the gap is {row['a2_total']:+.3f} (+- {row['a2_total_err']:.3f}), of which "
+        + ", ".join(f"{row[f'a2_{p}']:+.3f} from {p.replace('_', ' ')}" for p in PARTS)
+        + "."
+    )
     contributions = [row[f"T_over_T0_{p}"] for p in PARTS]
     largest = max(abs(c) for c in contributions)
     if largest > 0 and abs(row["T_over_T0_total"]) < 0.5 * largest and min(contributions) < 0 < max(contributions):
-        text += (" The agreement in T is a cancellation: parts of opposite sign, each larger than half the "
-                 "total gap's size, offset each other.")
+        text += (
+            " The agreement in T is a cancellation: parts of opposite sign, each larger than half the "
+            "total gap's size, offset each other."
+        )
     return text

@@ -1,4 +1,5 @@
 """Binary collisions in LIGGGHTS: set-up, restitution from the final state, and the sweep table."""
+
 import math
 from pathlib import Path
 
@@ -6,16 +7,23 @@ import numpy as np
 import pandas as pd
 
 from theory import Material, collision_duration_exact, epsilon_exact, epsilon_series
+
 from .contact import contact_parameters, time_step
 from .liggghts import LiggghtsError, loop_timing, run_liggghts
 
-__all__ = ["binary_variables", "restitution_from_final_state", "run_binary", "sweep", "timestep_summary",
-           "RESTITUTION_TOLERANCE"]
+__all__ = [
+    "binary_variables",
+    "restitution_from_final_state",
+    "run_binary",
+    "sweep",
+    "timestep_summary",
+    "RESTITUTION_TOLERANCE",
+]
 
 #: LIGGGHTS's restitution must match the exact force law to this relative error over the speed range.
 RESTITUTION_TOLERANCE = 1e-3
 
-_GAP_STEPS = 5       # steps of free flight before contact
+_GAP_STEPS = 5  # steps of free flight before contact
 _AFTER_CONTACT = 2.0  # run this many collision durations past first contact
 
 
@@ -24,12 +32,19 @@ def binary_variables(material: Material, g, offset=0.0, steps_per_collision=50):
     if not 0.0 <= offset < 0.9:
         raise ValueError(f"offset must lie in [0, 0.9), got {offset!r}")
     dt = time_step(material, g, steps_per_collision)
-    speed = g / math.sqrt(1 - offset ** 2)
+    speed = g / math.sqrt(1 - offset**2)
     gap = _GAP_STEPS * speed * dt
     steps = _GAP_STEPS + math.ceil(_AFTER_CONTACT * collision_duration_exact(g, material) / dt) + 10
-    return {**contact_parameters(material).liggghts_variables(),
-            "diameter": material.diameter, "density": material.density,
-            "speed": speed, "offset": float(offset), "gap": gap, "dt": dt, "steps": steps}
+    return {
+        **contact_parameters(material).liggghts_variables(),
+        "diameter": material.diameter,
+        "density": material.density,
+        "speed": speed,
+        "offset": float(offset),
+        "gap": gap,
+        "dt": dt,
+        "steps": steps,
+    }
 
 
 def restitution_from_final_state(values, diameter, g):
@@ -38,13 +53,15 @@ def restitution_from_final_state(values, diameter, g):
     The spheres fly freely after they separate, so the contact normal at separation is found by
     tracing them back to distance = diameter.  Raises LiggghtsError if they have not separated.
     """
-    r1, r2, v1, v2 = (np.asarray(values[i:i + 3], dtype=float) for i in (0, 3, 6, 9))
+    r1, r2, v1, v2 = (np.asarray(values[i : i + 3], dtype=float) for i in (0, 3, 6, 9))
     r, v = r2 - r1, v2 - v1
     distance = np.linalg.norm(r)
     if not (distance > diameter and r @ v > 0):
-        raise LiggghtsError(f"the pair did not separate within the run (distance {distance:.6g} m, "
-                            f"diameter {diameter:.6g} m, r.v = {r @ v:.3g})")
-    a, b, c = v @ v, 2 * r @ v, r @ r - diameter ** 2
+        raise LiggghtsError(
+            f"the pair did not separate within the run (distance {distance:.6g} m, "
+            f"diameter {diameter:.6g} m, r.v = {r @ v:.3g})"
+        )
+    a, b, c = v @ v, 2 * r @ v, r @ r - diameter**2
     tau = (-b + math.sqrt(b * b - 4 * a * c)) / (2 * a)  # latest time at contact distance (<= 0)
     normal = (r + v * tau) / diameter
     return float(v @ normal) / g
@@ -78,6 +95,8 @@ def sweep(script, material, speeds, workdir, steps_per_collision=50, log=None):
 def timestep_summary(sweeps):
     """Per n_dt: the largest |rel_err| over the speeds, the LIGGGHTS wall time and the number of runs."""
     study = pd.concat(sweeps)
-    return (study.assign(abs_rel_err=study["rel_err"].abs())
-            .groupby("steps_per_collision", as_index=False)
-            .agg(max_abs_rel_err=("abs_rel_err", "max"), liggghts_wall_s=("wall_s", "sum"), runs=("g", "size")))
+    return (
+        study.assign(abs_rel_err=study["rel_err"].abs())
+        .groupby("steps_per_collision", as_index=False)
+        .agg(max_abs_rel_err=("abs_rel_err", "max"), liggghts_wall_s=("wall_s", "sum"), runs=("g", "size"))
+    )

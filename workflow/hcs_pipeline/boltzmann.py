@@ -1,4 +1,5 @@
 """The exact Boltzmann-Enskog reference of a case: DSMC (theory.dsmc) with the case's delta and start."""
+
 from theory import dsmc
 from theory.laws import restitution_law
 
@@ -18,13 +19,19 @@ def run_dsmc(setup, t_max, law, particles, seeds, sample_interval, log=None):
     Time is in the case's tau_c(0) (with its g2), so the curves overlay the DEM output.  Refuses a
     run in which the law's impact parameter left its table; reports the counters to ``log``.
     """
-    out = dsmc.ensemble(setup.delta, t_max, particles, seeds, restitution_law(law), setup.a2_initial,
-                        sample_interval=sample_interval)
+    out = dsmc.ensemble(
+        setup.delta, t_max, particles, seeds, restitution_law(law), setup.a2_initial, sample_interval=sample_interval
+    )
     counters = out.attrs
     if log is not None:
-        log.write(f"DSMC {setup.name}, law {law}: N = {particles}, seeds {list(seeds)}; "
-                  + ", ".join(f"{k} {v:.6g}" for k, v in counters.items()) + "\n")
+        log.write(
+            f"DSMC {setup.name}, law {law}: N = {particles}, seeds {list(seeds)}; "
+            + ", ".join(f"{k} {v:.6g}" for k, v in counters.items())
+            + "\n"
+        )
     if counters["clipped"]:
-        raise DsmcError(f"{setup.name}: {counters['clipped']} collisions had an impact parameter beyond the "
-                        "exact law's table (delta too large)")
+        raise DsmcError(
+            f"{setup.name}: {counters['clipped']} collisions had an impact parameter beyond the "
+            "exact law's table (delta too large)"
+        )
     return out

@@ -1,4 +1,5 @@
 """Theory on the simulation's time grid, and the comparison statistics with a verdict in words."""
+
 import numpy as np
 import pandas as pd
 
@@ -30,17 +31,19 @@ def with_dsmc(theory, dsmc_runs):
 
 
 def _variants(theory):
-    dsmc = sorted(c[len("a2_err_"):] for c in theory if c.startswith("a2_err_dsmc_"))
+    dsmc = sorted(c[len("a2_err_") :] for c in theory if c.startswith("a2_err_dsmc_"))
     return [v for v in VARIANTS if f"a2_{v}" in theory] + dsmc
 
 
 def _verdict(t_rel, t_z, a2_z, n_seeds):
     if n_seeds < 2:
         return "no error bars (one seed)"
-    t_text = (f"T within errors ({100 * t_rel:.2g}%)" if t_z <= T_Z_LIMIT
-              else f"T off by up to {100 * t_rel:.2g}% ({t_z:.0f} sigma)")
-    a2_text = ("a2 within errors" if a2_z <= A2_Z_LIMIT
-               else f"a2 off (rms {a2_z:.1f} sigma)")
+    t_text = (
+        f"T within errors ({100 * t_rel:.2g}%)"
+        if t_z <= T_Z_LIMIT
+        else f"T off by up to {100 * t_rel:.2g}% ({t_z:.0f} sigma)"
+    )
+    a2_text = "a2 within errors" if a2_z <= A2_Z_LIMIT else f"a2 off (rms {a2_z:.1f} sigma)"
     head = "agrees" if t_z <= T_Z_LIMIT and a2_z <= A2_Z_LIMIT else "deviates"
     return f"{head}: {t_text}; {a2_text}"
 
@@ -56,8 +59,15 @@ def compare(case, ensemble, theory, early_window, late_window_start):
     for variant in _variants(theory):
         for window, (lo, hi) in windows.items():
             sel = (s >= lo) & (s <= hi) & (s > 0)  # t = 0 is fixed by construction
-            row = {"case": case, "variant": variant, "window": window, "t_from": lo, "t_to": hi,
-                   "n_points": int(sel.sum()), "n_seeds": int(ensemble["n_seeds"].iloc[0])}
+            row = {
+                "case": case,
+                "variant": variant,
+                "window": window,
+                "t_from": lo,
+                "t_to": hi,
+                "n_points": int(sel.sum()),
+                "n_seeds": int(ensemble["n_seeds"].iloc[0]),
+            }
             if row["n_points"] == 0:
                 rows.append({**row, "verdict": "window empty (run shorter than the window)"})
                 continue
@@ -70,6 +80,14 @@ def compare(case, ensemble, theory, early_window, late_window_start):
             t_rel = float(np.max(np.abs(T_sim / T_th - 1)))
             t_z = float(np.max(np.abs(T_sim - T_th) / T_err))
             a2_z = float(np.sqrt(np.mean(((a_sim - a_th) / a_err) ** 2)))
-            rows.append({**row, "T_max_rel_dev": t_rel, "T_max_z": t_z, "a2_mean_dev": float(np.mean(a_sim - a_th)),
-                         "a2_rms_z": a2_z, "verdict": _verdict(t_rel, t_z, a2_z, row["n_seeds"])})
+            rows.append(
+                {
+                    **row,
+                    "T_max_rel_dev": t_rel,
+                    "T_max_z": t_z,
+                    "a2_mean_dev": float(np.mean(a_sim - a_th)),
+                    "a2_rms_z": a2_z,
+                    "verdict": _verdict(t_rel, t_z, a2_z, row["n_seeds"]),
+                }
+            )
     return pd.DataFrame(rows)

@@ -1,21 +1,46 @@
 """The set-up each case derives from the configuration (validated first by ``validation.validate_config``)."""
+
 import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from theory import (Material, mean_free_time, contact_value, dissipation_for_delta, delta,
-                    epsilon_exact, hertz_contact_time, temperature_from_thermal_speed)
+from theory import (
+    Material,
+    contact_value,
+    delta,
+    dissipation_for_delta,
+    epsilon_exact,
+    hertz_contact_time,
+    mean_free_time,
+    temperature_from_thermal_speed,
+)
+
 from .contact import time_step
 from .initial_state import box_length
 from .moments import read_ensemble
 
-__all__ = ["ConfigError", "CaseSetup", "case_setup", "base_material", "binary_material", "binary_speeds",
-           "case_ensemble", "initial_temperature", "CASE_KEYS", "case_settings"]
+__all__ = [
+    "ConfigError",
+    "CaseSetup",
+    "case_setup",
+    "base_material",
+    "binary_material",
+    "binary_speeds",
+    "case_ensemble",
+    "initial_temperature",
+    "CASE_KEYS",
+    "case_settings",
+]
 
 #: The global settings a case depends on: :func:`case_setup` reads these (and the case) and nothing else.
-CASE_KEYS = ("material", "initial_thermal_speed", "g_max_over_thermal_speed", "steps_per_collision",
-             "sampling_interval")
+CASE_KEYS = (
+    "material",
+    "initial_thermal_speed",
+    "g_max_over_thermal_speed",
+    "steps_per_collision",
+    "sampling_interval",
+)
 
 
 class ConfigError(ValueError):
@@ -37,17 +62,17 @@ class CaseSetup:
     """Everything a homogeneous-cooling case needs, derived from the configuration."""
 
     name: str
-    material: Material      # including A
-    T0: float               # [J]
-    delta: float            # dissipative parameter of the paper
-    n: float                # number density [m^-3]
+    material: Material  # including A
+    T0: float  # [J]
+    delta: float  # dissipative parameter of the paper
+    n: float  # number density [m^-3]
     packing_fraction: float
-    g2: float               # Carnahan-Starling contact value
-    tauc0: float            # initial mean collision time [s]
-    dt: float               # [s]
+    g2: float  # Carnahan-Starling contact value
+    tauc0: float  # initial mean collision time [s]
+    dt: float  # [s]
     steps: int
-    sample_every: int       # steps
-    box: float              # edge of the periodic cube [m]
+    sample_every: int  # steps
+    box: float  # edge of the periodic cube [m]
     particles: int
     a2_initial: float
 
@@ -72,16 +97,29 @@ def case_setup(config, case):
         A = case["A"]
     material = material.with_A(A)
     phi = case["packing_fraction"]
-    n = phi / (math.pi * material.diameter ** 3 / 6)
+    n = phi / (math.pi * material.diameter**3 / 6)
     g2 = float(contact_value(n, material.diameter))
     tauc0 = float(mean_free_time(n, material.diameter, material.mass, T0, g2))
     g_max = config["g_max_over_thermal_speed"] * config["initial_thermal_speed"]
     dt = time_step(material, g_max, config["steps_per_collision"])
     sample_every = max(1, round(config["sampling_interval"] * tauc0 / dt))
     steps = sample_every * max(1, round(case["t_max"] * tauc0 / (sample_every * dt)))
-    return CaseSetup(case["name"], material, T0, delta(material, T0), n, phi, g2, tauc0, dt, steps,
-                     sample_every, box_length(case["particles"], material.diameter, phi),
-                     case["particles"], case.get("a2_initial", 0.0))
+    return CaseSetup(
+        case["name"],
+        material,
+        T0,
+        delta(material, T0),
+        n,
+        phi,
+        g2,
+        tauc0,
+        dt,
+        steps,
+        sample_every,
+        box_length(case["particles"], material.diameter, phi),
+        case["particles"],
+        case.get("a2_initial", 0.0),
+    )
 
 
 def case_settings(config, case):
@@ -98,8 +136,9 @@ def case_ensemble(path, config, case):
 def binary_material(config):
     """Material of the binary-collision sweep: A such that delta = binary_collisions.delta at T0."""
     material = base_material(config)
-    return material.with_A(dissipation_for_delta(config["binary_collisions"]["delta"], material,
-                                                 initial_temperature(config, material)))
+    return material.with_A(
+        dissipation_for_delta(config["binary_collisions"]["delta"], material, initial_temperature(config, material))
+    )
 
 
 def binary_speeds(config):

@@ -4,14 +4,21 @@
 paper's viscoelastic force rho_H (xi^{3/2} + (3/2) A xi^{1/2} dxi/dt), rho_H = (2/3) Y sqrt(R*)/(1-nu^2),
 when kn = (2/3) Y/(1-nu^2) and gamman = (3/2) A kn / M*.
 """
+
 from dataclasses import dataclass
+from math import pi, sqrt
 
 from theory import Material, hertz_contact_time
 
-from math import pi, sqrt
-
-__all__ = ["ContactParameters", "contact_parameters", "time_step", "rayleigh_time", "MIN_STEPS_PER_COLLISION",
-           "RAYLEIGH_FRACTION", "HERTZ_FRACTION"]
+__all__ = [
+    "ContactParameters",
+    "contact_parameters",
+    "time_step",
+    "rayleigh_time",
+    "MIN_STEPS_PER_COLLISION",
+    "RAYLEIGH_FRACTION",
+    "HERTZ_FRACTION",
+]
 
 #: The time step must resolve a collision with at least this many steps (dt <= t_col/10).
 MIN_STEPS_PER_COLLISION = 10
@@ -23,19 +30,25 @@ HERTZ_FRACTION = 0.1
 
 @dataclass(frozen=True)
 class ContactParameters:
-    kn: float        # [Pa]
-    gamman: float    # [1/(m s)]
-    youngs: float    # [Pa]
+    kn: float  # [Pa]
+    gamman: float  # [1/(m s)]
+    youngs: float  # [Pa]
     poisson: float
 
     def liggghts_variables(self):
-        return {"kn": self.kn, "gamman": self.gamman, "youngs": self.youngs, "poisson": self.poisson,
-                "rayleigh_fraction": RAYLEIGH_FRACTION, "hertz_fraction": HERTZ_FRACTION}
+        return {
+            "kn": self.kn,
+            "gamman": self.gamman,
+            "youngs": self.youngs,
+            "poisson": self.poisson,
+            "rayleigh_fraction": RAYLEIGH_FRACTION,
+            "hertz_fraction": HERTZ_FRACTION,
+        }
 
 
 def contact_parameters(material: Material) -> ContactParameters:
     """kn and gamman of ``hertz/stiffness`` that reproduce the viscoelastic force law of ``material``."""
-    kn = 2 / 3 * material.youngs_modulus / (1 - material.poisson_ratio ** 2)
+    kn = 2 / 3 * material.youngs_modulus / (1 - material.poisson_ratio**2)
     gamman = 1.5 * material.A * kn / material.effective_mass
     return ContactParameters(kn, gamman, material.youngs_modulus, material.poisson_ratio)
 
@@ -45,10 +58,14 @@ def time_step(material: Material, g_max, steps_per_collision=50):
 
     Refuses fewer than ``MIN_STEPS_PER_COLLISION`` steps per collision.
     """
-    if isinstance(steps_per_collision, bool) or not isinstance(steps_per_collision, (int, float)) \
-            or not steps_per_collision >= MIN_STEPS_PER_COLLISION:
-        raise ValueError(f"steps_per_collision (n_dt) must be a number >= {MIN_STEPS_PER_COLLISION}, "
-                         f"got {steps_per_collision!r}")
+    if (
+        isinstance(steps_per_collision, bool)
+        or not isinstance(steps_per_collision, (int, float))
+        or not steps_per_collision >= MIN_STEPS_PER_COLLISION
+    ):
+        raise ValueError(
+            f"steps_per_collision (n_dt) must be a number >= {MIN_STEPS_PER_COLLISION}, got {steps_per_collision!r}"
+        )
     return hertz_contact_time(g_max, material) / steps_per_collision
 
 

@@ -1,4 +1,5 @@
 """Homogeneous-cooling runs: the initial state and one LIGGGHTS run, with all-or-nothing outputs."""
+
 import json
 import shutil
 import tempfile
@@ -18,7 +19,7 @@ __all__ = ["make_initial_state", "run_hcs", "velocity_sums"]
 def velocity_sums(v):
     """The sums in.hcs reduces inside LIGGGHTS (columns 2-7 of :data:`MOMENT_COLUMNS`), for velocities (N, 3)."""
     v2 = np.sum(v * v, axis=1)
-    sums = [*v.sum(axis=0), v2.sum(), (v2 ** 2).sum(), (v2 ** 3).sum()]
+    sums = [*v.sum(axis=0), v2.sum(), (v2**2).sum(), (v2**3).sum()]
     return {name: float(value) for name, value in zip(MOMENT_COLUMNS[1:7], sums, strict=True)}
 
 
@@ -28,13 +29,20 @@ def make_initial_state(setup: CaseSetup, seed, data_path, summary_path):
     pos, L = random_positions(setup.particles, setup.material.diameter, setup.packing_fraction, rng)
     vel = velocities(setup.particles, setup.material.mass, setup.T0, rng, setup.a2_initial)
     write_data_file(data_path, pos, vel, L, setup.material.diameter, setup.material.density)
-    summary = {"seed": int(seed), "particles": setup.particles, "box": L, **velocity_sums(vel),
-               "a2": float(sonine_a2(vel)), "a2_err": a2_standard_error(vel)}
+    summary = {
+        "seed": int(seed),
+        "particles": setup.particles,
+        "box": L,
+        **velocity_sums(vel),
+        "a2": float(sonine_a2(vel)),
+        "a2_err": a2_standard_error(vel),
+    }
     Path(summary_path).write_text(json.dumps(summary, indent=2))
 
 
-def run_hcs(script, setup: CaseSetup, data_path, initial, moments_path, log_path, mpi=None, tasks=1, vtk_every=0,
-            log=None):
+def run_hcs(
+    script, setup: CaseSetup, data_path, initial, moments_path, log_path, mpi=None, tasks=1, vtk_every=0, log=None
+):
     """Run the input ``script`` (in.hcs) in a scratch folder; move moments.txt and the log into place only
     when the run finished and its moments.txt passes :func:`read_moments` (``initial``: the t = 0 sums)."""
     moments_path, log_path = Path(moments_path), Path(log_path)
@@ -42,9 +50,14 @@ def run_hcs(script, setup: CaseSetup, data_path, initial, moments_path, log_path
     scratch = Path(tempfile.mkdtemp(prefix="run_", dir=moments_path.parent))
     try:
         shutil.copy(data_path, scratch / "initial.data")
-        variables = {**contact_parameters(setup.material).liggghts_variables(),
-                     "dt": setup.dt, "steps": setup.steps, "sample_every": setup.sample_every,
-                     "skin": 0.1 * setup.material.diameter, "vtk_every": int(vtk_every)}
+        variables = {
+            **contact_parameters(setup.material).liggghts_variables(),
+            "dt": setup.dt,
+            "steps": setup.steps,
+            "sample_every": setup.sample_every,
+            "skin": 0.1 * setup.material.diameter,
+            "vtk_every": int(vtk_every),
+        }
         text = run_liggghts(script, variables, scratch, mpi=mpi, tasks=tasks, log=log)
         wall, steps, atoms, procs = loop_timing(text)
         if atoms != setup.particles:
@@ -55,7 +68,12 @@ def run_hcs(script, setup: CaseSetup, data_path, initial, moments_path, log_path
         if vtk_every and (scratch / "post").exists():
             shutil.rmtree(moments_path.parent / "vtk", ignore_errors=True)
             shutil.move(scratch / "post", moments_path.parent / "vtk")
-        return {"wall_s": wall, "steps": steps, "atoms": atoms, "procs": procs,
-                "particle_steps_per_s": atoms * steps / wall if wall > 0 else float("nan")}
+        return {
+            "wall_s": wall,
+            "steps": steps,
+            "atoms": atoms,
+            "procs": procs,
+            "particle_steps_per_s": atoms * steps / wall if wall > 0 else float("nan"),
+        }
     finally:
         shutil.rmtree(scratch, ignore_errors=True)

@@ -6,6 +6,7 @@ consist of plain path characters.  LIGGGHTS runs in its own working directory, w
 use fixed file names.  The workflow passes in the input script of its own checkout; its include
 files sit beside it (:data:`INPUT_FILES` lists them, so that rules can declare them as inputs).
 """
+
 import math
 import os
 import re
@@ -14,12 +15,22 @@ import signal
 import subprocess
 from pathlib import Path
 
-__all__ = ["LiggghtsError", "liggghts_command", "run_liggghts", "check_log", "check_process", "loop_timing",
-           "require_liggghts", "INPUT_FILES"]
+__all__ = [
+    "LiggghtsError",
+    "liggghts_command",
+    "run_liggghts",
+    "check_log",
+    "check_process",
+    "loop_timing",
+    "require_liggghts",
+    "INPUT_FILES",
+]
 
 #: The files each LIGGGHTS input script reads: itself and the files it includes.
-INPUT_FILES = {"in.hcs": ("in.hcs", "settings.in", "contact_model.in"),
-               "in.binary": ("in.binary", "settings.in", "contact_model.in")}
+INPUT_FILES = {
+    "in.hcs": ("in.hcs", "settings.in", "contact_model.in"),
+    "in.binary": ("in.binary", "settings.in", "contact_model.in"),
+}
 _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 _PATH = re.compile(r"^[A-Za-z0-9_./+-]+$")
 _LOOP = re.compile(r"^Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
@@ -32,8 +43,10 @@ class LiggghtsError(RuntimeError):
 def require_liggghts(executable="liggghts"):
     path = shutil.which(executable)
     if path is None:
-        raise LiggghtsError(f"'{executable}' not found on PATH. Install LIGGGHTS 3.8 with "
-                            "'apt-get install liggghts openmpi-bin' (Debian), or run 'bash .ci/install'.")
+        raise LiggghtsError(
+            f"'{executable}' not found on PATH. Install LIGGGHTS 3.8 with "
+            "'apt-get install liggghts openmpi-bin' (Debian), or run 'bash .ci/install'."
+        )
     return path
 
 
@@ -87,8 +100,9 @@ def check_process(returncode, log_text, stdout, stderr):
         raise LiggghtsError(f"LIGGGHTS was killed by signal {name} ({-returncode})")
     _raise_on_error_line(log_text + "\n" + stdout)
     if returncode != 0:
-        raise LiggghtsError(f"LIGGGHTS (or its MPI launcher) exited with code {returncode}: "
-                            f"{_last_lines(stderr or stdout)}")
+        raise LiggghtsError(
+            f"LIGGGHTS (or its MPI launcher) exited with code {returncode}: {_last_lines(stderr or stdout)}"
+        )
     check_log(log_text)
 
 

@@ -2,6 +2,7 @@
 
 a2 and a3 are the Sonine projections of ``theory.sonine.sonine_coefficient``.
 """
+
 import math
 from pathlib import Path
 
@@ -10,8 +11,17 @@ import pandas as pd
 
 from theory.sonine import sonine_coefficient
 
-__all__ = ["MomentError", "MOMENT_COLUMNS", "read_moments", "timeseries", "ensemble", "read_timeseries",
-           "read_ensemble", "MOMENTUM_TOLERANCE", "TEMPERATURE_RISE_TOLERANCE"]
+__all__ = [
+    "MomentError",
+    "MOMENT_COLUMNS",
+    "read_moments",
+    "timeseries",
+    "ensemble",
+    "read_timeseries",
+    "read_ensemble",
+    "MOMENTUM_TOLERANCE",
+    "TEMPERATURE_RISE_TOLERANCE",
+]
 
 #: Largest allowed |total momentum| / (N m v_T(0)): the periodic gas conserves momentum exactly.
 MOMENTUM_TOLERANCE = 1e-8
@@ -48,14 +58,20 @@ def read_moments(path, setup, initial):
     if not path.is_file():
         raise MomentError(f"{path}: not a regular file (check: moments.txt exists)")
     if path.stat().st_size > (expected + 1) * _BYTES_PER_LINE:
-        raise MomentError(f"{path}: {path.stat().st_size} bytes, more than {expected + 1} lines can hold "
-                          "(check: file size)")
+        raise MomentError(
+            f"{path}: {path.stat().st_size} bytes, more than {expected + 1} lines can hold (check: file size)"
+        )
     lines = path.read_text(errors="replace").splitlines()
     if not lines or lines[0].split() != list(MOMENT_COLUMNS):
         _fail(path, 1, "header", f"expected {' '.join(MOMENT_COLUMNS)!r}, got {(lines or [''])[0]!r}")
     if len(lines) - 1 != expected:
-        _fail(path, len(lines), "number of samples", f"{len(lines) - 1} rows, expected {expected} "
-              f"({setup.steps} steps sampled every {setup.sample_every}); a killed run or a full disk")
+        _fail(
+            path,
+            len(lines),
+            "number of samples",
+            f"{len(lines) - 1} rows, expected {expected} "
+            f"({setup.steps} steps sampled every {setup.sample_every}); a killed run or a full disk",
+        )
     rows = []
     for number, line in enumerate(lines[1:], start=2):
         fields = line.split()
@@ -94,16 +110,19 @@ def timeseries(moments, initial, setup):
     N, m = setup.particles, setup.material.mass
     mean_v2 = values[:, 3] / N
     v_T2 = 2 / 3 * mean_v2  # v_T^2 = 2T/m with T = m <v^2> / 3
-    x_moments = np.stack([np.ones(len(df)), mean_v2 / v_T2, values[:, 4] / N / v_T2 ** 2,
-                          values[:, 5] / N / v_T2 ** 3], axis=1)
-    return pd.DataFrame({
-        "t": df["step"].to_numpy() * setup.dt,
-        "t_over_tauc0": df["step"].to_numpy() * setup.dt / setup.tauc0,
-        "T_over_T0": m * mean_v2 / 3 / setup.T0,
-        "a2": sonine_coefficient(2, x_moments),
-        "a3": sonine_coefficient(3, x_moments),
-        "contact_fraction": df["n_contact"].to_numpy() / N,
-    })
+    x_moments = np.stack(
+        [np.ones(len(df)), mean_v2 / v_T2, values[:, 4] / N / v_T2**2, values[:, 5] / N / v_T2**3], axis=1
+    )
+    return pd.DataFrame(
+        {
+            "t": df["step"].to_numpy() * setup.dt,
+            "t_over_tauc0": df["step"].to_numpy() * setup.dt / setup.tauc0,
+            "T_over_T0": m * mean_v2 / 3 / setup.T0,
+            "a2": sonine_coefficient(2, x_moments),
+            "a3": sonine_coefficient(3, x_moments),
+            "contact_fraction": df["n_contact"].to_numpy() / N,
+        }
+    )
 
 
 _TIMESERIES_COLUMNS = ("t", "t_over_tauc0", "T_over_T0", "a2", "a3", "contact_fraction")
@@ -125,8 +144,10 @@ def _read_table(path, columns, rows, allow_nan=()):
         values = pd.to_numeric(df[col], errors="coerce").to_numpy(dtype=float)
         bad = ~np.isfinite(values) if col not in allow_nan else np.isinf(values)
         if bad.any():
-            raise MomentError(f"{path}, line {int(np.argmax(bad)) + 2}: finite values: column {col} is "
-                              f"{df[col].iloc[int(np.argmax(bad))]!r}")
+            raise MomentError(
+                f"{path}, line {int(np.argmax(bad)) + 2}: finite values: column {col} is "
+                f"{df[col].iloc[int(np.argmax(bad))]!r}"
+            )
         df[col] = values
     s = df["t_over_tauc0"].to_numpy()
     if s[0] != 0 or np.any(np.diff(s) <= 0):
@@ -142,8 +163,12 @@ def read_timeseries(path, setup):
 
 def read_ensemble(path, setup, n_seeds):
     """ensemble.csv of one case, verified like :func:`read_timeseries`, with ``n_seeds`` seeds."""
-    df = _read_table(path, _ENSEMBLE_COLUMNS, setup.steps // setup.sample_every + 1,
-                     allow_nan=[f"{q}_err" for q in _QUANTITIES] if n_seeds == 1 else ())
+    df = _read_table(
+        path,
+        _ENSEMBLE_COLUMNS,
+        setup.steps // setup.sample_every + 1,
+        allow_nan=[f"{q}_err" for q in _QUANTITIES] if n_seeds == 1 else (),
+    )
     if not (df["n_seeds"] == n_seeds).all():
         raise MomentError(f"{path}, line 2: seeds: n_seeds {df['n_seeds'].iloc[0]:g}, expected {n_seeds}")
     return df
@@ -163,7 +188,8 @@ def ensemble(runs):
     for col in ("T_over_T0", "a2", "a3", "contact_fraction"):
         stack = np.stack([r[col].to_numpy() for r in runs])
         out[col] = stack.mean(axis=0)
-        out[f"{col}_err"] = (stack.std(axis=0, ddof=1) / math.sqrt(len(runs)) if len(runs) > 1
-                             else np.full(len(grid), np.nan))
+        out[f"{col}_err"] = (
+            stack.std(axis=0, ddof=1) / math.sqrt(len(runs)) if len(runs) > 1 else np.full(len(grid), np.nan)
+        )
     out["n_seeds"] = len(runs)
     return pd.DataFrame(out)

@@ -1,4 +1,5 @@
 """Figures of the report (matplotlib, Agg backend)."""
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -7,12 +8,14 @@ import numpy as np  # noqa: E402
 
 __all__ = ["plot_case", "plot_restitution", "plot_attribution"]
 
-_STYLE = {"numerical": dict(color="k", ls="-", label="ODE (numerical)"),
-          "adiabatic": dict(color="C0", ls="--", label="adiabatic"),
-          "linear": dict(color="C3", ls="-.", label="linear theory"),
-          "sonine_exact": dict(color="C2", ls="-", label="moments by quadrature, exact eps"),
-          "sonine_series": dict(color="C1", ls="--", label="moments by quadrature, series eps"),
-          "sonine3_exact": dict(color="C4", ls=":", label="quadrature with a2, a3, exact eps")}
+_STYLE = {
+    "numerical": dict(color="k", ls="-", label="ODE (numerical)"),
+    "adiabatic": dict(color="C0", ls="--", label="adiabatic"),
+    "linear": dict(color="C3", ls="-.", label="linear theory"),
+    "sonine_exact": dict(color="C2", ls="-", label="moments by quadrature, exact eps"),
+    "sonine_series": dict(color="C1", ls="--", label="moments by quadrature, series eps"),
+    "sonine3_exact": dict(color="C4", ls=":", label="quadrature with a2, a3, exact eps"),
+}
 
 
 def plot_case(ensemble, theory, title, short_window, path):
@@ -23,8 +26,16 @@ def plot_case(ensemble, theory, title, short_window, path):
         sel = (s >= lo) & (s <= hi)
         for row, (q, ylabel) in enumerate([("T_over_T0", "T / T0"), ("a2", "a2")]):
             ax = axes[row, col]
-            ax.errorbar(s[sel], ensemble[q][sel], yerr=ensemble[f"{q}_err"][sel], fmt="o", ms=2.5,
-                        color="0.45", elinewidth=0.8, label=f"LIGGGHTS ({int(ensemble['n_seeds'].iloc[0])} seeds)")
+            ax.errorbar(
+                s[sel],
+                ensemble[q][sel],
+                yerr=ensemble[f"{q}_err"][sel],
+                fmt="o",
+                ms=2.5,
+                color="0.45",
+                elinewidth=0.8,
+                label=f"LIGGGHTS ({int(ensemble['n_seeds'].iloc[0])} seeds)",
+            )
             ts = theory["t_over_tauc0"]
             tsel = (ts >= lo) & (ts <= hi)
             for variant, style in _STYLE.items():
@@ -43,8 +54,9 @@ def plot_case(ensemble, theory, title, short_window, path):
 
 def plot_restitution(df, path):
     """epsilon(g): LIGGGHTS points, exact force-law curve, second-order series; and their relative gaps."""
-    fig, (ax, ax2) = plt.subplots(2, 1, figsize=(7, 7), sharex=True, constrained_layout=True,
-                                  gridspec_kw={"height_ratios": [2, 1]})
+    fig, (ax, ax2) = plt.subplots(
+        2, 1, figsize=(7, 7), sharex=True, constrained_layout=True, gridspec_kw={"height_ratios": [2, 1]}
+    )
     g = df["g"].to_numpy()
     ax.plot(g, df["eps_exact"], "k-", label="exact (force law integrated)")
     ax.plot(g, df["eps_series"], "C0--", label="second-order series, Eq. (1)")
@@ -71,15 +83,19 @@ def plot_attribution(ensemble, theory, dsmc_exact, dsmc_series, title, path):
     ref = np.interp(s, dsmc_exact["t_over_tauc0"], dsmc_exact["T_over_T0"])
     ts = theory["t_over_tauc0"].to_numpy()
     ref_theory = np.interp(ts, dsmc_exact["t_over_tauc0"], dsmc_exact["T_over_T0"])
-    dem = dict(fmt="o", ms=2.5, color="0.35", elinewidth=0.8, label=f"LIGGGHTS ({int(ensemble['n_seeds'].iloc[0])} seeds)")
+    dem = dict(
+        fmt="o", ms=2.5, color="0.35", elinewidth=0.8, label=f"LIGGGHTS ({int(ensemble['n_seeds'].iloc[0])} seeds)"
+    )
     axes[0].errorbar(s, ensemble["T_over_T0"] / ref, yerr=ensemble["T_over_T0_err"] / ref, **dem)
-    for q, ax in zip(("a2", "a3"), axes[1:]):
+    for q, ax in zip(("a2", "a3"), axes[1:], strict=True):
         ax.errorbar(s, ensemble[q], yerr=ensemble[f"{q}_err"], **dem)
-    for df, style in ((dsmc_exact, dict(color="k", lw=2.2, label="DSMC, exact eps (reference)")),
-                      (dsmc_series, dict(color="C1", lw=1.6, ls="-.", label="DSMC, series eps"))):
+    for df, style in (
+        (dsmc_exact, dict(color="k", lw=2.2, label="DSMC, exact eps (reference)")),
+        (dsmc_series, dict(color="C1", lw=1.6, ls="-.", label="DSMC, series eps")),
+    ):
         r = np.interp(df["t_over_tauc0"], dsmc_exact["t_over_tauc0"], dsmc_exact["T_over_T0"])
         axes[0].plot(df["t_over_tauc0"], df["T_over_T0"] / r, **style)
-        for q, ax in zip(("a2", "a3"), axes[1:]):
+        for q, ax in zip(("a2", "a3"), axes[1:], strict=True):
             ax.plot(df["t_over_tauc0"], df[q], **style)
     for variant, style in _STYLE.items():
         if f"T_over_T0_{variant}" in theory:
@@ -89,10 +105,16 @@ def plot_attribution(ensemble, theory, dsmc_exact, dsmc_series, title, path):
             axes[2].plot(ts, theory[f"a3_{variant}"], lw=1.3, **style)
     # the axis shows DEM, DSMC and the quadrature variants at full resolution (a 1 % gap is visible);
     # the paper's approximations may leave it, which is the point of the figure
-    core = [ensemble["T_over_T0"] / ref, dsmc_series["T_over_T0"] / np.interp(
-        dsmc_series["t_over_tauc0"], dsmc_exact["t_over_tauc0"], dsmc_exact["T_over_T0"])]
-    core += [theory[f"T_over_T0_{v}"] / ref_theory for v in ("sonine_exact", "sonine_series", "sonine3_exact")
-             if f"T_over_T0_{v}" in theory]
+    core = [
+        ensemble["T_over_T0"] / ref,
+        dsmc_series["T_over_T0"]
+        / np.interp(dsmc_series["t_over_tauc0"], dsmc_exact["t_over_tauc0"], dsmc_exact["T_over_T0"]),
+    ]
+    core += [
+        theory[f"T_over_T0_{v}"] / ref_theory
+        for v in ("sonine_exact", "sonine_series", "sonine3_exact")
+        if f"T_over_T0_{v}" in theory
+    ]
     lo, hi = min(float(np.min(c)) for c in core), max(float(np.max(c)) for c in core)
     pad = max(0.3 * (hi - lo), 0.01)
     axes[0].set_ylim(lo - pad, hi + pad)

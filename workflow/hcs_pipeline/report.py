@@ -1,9 +1,10 @@
 """The self-contained HTML report (figures embedded as base64, no network needed)."""
+
 import base64
 import html
 import json
 import subprocess
-from datetime import datetime, timezone
+from datetime import UTC, datetime
 from pathlib import Path
 
 import pandas as pd
@@ -11,15 +12,23 @@ import yaml
 
 import theory
 from theory.coefficients import label, table
+from theory.printed import compare_with_print
 
 from .attribution import PARTS, summary_sentence
 from .binary import RESTITUTION_TOLERANCE
 from .compare import A2_Z_LIMIT, T_Z_LIMIT
 from .config import case_setup
-from theory.printed import compare_with_print
 
-__all__ = ["liggghts_version", "git_commit", "run_statistics", "case_table", "theory_table", "errata_table",
-           "attribution_section", "build_report"]
+__all__ = [
+    "liggghts_version",
+    "git_commit",
+    "run_statistics",
+    "case_table",
+    "theory_table",
+    "errata_table",
+    "attribution_section",
+    "build_report",
+]
 
 _CSS = """body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}
 table{border-collapse:collapse;margin:1em 0;font-size:0.85em}td,th{border:1px solid #bbb;padding:3px 6px}
@@ -35,8 +44,9 @@ def liggghts_version(log_text):
 def git_commit(folder):
     try:
         out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=folder, capture_output=True, text=True, check=True)
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=folder,
-                               capture_output=True, text=True).stdout.strip()
+        dirty = subprocess.run(
+            ["git", "status", "--porcelain", "--untracked-files=no"], cwd=folder, capture_output=True, text=True
+        ).stdout.strip()
         return out.stdout.strip() + (" (with uncommitted changes)" if dirty else "")
     except (OSError, subprocess.CalledProcessError):
         return "unknown (not a git checkout)"
@@ -45,28 +55,49 @@ def git_commit(folder):
 def run_statistics(stats_paths, benchmark_paths):
     """One row per run: LIGGGHTS loop time, Snakemake job time, overhead, particle-steps per second."""
     rows = []
-    for stats_path, bench_path in zip(stats_paths, benchmark_paths):
+    for stats_path, bench_path in zip(stats_paths, benchmark_paths, strict=True):
         stats = json.loads(Path(stats_path).read_text())
         job_s = float(pd.read_csv(bench_path, sep="\t")["s"].iloc[0])
-        rows.append({"case": stats["case"], "seed": stats["seed"], "atoms": stats["atoms"],
-                     "steps": stats["steps"], "ranks": stats["procs"], "liggghts_s": stats["wall_s"],
-                     "job_s": job_s, "overhead_s": job_s - stats["wall_s"],
-                     "particle_steps_per_s": stats["particle_steps_per_s"]})
+        rows.append(
+            {
+                "case": stats["case"],
+                "seed": stats["seed"],
+                "atoms": stats["atoms"],
+                "steps": stats["steps"],
+                "ranks": stats["procs"],
+                "liggghts_s": stats["wall_s"],
+                "job_s": job_s,
+                "overhead_s": job_s - stats["wall_s"],
+                "particle_steps_per_s": stats["particle_steps_per_s"],
+            }
+        )
     return pd.DataFrame(rows)
 
 
 def case_table(config, ensembles):
     """One row per case: its set-up and what was measured (``ensembles``: verified ensemble.csv frames)."""
     rows = []
-    for case, ensemble in zip(config["cases"], ensembles):
+    for case, ensemble in zip(config["cases"], ensembles, strict=True):
         setup = case_setup(config, case)
-        rows.append({"case": setup.name, "delta": setup.delta, "A [s]": setup.material.A,
-                     "packing fraction": setup.packing_fraction, "g2": setup.g2, "N": setup.particles,
-                     "seeds": len(case["seeds"]), "t_max [tau_c(0)]": case["t_max"], "dt [s]": setup.dt,
-                     "steps": setup.steps, "eps(v_T(0))": setup.initial_restitution,
-                     "collision / free time": setup.collision_to_free_time,
-                     "contact fraction": ensemble["contact_fraction"].mean(),
-                     "a2(0) measured": ensemble["a2"].iloc[0], "T/T0 at end": ensemble["T_over_T0"].iloc[-1]})
+        rows.append(
+            {
+                "case": setup.name,
+                "delta": setup.delta,
+                "A [s]": setup.material.A,
+                "packing fraction": setup.packing_fraction,
+                "g2": setup.g2,
+                "N": setup.particles,
+                "seeds": len(case["seeds"]),
+                "t_max [tau_c(0)]": case["t_max"],
+                "dt [s]": setup.dt,
+                "steps": setup.steps,
+                "eps(v_T(0))": setup.initial_restitution,
+                "collision / free time": setup.collision_to_free_time,
+                "contact fraction": ensemble["contact_fraction"].mean(),
+                "a2(0) measured": ensemble["a2"].iloc[0],
+                "T/T0 at end": ensemble["T_over_T0"].iloc[-1],
+            }
+        )
     return pd.DataFrame(rows)
 
 
@@ -74,16 +105,25 @@ def theory_table(dim):
     rows = []
     for key, value in table(dim).items():
         text, ok = compare_with_print(dim, key, value)
-        rows.append({"quantity": label(key, dim), "value": f"{value:.6f}", "paper": text or "-",
-                     "agrees": {True: "yes", False: "no: erratum", None: "-"}[ok]})
+        rows.append(
+            {
+                "quantity": label(key, dim),
+                "value": f"{value:.6f}",
+                "paper": text or "-",
+                "agrees": {True: "yes", False: "no: erratum", None: "-"}[ok],
+            }
+        )
     return pd.DataFrame(rows)
 
 
 def errata_table():
     """The table of errata in theory/ERRATA.md as a DataFrame (its header starts '| # ', rows '| E')."""
     lines = (Path(theory.__file__).parent / "ERRATA.md").read_text().splitlines()
-    split = [[cell.strip() for cell in line.strip().strip("|").split(" | ")]
-             for line in lines if line.startswith(("| # ", "| E"))]
+    split = [
+        [cell.strip() for cell in line.strip().strip("|").split(" | ")]
+        for line in lines
+        if line.startswith(("| # ", "| E"))
+    ]
     return pd.DataFrame(split[1:], columns=split[0])
 
 
@@ -101,87 +141,136 @@ def attribution_section(attribution, deltas, figures):
 
     ``deltas``: {case: delta}; ``figures``: {case: png path of plot_attribution}.
     """
-    parts = ["<h2>Why theory and simulation differ</h2>",
-             "<p>For every case DEM &minus; paper (the paper's ODE) is split into (i) the series for &epsilon;(g) "
-             "(moments by quadrature with the exact minus the series law), (ii) the &delta;&prime; expansion of the "
-             "collision moments (quadrature minus the paper's O(&delta;&prime;&sup2;) moments, series law), (iii) the "
-             "Sonine truncation (DSMC of the Boltzmann&ndash;Enskog equation minus the a2-only moment equations, "
-             "series law) and (iv) what DEM has beyond the Boltzmann&ndash;Enskog equation with g2: finite "
-             "collision duration, density beyond g2, velocity correlations, finite N (DEM minus DSMC, exact law). "
-             "The residual, total minus the four parts, is the &epsilon;-series effect measured by DSMC minus the "
-             "same effect in the Sonine theory: it should vanish within its error. T parts are fractions of the "
-             "paper's T/T0 (100 &times; = percentage points), a2 parts are differences; errors are standard "
-             "errors over independent seeds (DEM and DSMC).</p><ul>"]
+    parts = [
+        "<h2>Why theory and simulation differ</h2>",
+        "<p>For every case DEM &minus; paper (the paper's ODE) is split into (i) the series for &epsilon;(g) "
+        "(moments by quadrature with the exact minus the series law), (ii) the &delta;&prime; expansion of the "
+        "collision moments (quadrature minus the paper's O(&delta;&prime;&sup2;) moments, series law), (iii) the "
+        "Sonine truncation (DSMC of the Boltzmann&ndash;Enskog equation minus the a2-only moment equations, "
+        "series law) and (iv) what DEM has beyond the Boltzmann&ndash;Enskog equation with g2: finite "
+        "collision duration, density beyond g2, velocity correlations, finite N (DEM minus DSMC, exact law). "
+        "The residual, total minus the four parts, is the &epsilon;-series effect measured by DSMC minus the "
+        "same effect in the Sonine theory: it should vanish within its error. T parts are fractions of the "
+        "paper's T/T0 (100 &times; = percentage points), a2 parts are differences; errors are standard "
+        "errors over independent seeds (DEM and DSMC).</p><ul>",
+    ]
     for case, rows in attribution.groupby("case", sort=False):
-        parts.append(f"<li><b>{html.escape(case)}</b>: {html.escape(summary_sentence(rows.iloc[-1], deltas[case]))}</li>")
+        parts.append(
+            f"<li><b>{html.escape(case)}</b>: {html.escape(summary_sentence(rows.iloc[-1], deltas[case]))}</li>"
+        )
     parts.append("</ul>")
     stems = ["total", *PARTS, "residual"]
-    shown = attribution[["case", "t_over_tauc0", "T_over_T0_dem", "T_over_T0_dsmc_exact", "T_over_T0_paper"]
-                        + [f"T_over_T0_{s}{e}" for s in stems for e in ("", "_err")]
-                        + ["a2_dem", "a2_dsmc_exact", "a2_paper"] + [f"a2_{s}{e}" for s in stems for e in ("", "_err")]]
-    parts += ["<p>The whole table is <code>results/hcs/attribution.csv</code>; here the main columns:</p>",
-              _table(shown, "{:.3g}")]
+    shown = attribution[
+        ["case", "t_over_tauc0", "T_over_T0_dem", "T_over_T0_dsmc_exact", "T_over_T0_paper"]
+        + [f"T_over_T0_{s}{e}" for s in stems for e in ("", "_err")]
+        + ["a2_dem", "a2_dsmc_exact", "a2_paper"]
+        + [f"a2_{s}{e}" for s in stems for e in ("", "_err")]
+    ]
+    parts += [
+        "<p>The whole table is <code>results/hcs/attribution.csv</code>; here the main columns:</p>",
+        _table(shown, "{:.3g}"),
+    ]
     for case, fig in figures.items():
         parts += [f"<h3>{html.escape(case)}: DEM, DSMC and every theory</h3>", _img(fig)]
     return parts
 
 
-def build_report(*, config, warnings, cases, comparison, figures, restitution, restitution_png, timestep,
-                 runs, liggghts, commit, attribution, attribution_figures, tolerance=RESTITUTION_TOLERANCE):
+def build_report(
+    *,
+    config,
+    warnings,
+    cases,
+    comparison,
+    figures,
+    restitution,
+    restitution_png,
+    timestep,
+    runs,
+    liggghts,
+    commit,
+    attribution,
+    attribution_figures,
+    tolerance=RESTITUTION_TOLERANCE,
+):
     """HTML text of the report.  ``cases``: DataFrame with one row per case (set-up and measured
     quantities); ``figures``: {case: png path}; ``runs``: output of :func:`run_statistics`;
     ``attribution``: attribution.csv; ``attribution_figures``: {case: png path}."""
-    parts = [f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>Viscoelastic granular gas: "
-             f"LIGGGHTS vs kinetic theory</title><style>{_CSS}</style></head><body>",
-             "<h1>Homogeneous cooling of viscoelastic spheres: LIGGGHTS against the kinetic theory</h1>",
-             f"<p>Generated {datetime.now(timezone.utc):%Y-%m-%d %H:%M UTC} from commit <code>{html.escape(commit)}</code> "
-             f"with {html.escape(liggghts)}. Theory: Brilliantov &amp; Pöschel, <i>Hydrodynamics and transport "
-             "coefficients for granular gases</i>, as implemented in the <code>theory</code> package "
-             "(corrected for the errata in theory/ERRATA.md).</p>"]
+    parts = [
+        f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>Viscoelastic granular gas: "
+        f"LIGGGHTS vs kinetic theory</title><style>{_CSS}</style></head><body>",
+        "<h1>Homogeneous cooling of viscoelastic spheres: LIGGGHTS against the kinetic theory</h1>",
+        f"<p>Generated {datetime.now(UTC):%Y-%m-%d %H:%M UTC} from commit <code>{html.escape(commit)}</code> "
+        f"with {html.escape(liggghts)}. Theory: Brilliantov &amp; Pöschel, <i>Hydrodynamics and transport "
+        "coefficients for granular gases</i>, as implemented in the <code>theory</code> package "
+        "(corrected for the errata in theory/ERRATA.md).</p>",
+    ]
     if warnings:
-        parts.append("<div class='warn'><b>Configuration warnings</b><ul>"
-                     + "".join(f"<li>{html.escape(w)}</li>" for w in warnings) + "</ul></div>")
-    parts += ["<h2>What was run</h2>",
-              "<p>Each case: N spheres in a periodic cube, initial velocities Maxwellian (or with the requested "
-              "a2(0)), temperature exactly T0, no gravity. Times are in units of the initial mean collision time "
-              "tau_c(0) = 1/(4 sqrt(pi) g2 n sigma^2 sqrt(T0/m)), g2 from Carnahan-Starling. The theory curves use "
-              "the same delta, tau_c(0) and the measured a2(0). 'collision / free time' is the duration of a "
-              "collision at the thermal speed over tau_c(0); the contact fraction is the mean fraction of "
-              "particles in contact (both small in the hard-sphere limit the theory assumes).</p>",
-              _table(cases)]
-    parts += ["<h2>Verdict</h2>",
-              f"<p>Windows: early = [0, {config['comparison']['early_window']}] tau_c(0) (the fast relaxation), "
-              f"late = [{config['comparison']['late_window_start']}, t_max] tau_c(0). T_max_rel_dev is the largest "
-              "|T_sim/T_theory - 1|, T_max_z the largest |T_sim - T_theory| in standard errors of the seed mean, "
-              f"a2_rms_z the rms deviation of a2 in standard errors. A theory agrees when T_max_z &le; {T_Z_LIMIT:g} and "
-              f"a2_rms_z &le; {A2_Z_LIMIT:g}. Points within a window are correlated in time, so z values are a measure of "
-              "distance, not a significance test.</p>", _table(comparison)]
-    parts += attribution_section(attribution, dict(zip(cases["case"], cases["delta"])), attribution_figures)
+        parts.append(
+            "<div class='warn'><b>Configuration warnings</b><ul>"
+            + "".join(f"<li>{html.escape(w)}</li>" for w in warnings)
+            + "</ul></div>"
+        )
+    parts += [
+        "<h2>What was run</h2>",
+        "<p>Each case: N spheres in a periodic cube, initial velocities Maxwellian (or with the requested "
+        "a2(0)), temperature exactly T0, no gravity. Times are in units of the initial mean collision time "
+        "tau_c(0) = 1/(4 sqrt(pi) g2 n sigma^2 sqrt(T0/m)), g2 from Carnahan-Starling. The theory curves use "
+        "the same delta, tau_c(0) and the measured a2(0). 'collision / free time' is the duration of a "
+        "collision at the thermal speed over tau_c(0); the contact fraction is the mean fraction of "
+        "particles in contact (both small in the hard-sphere limit the theory assumes).</p>",
+        _table(cases),
+    ]
+    parts += [
+        "<h2>Verdict</h2>",
+        f"<p>Windows: early = [0, {config['comparison']['early_window']}] tau_c(0) (the fast relaxation), "
+        f"late = [{config['comparison']['late_window_start']}, t_max] tau_c(0). T_max_rel_dev is the largest "
+        "|T_sim/T_theory - 1|, T_max_z the largest |T_sim - T_theory| in standard errors of the seed mean, "
+        f"a2_rms_z the rms deviation of a2 in standard errors. A theory agrees when T_max_z &le; {T_Z_LIMIT:g} and "
+        f"a2_rms_z &le; {A2_Z_LIMIT:g}. Points within a window are correlated in time, so z values are a measure of "
+        "distance, not a significance test.</p>",
+        _table(comparison),
+    ]
+    parts += attribution_section(
+        attribution, dict(zip(cases["case"], cases["delta"], strict=True)), attribution_figures
+    )
     parts.append("<h2>T/T0 and a2 against time</h2>")
     for case, fig in figures.items():
         parts += [f"<h3>{html.escape(case)}</h3>", _img(fig)]
     max_err = float(restitution["rel_err"].abs().max())
-    parts += ["<h2>Contact model: binary collisions</h2>",
-              "<p>LIGGGHTS <code>hertz/stiffness</code> with kn = (2/3) Y/(1-nu^2) and gamman = (3/2) A kn/M* "
-              "integrates the viscoelastic force law; 'exact' integrates the same law with scipy. "
-              f"Largest |rel_err| at the default time step: <b>{max_err:.2e}</b> "
-              f"({'within' if max_err <= tolerance else 'ABOVE'} the tolerance {tolerance:g}).</p>",
-              _img(restitution_png), _table(restitution, "{:.6g}"),
-              "<p>Time-step study (dt = t_col / n_dt):</p>", _table(timestep)]
-    parts += ["<h2>Theory coefficients (Table I and constants)</h2>",
-              "<p>Values from the closed forms of <code>theory.coefficients</code> (corrected where the paper errs); "
-              "'paper' is the printed decimal. The re-derivation of every coefficient from its defining integrals "
-              "(<code>python -m theory derive</code>) is not run by the pipeline; the test-suite checks that it "
-              "reproduces these values exactly. In 2D, q0, a21 and a22 are this package's 2D analogues (the paper's "
-              "linear theory is 3D; the 2D q0 is 3/2 of the paper's q0).</p>",
-              "<h3>3D</h3>", _table(theory_table(3)), "<h3>2D</h3>", _table(theory_table(2)),
-              "<h3>Errata of the paper (theory/ERRATA.md)</h3>", _table(errata_table())]
+    parts += [
+        "<h2>Contact model: binary collisions</h2>",
+        "<p>LIGGGHTS <code>hertz/stiffness</code> with kn = (2/3) Y/(1-nu^2) and gamman = (3/2) A kn/M* "
+        "integrates the viscoelastic force law; 'exact' integrates the same law with scipy. "
+        f"Largest |rel_err| at the default time step: <b>{max_err:.2e}</b> "
+        f"({'within' if max_err <= tolerance else 'ABOVE'} the tolerance {tolerance:g}).</p>",
+        _img(restitution_png),
+        _table(restitution, "{:.6g}"),
+        "<p>Time-step study (dt = t_col / n_dt):</p>",
+        _table(timestep),
+    ]
+    parts += [
+        "<h2>Theory coefficients (Table I and constants)</h2>",
+        "<p>Values from the closed forms of <code>theory.coefficients</code> (corrected where the paper errs); "
+        "'paper' is the printed decimal. The re-derivation of every coefficient from its defining integrals "
+        "(<code>python -m theory derive</code>) is not run by the pipeline; the test-suite checks that it "
+        "reproduces these values exactly. In 2D, q0, a21 and a22 are this package's 2D analogues (the paper's "
+        "linear theory is 3D; the 2D q0 is 3/2 of the paper's q0).</p>",
+        "<h3>3D</h3>",
+        _table(theory_table(3)),
+        "<h3>2D</h3>",
+        _table(theory_table(2)),
+        "<h3>Errata of the paper (theory/ERRATA.md)</h3>",
+        _table(errata_table()),
+    ]
     totals = runs[["liggghts_s", "job_s"]].sum()
-    parts += ["<h2>Provenance and performance</h2>",
-              f"<p>{len(runs)} LIGGGHTS runs; LIGGGHTS loop time {totals['liggghts_s']:.1f} s in total, Snakemake job "
-              f"time {totals['job_s']:.1f} s: the pipeline's own overhead in these jobs is "
-              f"{totals['job_s'] - totals['liggghts_s']:.1f} s "
-              f"({100 * (totals['job_s'] / totals['liggghts_s'] - 1):.0f}% of the LIGGGHTS time).</p>",
-              _table(runs), "<h3>Configuration</h3>",
-              f"<pre>{html.escape(yaml.safe_dump(config, sort_keys=False))}</pre></body></html>"]
+    parts += [
+        "<h2>Provenance and performance</h2>",
+        f"<p>{len(runs)} LIGGGHTS runs; LIGGGHTS loop time {totals['liggghts_s']:.1f} s in total, Snakemake job "
+        f"time {totals['job_s']:.1f} s: the pipeline's own overhead in these jobs is "
+        f"{totals['job_s'] - totals['liggghts_s']:.1f} s "
+        f"({100 * (totals['job_s'] / totals['liggghts_s'] - 1):.0f}% of the LIGGGHTS time).</p>",
+        _table(runs),
+        "<h3>Configuration</h3>",
+        f"<pre>{html.escape(yaml.safe_dump(config, sort_keys=False))}</pre></body></html>",
+    ]
     return "\n".join(parts)

@@ -11,6 +11,7 @@
 Every refusal is a :class:`ConfigError` naming the key and the value.  :func:`preflight` checks the
 machine (LIGGGHTS, MPI slots, a writable results folder) just before the first job runs.
 """
+
 import math
 import os
 import re
@@ -23,14 +24,30 @@ import yaml
 from theory import delta as delta_of
 from theory import hertz_contact_time
 from theory.moments import mu2_expansion_ratio
+
 from .config import ConfigError, base_material, case_setup, initial_temperature
-from .contact import rayleigh_time, RAYLEIGH_FRACTION
+from .contact import RAYLEIGH_FRACTION, rayleigh_time
 from .initial_state import MIN_CELLS
 
-__all__ = ["validate_config", "check_config", "preflight", "duplicate_keys", "SCHEMA", "NAME_PATTERN",
-           "DELTA_MAX", "MAX_STEPS", "MAX_SAMPLES", "MAX_VTK_DUMPS", "EPSILON_WARNING", "EXPANSION_WARNING",
-           "COLLISION_TIME_WARNING", "BYTES_PER_PARTICLE", "PARTICLE_STEPS_PER_CORE_SECOND",
-           "DSMC_COLLISIONS_PER_CORE_SECOND", "estimate_cost"]
+__all__ = [
+    "validate_config",
+    "check_config",
+    "preflight",
+    "duplicate_keys",
+    "SCHEMA",
+    "NAME_PATTERN",
+    "DELTA_MAX",
+    "MAX_STEPS",
+    "MAX_SAMPLES",
+    "MAX_VTK_DUMPS",
+    "EPSILON_WARNING",
+    "EXPANSION_WARNING",
+    "COLLISION_TIME_WARNING",
+    "BYTES_PER_PARTICLE",
+    "PARTICLE_STEPS_PER_CORE_SECOND",
+    "DSMC_COLLISIONS_PER_CORE_SECOND",
+    "estimate_cost",
+]
 
 SCHEMA = Path(__file__).resolve().parents[1] / "schemas" / "config.schema.yaml"
 #: Case names: letters, digits, '_' and '-', matched on the whole string (the schema's pattern is the same).
@@ -39,7 +56,7 @@ NAME_PATTERN = r"[A-Za-z0-9_-]+"
 #: a strongly inelastic gas far outside the expansion the paper makes (see EXPANSION_WARNING).
 DELTA_MAX = 0.6
 #: LIGGGHTS counts steps in a signed 32-bit integer.
-MAX_STEPS = 2 ** 31 - 1
+MAX_STEPS = 2**31 - 1
 #: At most this many samples per run (moments.txt lines) and VTK dumps per run.
 MAX_SAMPLES = 100_000
 MAX_VTK_DUMPS = 1000
@@ -115,8 +132,10 @@ def _check_case_delta(config, case, where):
     if "A" in case:
         value = delta_of(material.with_A(case["A"]), initial_temperature(config, material))
         if value > DELTA_MAX:
-            raise ConfigError(f"{where}: A = {case['A']!r} s gives delta = {value:.3g} > {DELTA_MAX} (the largest "
-                              "delta the study accepts)")
+            raise ConfigError(
+                f"{where}: A = {case['A']!r} s gives delta = {value:.3g} > {DELTA_MAX} (the largest "
+                "delta the study accepts)"
+            )
 
 
 def min_steps_per_collision(config):
@@ -148,17 +167,20 @@ def check_config(config):
             raise ConfigError(f"cases: duplicate name {name!r}")
     b = config["binary_collisions"]
     if not b["speed_min"] < b["speed_max"]:
-        raise ConfigError(f"binary_collisions: speed_min ({b['speed_min']}) must be below speed_max "
-                          f"({b['speed_max']})")
+        raise ConfigError(f"binary_collisions: speed_min ({b['speed_min']}) must be below speed_max ({b['speed_max']})")
     cmp = config["comparison"]
     if not cmp["early_window"] <= cmp["late_window_start"]:
-        raise ConfigError(f"comparison: early_window ({cmp['early_window']}) must not exceed "
-                          f"late_window_start ({cmp['late_window_start']})")
+        raise ConfigError(
+            f"comparison: early_window ({cmp['early_window']}) must not exceed "
+            f"late_window_start ({cmp['late_window_start']})"
+        )
     n_min = min_steps_per_collision(config)
     if config["steps_per_collision"] < n_min:
-        raise ConfigError(f"steps_per_collision = {config['steps_per_collision']!r}: this material needs at least "
-                          f"{math.ceil(n_min * 100) / 100:g} steps per collision at g_max, or LIGGGHTS stops on its "
-                          f"Rayleigh guard (dt <= {RAYLEIGH_FRACTION} t_Rayleigh)")
+        raise ConfigError(
+            f"steps_per_collision = {config['steps_per_collision']!r}: this material needs at least "
+            f"{math.ceil(n_min * 100) / 100:g} steps per collision at g_max, or LIGGGHTS stops on its "
+            f"Rayleigh guard (dt <= {RAYLEIGH_FRACTION} t_Rayleigh)"
+        )
     budget = config["budget"]
     warnings, total_seconds = [], 0.0
     for i, case in enumerate(config["cases"]):
@@ -169,60 +191,84 @@ def check_config(config):
         except (ValueError, ArithmeticError) as err:
             raise ConfigError(f"{where}: {err} (settings {case})") from None
         if setup.box < MIN_CELLS * setup.material.diameter:
-            raise ConfigError(f"{where}: particles = {case['particles']} at packing_fraction = "
-                              f"{case['packing_fraction']} gives a box of {setup.box / setup.material.diameter:.2f} "
-                              f"diameters; at least {MIN_CELLS} are needed")
+            raise ConfigError(
+                f"{where}: particles = {case['particles']} at packing_fraction = "
+                f"{case['packing_fraction']} gives a box of {setup.box / setup.material.diameter:.2f} "
+                f"diameters; at least {MIN_CELLS} are needed"
+            )
         if case["t_max"] < 2 * config["sampling_interval"]:
-            raise ConfigError(f"{where}: t_max = {case['t_max']} is shorter than two sampling intervals "
-                              f"({config['sampling_interval']})")
+            raise ConfigError(
+                f"{where}: t_max = {case['t_max']} is shorter than two sampling intervals "
+                f"({config['sampling_interval']})"
+            )
         memory, seconds = estimate_cost(config, setup, case)
         if memory > budget["memory_gb"] * 1e9:
-            raise ConfigError(f"{where}: particles = {case['particles']} at packing_fraction = "
-                              f"{case['packing_fraction']} needs about {memory / 1e9:.1f} GB, more than "
-                              f"budget.memory_gb = {budget['memory_gb']}")
+            raise ConfigError(
+                f"{where}: particles = {case['particles']} at packing_fraction = "
+                f"{case['packing_fraction']} needs about {memory / 1e9:.1f} GB, more than "
+                f"budget.memory_gb = {budget['memory_gb']}"
+            )
         if setup.steps > MAX_STEPS:
-            raise ConfigError(f"{where}: t_max = {case['t_max']} needs {setup.steps} steps, more than LIGGGHTS "
-                              f"can count ({MAX_STEPS})")
+            raise ConfigError(
+                f"{where}: t_max = {case['t_max']} needs {setup.steps} steps, more than LIGGGHTS "
+                f"can count ({MAX_STEPS})"
+            )
         if setup.steps // setup.sample_every > MAX_SAMPLES:
-            raise ConfigError(f"sampling_interval = {config['sampling_interval']!r}: {where} would write "
-                              f"{setup.steps // setup.sample_every} samples (at most {MAX_SAMPLES})")
+            raise ConfigError(
+                f"sampling_interval = {config['sampling_interval']!r}: {where} would write "
+                f"{setup.steps // setup.sample_every} samples (at most {MAX_SAMPLES})"
+            )
         if config["vtk_every"] and setup.steps // config["vtk_every"] > MAX_VTK_DUMPS:
-            raise ConfigError(f"vtk_every = {config['vtk_every']}: {where} would write "
-                              f"{setup.steps // config['vtk_every']} VTK files per run (at most {MAX_VTK_DUMPS})")
+            raise ConfigError(
+                f"vtk_every = {config['vtk_every']}: {where} would write "
+                f"{setup.steps // config['vtk_every']} VTK files per run (at most {MAX_VTK_DUMPS})"
+            )
         total_seconds += seconds
         if len(case["seeds"]) < 2:
             warnings.append(f"{where}: one seed gives no error bars")
         eps0 = setup.initial_restitution
         if eps0 < EPSILON_WARNING:
-            warnings.append(f"{where}: delta = {setup.delta:.3g} gives an initial restitution coefficient "
-                            f"{eps0:.3f} < {EPSILON_WARNING} at the thermal speed, beyond the paper's range "
-                            "of validity")
-        expansion = float(mu2_expansion_ratio(setup.delta * 2 ** 0.1))
+            warnings.append(
+                f"{where}: delta = {setup.delta:.3g} gives an initial restitution coefficient "
+                f"{eps0:.3f} < {EPSILON_WARNING} at the thermal speed, beyond the paper's range "
+                "of validity"
+            )
+        expansion = float(mu2_expansion_ratio(setup.delta * 2**0.1))
         if expansion > EXPANSION_WARNING:
-            warnings.append(f"{where}: delta = {setup.delta:.3g}: the O(delta'^2) term of mu2 is {100 * expansion:.0f}% "
-                            f"of its O(delta') term (> {100 * EXPANSION_WARNING:.0f}%): the paper's expansion in "
-                            "delta' is not converged (see the attribution table)")
+            warnings.append(
+                f"{where}: delta = {setup.delta:.3g}: the O(delta'^2) term of mu2 is {100 * expansion:.0f}% "
+                f"of its O(delta') term (> {100 * EXPANSION_WARNING:.0f}%): the paper's expansion in "
+                "delta' is not converged (see the attribution table)"
+            )
         ratio = setup.collision_to_free_time
         if ratio > COLLISION_TIME_WARNING:
-            warnings.append(f"{where}: a collision lasts {100 * ratio:.1f}% of the mean free time; the theory "
-                            "assumes instantaneous collisions (stiffer material or lower packing fraction)")
+            warnings.append(
+                f"{where}: a collision lasts {100 * ratio:.1f}% of the mean free time; the theory "
+                "assumes instantaneous collisions (stiffer material or lower packing fraction)"
+            )
     if total_seconds > budget["core_hours"] * 3600:
-        warnings.append(f"the study needs about {total_seconds / 3600:.1g} core-hours, more than budget.core_hours = "
-                        f"{budget['core_hours']}")
+        warnings.append(
+            f"the study needs about {total_seconds / 3600:.1g} core-hours, more than budget.core_hours = "
+            f"{budget['core_hours']}"
+        )
     return warnings
 
 
 def preflight(config, results="results", cores=None):
     """Before the first job: LIGGGHTS on PATH, enough cores for mpi_ranks (mpirun), a writable results folder."""
     if shutil.which("liggghts") is None:
-        raise ConfigError("'liggghts' is not on PATH: install LIGGGHTS 3.8 ('apt-get install liggghts "
-                          "openmpi-bin', or 'bash .ci/install')")
+        raise ConfigError(
+            "'liggghts' is not on PATH: install LIGGGHTS 3.8 ('apt-get install liggghts "
+            "openmpi-bin', or 'bash .ci/install')"
+        )
     cores = cores or len(os.sched_getaffinity(0))
     if config["mpi_ranks"] > 1 and shutil.which("mpirun") is None:
         raise ConfigError(f"mpi_ranks = {config['mpi_ranks']}: 'mpirun' is not on PATH")
     if config["mpi_ranks"] > cores:
-        raise ConfigError(f"mpi_ranks = {config['mpi_ranks']}: this machine has {cores} cores, so mpirun would "
-                          "refuse to start ('not enough slots'); lower mpi_ranks or run on a cluster")
+        raise ConfigError(
+            f"mpi_ranks = {config['mpi_ranks']}: this machine has {cores} cores, so mpirun would "
+            "refuse to start ('not enough slots'); lower mpi_ranks or run on a cluster"
+        )
     folder = Path(results)
     try:
         folder.mkdir(parents=True, exist_ok=True)

@@ -1,4 +1,5 @@
 """Rule attribute_differences: DEM - paper split into its parts, per case and time (attribution.csv)."""
+
 import sys
 
 import pandas as pd
@@ -9,7 +10,10 @@ from hcs_pipeline.config import case_ensemble
 sys.stderr = open(snakemake.log[0], "w")
 config = snakemake.params.config
 inp = snakemake.input
-tables = [attribution(case["name"], case_ensemble(ensemble, config, case), *(pd.read_csv(p) for p in others))
-          for case, ensemble, *others in zip(config["cases"], inp.ensembles, inp.theories, inp.dsmc_exact,
-                                             inp.dsmc_series)]
+tables = [
+    attribution(case["name"], case_ensemble(ensemble, config, case), *(pd.read_csv(p) for p in others))
+    for case, ensemble, *others in zip(
+        config["cases"], inp.ensembles, inp.theories, inp.dsmc_exact, inp.dsmc_series, strict=True
+    )
+]
 pd.concat(tables, ignore_index=True).to_csv(snakemake.output[0], index=False)

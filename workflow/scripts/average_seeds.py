@@ -1,4 +1,5 @@
 """Rule average_seeds: seed average and standard error of the mean per time point."""
+
 import sys
 
 from hcs_pipeline.config import case_setup

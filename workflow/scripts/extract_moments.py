@@ -1,4 +1,5 @@
 """Rule extract_moments: T/T0, a2, a3 and the contact fraction of one run (moments.txt verified)."""
+
 import json
 import sys
 from pathlib import Path

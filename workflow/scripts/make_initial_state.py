@@ -1,4 +1,5 @@
 """Rule make_initial_state: non-overlapping spheres and Maxwell/Sonine velocities for one seed."""
+
 import sys
 
 from hcs_pipeline.config import case_setup

@@ -1,4 +1,5 @@
 """Rule plot_attribution: DEM, DSMC and every theory variant of one case (T/T0 as a ratio to DSMC)."""
+
 import sys
 
 import pandas as pd
@@ -10,5 +11,11 @@ sys.stderr = open(snakemake.log[0], "w")
 setup = case_setup(snakemake.params.settings, snakemake.params.settings["case"])
 inp = snakemake.input
 settings = snakemake.params.settings
-plot_attribution(case_ensemble(inp.ensemble, settings, settings["case"]), pd.read_csv(inp.theory), pd.read_csv(inp.dsmc_exact),
-                 pd.read_csv(inp.dsmc_series), f"{setup.name}: delta = {setup.delta:.3g}", snakemake.output[0])
+plot_attribution(
+    case_ensemble(inp.ensemble, settings, settings["case"]),
+    pd.read_csv(inp.theory),
+    pd.read_csv(inp.dsmc_exact),
+    pd.read_csv(inp.dsmc_series),
+    f"{setup.name}: delta = {setup.delta:.3g}",
+    snakemake.output[0],
+)

@@ -1,4 +1,5 @@
 """Rule plot_case: T/T0 and a2 of one case, simulation against the theories."""
+
 import sys
 
 import pandas as pd
@@ -8,8 +9,12 @@ from hcs_pipeline.plots import plot_case
 
 sys.stderr = open(snakemake.log[0], "w")
 setup = case_setup(snakemake.params.settings, snakemake.params.settings["case"])
-title = (f"{setup.name}: delta = {setup.delta:.3g}, packing fraction {setup.packing_fraction:g}, "
-         f"N = {setup.particles}")
+title = f"{setup.name}: delta = {setup.delta:.3g}, packing fraction {setup.packing_fraction:g}, N = {setup.particles}"
 settings = snakemake.params.settings
-plot_case(case_ensemble(snakemake.input.ensemble, settings, settings["case"]), pd.read_csv(snakemake.input.theory), title,
-          snakemake.params.short_window, snakemake.output[0])
+plot_case(
+    case_ensemble(snakemake.input.ensemble, settings, settings["case"]),
+    pd.read_csv(snakemake.input.theory),
+    title,
+    snakemake.params.short_window,
+    snakemake.output[0],
+)

@@ -1,4 +1,5 @@
 """Rule predict_theory: every theory variant with the case's delta and the measured a2(0)."""
+
 import sys
 
 from hcs_pipeline.compare import predict

@@ -1,4 +1,5 @@
 """Rule render_report: results/report/index.html, one self-contained file."""
+
 import sys
 from pathlib import Path
 
@@ -11,13 +12,20 @@ sys.stderr = open(snakemake.log[0], "w")
 config = snakemake.params.config
 inp = snakemake.input
 names = [c["name"] for c in config["cases"]]
-ensembles = [case_ensemble(path, config, case) for case, path in zip(config["cases"], inp.ensembles)]
+ensembles = [case_ensemble(path, config, case) for case, path in zip(config["cases"], inp.ensembles, strict=True)]
 html_text = build_report(
-    config=config, warnings=snakemake.params.warnings, cases=case_table(config, ensembles),
-    comparison=pd.read_csv(inp.comparison), figures=dict(zip(names, inp.figures)),
-    restitution=pd.read_csv(inp.restitution), restitution_png=inp.restitution_png,
-    timestep=pd.read_csv(inp.timestep), runs=run_statistics(inp.stats, inp.benchmarks),
+    config=config,
+    warnings=snakemake.params.warnings,
+    cases=case_table(config, ensembles),
+    comparison=pd.read_csv(inp.comparison),
+    figures=dict(zip(names, inp.figures, strict=True)),
+    restitution=pd.read_csv(inp.restitution),
+    restitution_png=inp.restitution_png,
+    timestep=pd.read_csv(inp.timestep),
+    runs=run_statistics(inp.stats, inp.benchmarks),
     liggghts=liggghts_version(Path(inp.logs[0]).read_text(errors="replace")),
-    commit=git_commit(Path(snakemake.scriptdir)), attribution=pd.read_csv(inp.attribution),
-    attribution_figures=dict(zip(names, inp.attribution_figures)))
+    commit=git_commit(Path(snakemake.scriptdir)),
+    attribution=pd.read_csv(inp.attribution),
+    attribution_figures=dict(zip(names, inp.attribution_figures, strict=True)),
+)
 Path(snakemake.output[0]).write_text(html_text)

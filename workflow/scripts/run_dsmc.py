@@ -1,4 +1,5 @@
 """Rule run_dsmc: the Boltzmann-Enskog reference of one case with one restitution law (theory.dsmc)."""
+
 import sys
 
 from hcs_pipeline.boltzmann import run_dsmc
@@ -8,6 +9,13 @@ sys.stderr = open(snakemake.log[0], "w")
 settings = snakemake.params.settings
 setup = case_setup(settings, settings["case"])
 reference = snakemake.params.dsmc
-out = run_dsmc(setup, settings["case"]["t_max"], snakemake.wildcards.law, reference["particles"],
-               range(1, reference["seeds"] + 1), settings["sampling_interval"], log=sys.stderr)
+out = run_dsmc(
+    setup,
+    settings["case"]["t_max"],
+    snakemake.wildcards.law,
+    reference["particles"],
+    range(1, reference["seeds"] + 1),
+    settings["sampling_interval"],
+    log=sys.stderr,
+)
 out.to_csv(snakemake.output[0], index=False)

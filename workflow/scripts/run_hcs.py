@@ -1,4 +1,5 @@
 """Rule run_hcs: one LIGGGHTS homogeneous-cooling run (through MPI when tasks > 1)."""
+
 import json
 import sys
 from pathlib import Path
@@ -9,11 +10,23 @@ from hcs_pipeline.cooling import run_hcs
 sys.stderr = open(snakemake.log[0], "w")
 setup = case_setup(snakemake.params.settings, snakemake.params.settings["case"])
 initial = json.loads(Path(snakemake.input.initial).read_text())
-stats = run_hcs(snakemake.input.liggghts[0], setup, snakemake.input.data, initial, snakemake.output.moments,
-                snakemake.output.log,
-                mpi=snakemake.resources.mpi, tasks=snakemake.resources.tasks,
-                vtk_every=snakemake.params.vtk_every, log=sys.stderr)
-stats.update(case=setup.name, seed=int(snakemake.wildcards.seed), dt=setup.dt,
-             collision_to_free_time=setup.collision_to_free_time)
+stats = run_hcs(
+    snakemake.input.liggghts[0],
+    setup,
+    snakemake.input.data,
+    initial,
+    snakemake.output.moments,
+    snakemake.output.log,
+    mpi=snakemake.resources.mpi,
+    tasks=snakemake.resources.tasks,
+    vtk_every=snakemake.params.vtk_every,
+    log=sys.stderr,
+)
+stats.update(
+    case=setup.name,
+    seed=int(snakemake.wildcards.seed),
+    dt=setup.dt,
+    collision_to_free_time=setup.collision_to_free_time,
+)
 with open(snakemake.output.stats, "w") as fh:
     json.dump(stats, fh, indent=2)

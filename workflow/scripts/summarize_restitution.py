@@ -1,4 +1,5 @@
 """Rule summarize_restitution: restitution.csv and .png at the default n_dt, timestep.csv over n_dt."""
+
 import sys
 
 import pandas as pd

@@ -1,4 +1,5 @@
 """Rule sweep_restitution: head-on LIGGGHTS collisions over the impact speeds at one n_dt."""
+
 import sys
 import tempfile
 from pathlib import Path
@@ -9,7 +10,8 @@ sys.stderr = open(snakemake.log[0], "w")
 ndt = float(snakemake.wildcards.ndt)
 output = Path(snakemake.output[0])
 with tempfile.TemporaryDirectory(prefix="sweep_", dir=output.parent) as scratch:
-    df = sweep(snakemake.input.liggghts[0], snakemake.params.material, snakemake.params.speeds, scratch, ndt,
-               log=sys.stderr)
+    df = sweep(
+        snakemake.input.liggghts[0], snakemake.params.material, snakemake.params.speeds, scratch, ndt, log=sys.stderr
+    )
 df.insert(0, "steps_per_collision", ndt)
 df.to_csv(output, index=False)
