@@ -1,4 +1,5 @@
 """The tree is clean for ruff (lint and format, configured in pyproject.toml): run by CI with the tests."""
+
 import shutil
 import subprocess
 
