@@ -7,7 +7,6 @@ import sys
 
 import pandas as pd
 import pytest
-import yaml
 
 from hcs_pipeline.attribution import PARTS
 from hcs_pipeline.binary import RESTITUTION_TOLERANCE
@@ -18,41 +17,8 @@ from theory.hcs import VARIANTS
 
 from paths import IN_HCS, ROOT
 from test_config import valid_config
-
-TINY = {
-    "material": {"youngs_modulus": 1e9, "poisson_ratio": 0.3, "density": 2500.0, "diameter": 1e-3},
-    "cases": [{"name": "tiny", "delta": 0.1, "packing_fraction": 0.05, "particles": 200, "seeds": [1, 2], "t_max": 3}],
-    "comparison": {"early_window": 1.0, "late_window_start": 2.0},
-    "binary_collisions": {"speeds": 3, "timestep_study": [50]},
-}
-
-
-def _snakemake(workdir, config, *args):
-    path = workdir / "config.yaml"
-    path.write_text(yaml.safe_dump(config))
-    cmd = [
-        sys.executable,
-        "-m",
-        "snakemake",
-        "--snakefile",
-        str(ROOT / "Snakefile"),
-        "--directory",
-        str(workdir),
-        "--configfile",
-        str(path),
-        "--cores",
-        "2",
-        *args,
-    ]
-    return subprocess.run(cmd, capture_output=True, text=True)
-
-
-@pytest.fixture(scope="module")
-def tiny_run(tmp_path_factory):
-    workdir = tmp_path_factory.mktemp("workflow")
-    proc = _snakemake(workdir, TINY)
-    assert proc.returncode == 0, proc.stderr[-3000:]
-    return workdir
+from tiny_run import TINY
+from tiny_run import snakemake_run as _snakemake
 
 
 @pytest.mark.liggghts

@@ -33,7 +33,7 @@ __all__ = [
 _CSS = """body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}
 table{border-collapse:collapse;margin:1em 0;font-size:0.85em}td,th{border:1px solid #bbb;padding:3px 6px}
 th{background:#eee}.warn{background:#fff3cd;padding:0.6em;border:1px solid #e0c36a}
-img{max-width:100%}pre{background:#f6f6f6;padding:0.6em;font-size:0.8em;overflow-x:auto}"""
+img{max-width:100%}.wide{overflow-x:auto}pre{background:#f6f6f6;padding:0.6em;font-size:0.8em;overflow-x:auto}"""
 
 
 def liggghts_version(log_text):
@@ -133,7 +133,8 @@ def _img(path):
 
 
 def _table(df, floatfmt="{:.4g}"):
-    return df.to_html(index=False, float_format=floatfmt.format, border=0, escape=True)
+    html_table = df.to_html(index=False, float_format=floatfmt.format, border=0, escape=True)
+    return f"<div class='wide'>{html_table}</div>"
 
 
 def attribution_section(attribution, deltas, figures):

@@ -1,0 +1,23 @@
+"""Shared fixtures: one tiny end-to-end run of the workflow for the whole session."""
+
+import shutil
+
+import pytest
+
+from tiny_run import TINY, snakemake_run
+
+
+@pytest.fixture(scope="session")
+def tiny_run(tmp_path_factory):
+    """Working directory of a complete tiny run. Some tests then damage it on purpose; a pristine copy
+    of its report is kept as tiny_report."""
+    workdir = tmp_path_factory.mktemp("workflow")
+    proc = snakemake_run(workdir, TINY)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    shutil.copy(workdir / "results/report/index.html", workdir / "report_pristine.html")
+    return workdir
+
+
+@pytest.fixture(scope="session")
+def tiny_report(tiny_run):
+    return tiny_run / "report_pristine.html"

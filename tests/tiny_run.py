@@ -1,0 +1,36 @@
+"""The tiny end-to-end configuration and how the tests run Snakemake on it."""
+
+import subprocess
+import sys
+
+import yaml
+
+from paths import ROOT
+
+TINY = {
+    "material": {"youngs_modulus": 1e9, "poisson_ratio": 0.3, "density": 2500.0, "diameter": 1e-3},
+    "cases": [{"name": "tiny", "delta": 0.1, "packing_fraction": 0.05, "particles": 200, "seeds": [1, 2], "t_max": 3}],
+    "comparison": {"early_window": 1.0, "late_window_start": 2.0},
+    "binary_collisions": {"speeds": 3, "timestep_study": [50]},
+}
+
+
+def snakemake_run(workdir, config, *args):
+    """Run this checkout's Snakefile in ``workdir`` with ``config`` (written to workdir/config.yaml)."""
+    path = workdir / "config.yaml"
+    path.write_text(yaml.safe_dump(config))
+    cmd = [
+        sys.executable,
+        "-m",
+        "snakemake",
+        "--snakefile",
+        str(ROOT / "Snakefile"),
+        "--directory",
+        str(workdir),
+        "--configfile",
+        str(path),
+        "--cores",
+        "2",
+        *args,
+    ]
+    return subprocess.run(cmd, capture_output=True, text=True)
