@@ -5,9 +5,6 @@ One parametrised table, run through the validation entry point that the Snakefil
 """
 
 import copy
-import json
-import subprocess
-import sys
 
 import pytest
 import yaml
@@ -28,6 +25,7 @@ from hcs_pipeline.validation import (
 from theory.sonine import A2_RANGE
 
 from paths import ROOT
+from tiny_run import snakemake_run
 
 BASE = {
     "material": {"youngs_modulus": 1e9, "poisson_ratio": 0.3, "density": 2500.0, "diameter": 1e-3},
@@ -195,25 +193,7 @@ def test_snakemake_refuses_before_any_job(tmp_path, name):
     mutate, fragments = BAD[name]
     config = copy.deepcopy(BASE)
     mutate(config)
-    path = tmp_path / "bad.json"
-    path.write_text(json.dumps(config, allow_nan=True))
-    proc = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "snakemake",
-            "--snakefile",
-            str(ROOT / "Snakefile"),
-            "--directory",
-            str(tmp_path),
-            "--configfile",
-            str(path),
-            "--cores",
-            "1",
-        ],
-        capture_output=True,
-        text=True,
-    )
+    proc = snakemake_run(tmp_path, config)
     assert proc.returncode != 0
     assert fragments[0] in proc.stderr + proc.stdout
     assert not (tmp_path / "results").exists() and not (tmp_path / "logs").exists()

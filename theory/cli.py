@@ -49,29 +49,15 @@ def _cmd_derive(args):
 
     result = derivation.derive(args.dim)
     values = {key: derivation.evaluate(result[key]) for key in TABLE_KEYS if key in result}
-    values.update(derivation.derived_constants())
+    constants = derivation.derived_constants()  # C1 (an input), omega0, omega1: defined, not derived here
+    values.update(constants)
     values = {key: values[key] for key in TABLE_KEYS}
     if args.json:
         payload = dict(values)
         for key in ("A", "B", "w", "u"):
             payload[key] = derivation.evaluate(result[key])
-        payload["exact"] = {
-            key: str(derivation.paper_form(result[key]))
-            for key in (
-                "a21",
-                "a22",
-                "eta1",
-                "eta2",
-                "kappa1",
-                "kappa2",
-                "mu1",
-                "mu2",
-                "zeta1",
-                "zeta2",
-                "omega2",
-                "q0",
-            )
-        }
+        derived = [key for key in TABLE_KEYS if key not in constants]
+        payload["exact"] = {key: str(derivation.paper_form(result[key])) for key in derived}
         print(json.dumps(payload, indent=2))
         return
     closed = table(args.dim)
