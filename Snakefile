@@ -18,6 +18,7 @@ wildcard_constraints:
     seed=r"\d+",
     ndt=r"\d+(\.\d+)?",
     law="|".join(DSMC_LAWS),
+    dim="2|3",
 
 
 include: "workflow/rules/contact.smk"

@@ -10,6 +10,8 @@ initial_thermal_speed: 1.0  # m/s
 cases:
   - {name: delta01, delta: 0.1, packing_fraction: 0.05, particles: 2000, seeds: [1, 2, 3, 4], t_max: 60}
   - {name: delta03, delta: 0.3, packing_fraction: 0.05, particles: 2000, seeds: [1, 2, 3, 4], t_max: 60}
+  # quasi-2D: the same spheres confined to a plane (paper, Section VI); area fraction 0.1
+  - {name: delta01_2d, delta: 0.1, packing_fraction: 0.1, particles: 2000, seeds: [1, 2, 3, 4], t_max: 60, dimension: 2}
 sampling_interval: 0.25     # tau_c(0)
 steps_per_collision: 50
 mpi_ranks: 1

@@ -1,5 +1,5 @@
-# A medium study between the default and config/full.yaml: four delta values and a second packing
-# fraction, N = 5000 and 4 seeds (standard error of a2 about 0.005 per sample).
+# A medium study between the default and config/full.yaml: four delta values, a second packing
+# fraction and two non-Maxwellian starts, N = 5000 and 4 seeds (standard error of a2 about 0.005 per sample).
 # snakemake --configfile config/medium.yaml  (runtime: see README)
 material:
   youngs_modulus: 1.0e+9  # Pa
@@ -13,5 +13,8 @@ cases:
   - {name: d02, delta: 0.2, packing_fraction: 0.05, particles: 5000, seeds: [1, 2, 3, 4], t_max: 50}
   - {name: d03, delta: 0.3, packing_fraction: 0.05, particles: 5000, seeds: [1, 2, 3, 4], t_max: 50}
   - {name: d01_phi02, delta: 0.1, packing_fraction: 0.02, particles: 5000, seeds: [1, 2, 3, 4], t_max: 50}
+  # the paper's Fig. 3: relaxation from a2(0) = +0.1 and -0.1 (initial states with a3(0) = 0, theory.sonine)
+  - {name: d01_a2plus, delta: 0.1, packing_fraction: 0.05, particles: 5000, seeds: [1, 2, 3, 4], t_max: 20, a2_initial: 0.1}
+  - {name: d01_a2minus, delta: 0.1, packing_fraction: 0.05, particles: 5000, seeds: [1, 2, 3, 4], t_max: 20, a2_initial: -0.1}
 sampling_interval: 0.25
 steps_per_collision: 50

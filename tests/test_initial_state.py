@@ -10,7 +10,7 @@ from hcs_pipeline.initial_state import (
     a2_standard_error,
     box_length,
     random_positions,
-    sonine_a2,
+    sample_sonine,
     velocities,
     write_data_file,
 )
@@ -56,7 +56,7 @@ def test_velocities_exact_temperature_zero_momentum_and_a2(a2):
     v = velocities(20000, m, T0, np.random.default_rng(7), a2)
     assert np.abs(v.sum(axis=0)).max() < 1e-12 * np.abs(v).sum()
     assert m * np.mean(np.sum(v * v, axis=1)) / 3 == pytest.approx(T0, rel=1e-12)
-    assert abs(sonine_a2(v) - a2) < 4 * a2_standard_error(v)
+    assert abs(sample_sonine(v, 2) - a2) < 4 * a2_standard_error(v)
 
 
 def test_a2_standard_error_matches_theory_for_maxwell():
@@ -80,3 +80,31 @@ def test_same_seed_same_file(tmp_path):
     assert filecmp.cmp(*paths, shallow=False)
     text = paths[0].read_text()
     assert "300 atoms" in text and "np.float64" not in text
+
+
+def test_two_dimensional_initial_state(tmp_path):
+    # spheres confined to a plane: positions and velocities in 2D, zero momentum, T = m <v^2> / 2 exactly,
+    # no overlaps (periodic images included), the requested area fraction, and the sphere's mass in the data file
+    from hcs_pipeline.config import case_setup
+    from hcs_pipeline.cooling import make_initial_state
+
+    from test_config import valid_config
+
+    config = valid_config()
+    case = {**config["cases"][0], "dimension": 2, "particles": 400, "packing_fraction": 0.1}
+    setup = case_setup(config, case)
+    rng = np.random.default_rng(5)
+    pos, L = random_positions(400, 1e-3, 0.1, rng, dim=2)
+    assert pos.shape == (400, 2) and 400 * np.pi * 1e-3**2 / 4 / L**2 == pytest.approx(0.1)
+    d = pos[:, None, :] - pos[None, :, :]
+    d -= L * np.round(d / L)
+    dist = np.sqrt((d**2).sum(-1)) + np.eye(400)
+    assert dist.min() >= 1e-3
+    v = velocities(400, 2.0, 3.0, rng, dim=2)
+    assert v.shape == (400, 2) and np.allclose(v.sum(axis=0), 0, atol=1e-12)
+    assert 2.0 * np.mean((v**2).sum(axis=1)) / 2 == pytest.approx(3.0, rel=1e-12)
+    make_initial_state(setup, 1, tmp_path / "i.data", tmp_path / "i.json")
+    atoms = [line.split() for line in (tmp_path / "i.data").read_text().splitlines() if len(line.split()) == 7]
+    density = float(atoms[0][3])
+    assert np.pi * (setup.material.diameter / 2) ** 2 * density == pytest.approx(setup.material.mass, rel=1e-12)
+    assert all(float(a[6]) == 0.0 for a in atoms)  # z = 0

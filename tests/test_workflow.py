@@ -13,7 +13,8 @@ from hcs_pipeline.binary import RESTITUTION_TOLERANCE
 from hcs_pipeline.config import case_setup
 from hcs_pipeline.cooling import make_initial_state, run_hcs
 from hcs_pipeline.liggghts import LiggghtsError
-from theory.hcs import VARIANTS
+from hcs_pipeline.moments import read_moments, timeseries
+from theory.hcs import VARIANTS, hcs_reduced
 
 from paths import IN_HCS, ROOT
 from test_config import valid_config
@@ -154,3 +155,20 @@ def test_truncated_moments_stop_the_rerun(tiny_run):
     log = (tiny_run / "logs/extract_moments/tiny_seed1.log").read_text()
     assert f"results/hcs/tiny/seed1/moments.txt, line {len(lines) - 2}: number of samples" in log
     assert not (tiny_run / "results/hcs/tiny/seed1/timeseries.csv").exists()
+
+
+@pytest.mark.liggghts
+def test_quasi_two_dimensional_run_follows_the_2d_theory(tmp_path):
+    # spheres confined to a plane (fix enforce2d): 2D moments, Henderson g2, the 2D tau_c(0); T/T0 after
+    # 10 tau_c(0) within 5 % of the 2D moment equations (one seed of N = 1000; DEM and theory differ by
+    # finite N, soft contacts and density, measured 2.3 %)
+    config = valid_config()
+    setup = case_setup(config, {**config["cases"][0], "dimension": 2, "particles": 1000, "t_max": 10})
+    make_initial_state(setup, 1, tmp_path / "initial.data", tmp_path / "initial.json")
+    initial = json.loads((tmp_path / "initial.json").read_text())
+    run_hcs(IN_HCS, setup, tmp_path / "initial.data", initial, tmp_path / "moments.txt", tmp_path / "log.liggghts")
+    moments = read_moments(tmp_path / "moments.txt", setup, initial)
+    assert (moments["sum_vz"] == 0).all()
+    ts = timeseries(moments, initial, setup)
+    theory = hcs_reduced(setup.delta, ts["t_over_tauc0"].to_numpy(), "sonine_exact", dim=2)
+    assert ts["T_over_T0"].iloc[-1] == pytest.approx(theory["T_over_T0"].iloc[-1], rel=0.05)

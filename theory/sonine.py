@@ -9,10 +9,10 @@ Eq. ``eq:SonineMoments``, :math:`a_2 = \langle c^4\rangle/\langle c^4\rangle_0 -
 import math
 
 import numpy as np
-from scipy.optimize import brentq
+from scipy.optimize import brentq, root
 from scipy.special import gammaln, genlaguerre
 
-__all__ = ["sonine_coefficient", "velocities", "A2_RANGE"]
+__all__ = ["sonine_coefficient", "velocities", "speed_family", "A2_RANGE"]
 
 #: a2 that :func:`velocities` can give (its generalised-Gaussian family spans about -0.28 .. 0.84 in 3D).
 A2_RANGE = (-0.25, 0.6)
@@ -34,26 +34,45 @@ def sonine_coefficient(p, moments, dim=3):
     return np.tensordot(np.asarray(moments)[..., : p + 1], coeffs, axes=([-1], [0])) / norm
 
 
-def _generalized_gaussian_a2(q, dim):
-    """a2 of the isotropic density exp(-c^q) in d dimensions: d/(d+2) G((d+4)/q) G(d/q) / G((d+2)/q)^2 - 1."""
-    return dim / (dim + 2) * math.exp(gammaln((dim + 4) / q) + gammaln(dim / q) - 2 * gammaln((dim + 2) / q)) - 1
+def _family_sonine(q, k, dim):
+    """(a2, a3) of the isotropic density with speeds ~ c^(d-1+k) exp(-c^q): <c^2n> ~ G((d+k+2n)/q)/G((d+k)/q)."""
+    m = np.exp([gammaln((dim + k + 2 * n) / q) - gammaln((dim + k) / q) for n in range(4)])
+    x = m / (2 * m[1] / dim) ** np.arange(4)  # <x^n>, x = c^2 / v_T^2
+    return float(sonine_coefficient(2, x, dim)), float(sonine_coefficient(3, x, dim))
+
+
+def speed_family(a2, dim=3):
+    """(q, k) of the speed density c^(d-1+k) exp(-(c/s)^q) whose a2 is ``a2``, with a3 = 0 where possible.
+
+    Two parameters set a2 and a3 = 0 together (the theory assumes a3 = 0); this exists for a2 from
+    about -0.14 to 0.6 in 3D (-0.14 to 0.3 in 2D).  Elsewhere k = 0, the one-parameter family exp(-c^q),
+    which fixes a3 with a2 (a3 = -0.05 at a2 = -0.1 in 3D).  q = 2, k = 0 is the Maxwellian.
+
+    Examples
+    --------
+    >>> q, k = speed_family(0.1)
+    >>> [round(v, 10) for v in _family_sonine(q, k, 3)]
+    [0.1, 0.0]
+    """
+    solution = root(lambda p: np.array(_family_sonine(p[0], p[1], dim)) - [a2, 0.0], [2.0, 0.0])
+    q, k = solution.x
+    if solution.success and q > 0 and dim + k > 0 and np.allclose(_family_sonine(q, k, dim), [a2, 0.0], atol=1e-10):
+        return float(q), float(k)
+    return float(brentq(lambda x: _family_sonine(x, 0.0, dim)[0] - a2, 0.8, 20.0)), 0.0
 
 
 def _speeds_with_a2(n, a2, rng, dim):
-    """Speeds from the isotropic density exp(-(c/s)^q), q chosen so that its a2 equals ``a2``.
-
-    q = 2 is the Maxwellian; q > 2 gives a2 < 0, q < 2 gives a2 > 0.  Unlike phi(c)(1 + a2 S2),
-    which is negative at large c for a2 < 0, this is a proper density for every a2 in range.
-    """
-    q = brentq(lambda x: _generalized_gaussian_a2(x, dim) - a2, 0.8, 20.0)
-    return rng.gamma(dim / q, size=n) ** (1 / q)
+    """Speeds of :func:`speed_family`: (c/s)^q ~ Gamma((d+k)/q).  Unlike phi(c)(1 + a2 S2), which is
+    negative at large c for a2 < 0, this is a proper density for every a2 in range."""
+    q, k = speed_family(a2, dim)
+    return rng.gamma((dim + k) / q, size=n) ** (1 / q)
 
 
 def velocities(n_particles, mass, T0, rng, a2=0.0, dim=3):
     """Velocities (n_particles, dim) with zero total momentum and temperature exactly T0 [J].
 
-    a2 = 0: Maxwell.  Otherwise isotropic with speeds from exp(-(c/s)^q) whose a2 is the requested
-    one; the sample's a2 scatters around it with its sampling error.
+    a2 = 0: Maxwell.  Otherwise isotropic with speeds from :func:`speed_family` (a3 = 0 where that
+    family reaches the requested a2); the sample's a2 and a3 scatter with their sampling errors.
     """
     if not A2_RANGE[0] <= a2 <= A2_RANGE[1]:
         raise ValueError(f"a2_initial must lie in [{A2_RANGE[0]}, {A2_RANGE[1]}], got {a2!r}")

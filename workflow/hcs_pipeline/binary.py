@@ -8,7 +8,7 @@ import pandas as pd
 
 from theory import Material, collision_duration_exact, epsilon_exact, epsilon_series
 
-from .contact import contact_parameters, time_step
+from .contact import contact_parameters, dimension_variables, liggghts_density, time_step
 from .liggghts import LiggghtsError, loop_timing, run_liggghts
 
 __all__ = [
@@ -27,8 +27,11 @@ _GAP_STEPS = 5  # steps of free flight before contact
 _AFTER_CONTACT = 2.0  # run this many collision durations past first contact
 
 
-def binary_variables(material: Material, g, offset=0.0, steps_per_collision=50):
-    """-var values of in.binary for normal impact speed g [m/s] at lateral offset (fraction of the diameter)."""
+def binary_variables(material: Material, g, offset=0.0, steps_per_collision=50, dim=3):
+    """-var values of in.binary for normal impact speed g [m/s] at lateral offset (fraction of the diameter).
+
+    ``dim`` = 2: the same spheres confined to a plane (quasi-2D, as in the paper's Section VI).
+    """
     if not 0.0 <= offset < 0.9:
         raise ValueError(f"offset must lie in [0, 0.9), got {offset!r}")
     dt = time_step(material, g, steps_per_collision)
@@ -37,8 +40,9 @@ def binary_variables(material: Material, g, offset=0.0, steps_per_collision=50):
     steps = _GAP_STEPS + math.ceil(_AFTER_CONTACT * collision_duration_exact(g, material) / dt) + 10
     return {
         **contact_parameters(material).liggghts_variables(),
+        **dimension_variables(material, dim),
         "diameter": material.diameter,
-        "density": material.density,
+        "density": liggghts_density(material, dim),
         "speed": speed,
         "offset": float(offset),
         "gap": gap,
@@ -67,9 +71,9 @@ def restitution_from_final_state(values, diameter, g):
     return float(v @ normal) / g
 
 
-def run_binary(script, material, g, workdir, offset=0.0, steps_per_collision=50, log=None):
+def run_binary(script, material, g, workdir, offset=0.0, steps_per_collision=50, log=None, dim=3):
     """Run one collision with the input ``script`` (in.binary); returns (epsilon, LIGGGHTS wall time [s])."""
-    variables = binary_variables(material, g, offset, steps_per_collision)
+    variables = binary_variables(material, g, offset, steps_per_collision, dim)
     workdir = Path(workdir)
     (workdir / "binary_result.txt").unlink(missing_ok=True)
     text = run_liggghts(script, variables, workdir, log=log)
@@ -79,11 +83,12 @@ def run_binary(script, material, g, workdir, offset=0.0, steps_per_collision=50,
     return restitution_from_final_state(values, material.diameter, g), loop_timing(text)[0]
 
 
-def sweep(script, material, speeds, workdir, steps_per_collision=50, log=None):
+def sweep(script, material, speeds, workdir, steps_per_collision=50, log=None, dim=3):
     """Restitution over impact speeds: columns g, eps_liggghts, eps_exact, eps_series, rel_err, wall_s."""
     rows = []
     for i, g in enumerate(speeds):
-        eps, wall = run_binary(script, material, float(g), Path(workdir) / f"g{i:02d}", 0.0, steps_per_collision, log)
+        folder = Path(workdir) / f"g{i:02d}"
+        eps, wall = run_binary(script, material, float(g), folder, 0.0, steps_per_collision, log, dim)
         rows.append({"g": float(g), "eps_liggghts": eps, "wall_s": wall})
     df = pd.DataFrame(rows)
     df["eps_exact"] = epsilon_exact(df["g"].to_numpy(), material)
@@ -93,10 +98,10 @@ def sweep(script, material, speeds, workdir, steps_per_collision=50, log=None):
 
 
 def timestep_summary(sweeps):
-    """Per n_dt: the largest |rel_err| over the speeds, the LIGGGHTS wall time and the number of runs."""
+    """Per dimension and n_dt: the largest |rel_err| over the speeds, the LIGGGHTS wall time, the runs."""
     study = pd.concat(sweeps)
     return (
         study.assign(abs_rel_err=study["rel_err"].abs())
-        .groupby("steps_per_collision", as_index=False)
+        .groupby(["dimension", "steps_per_collision"], as_index=False)
         .agg(max_abs_rel_err=("abs_rel_err", "max"), liggghts_wall_s=("wall_s", "sum"), runs=("g", "size"))
     )

@@ -20,7 +20,7 @@ def run_dsmc(setup, t_max, law, particles, seeds, sample_interval, log=None):
     run in which the law's impact parameter left its table; reports the counters to ``log``.
     """
     out = dsmc.ensemble(
-        setup.delta, t_max, particles, seeds, restitution_law(law), setup.a2_initial, sample_interval=sample_interval
+        setup.delta, t_max, particles, seeds, restitution_law(law), setup.a2_initial, setup.dimension, sample_interval
     )
     counters = out.attrs
     if log is not None:

@@ -13,9 +13,9 @@ T_Z_LIMIT = 3.0
 A2_Z_LIMIT = 2.0
 
 
-def predict(delta, t_over_tauc0, a2_0):
-    """theory.csv: T/T0 and a2 of every theory variant (theory.hcs.VARIANTS) on the grid."""
-    return hcs_variants(delta, t_over_tauc0, a2_0)
+def predict(delta, t_over_tauc0, a2_0, dim=3):
+    """theory.csv: T/T0 and a2 of every theory variant (theory.hcs.VARIANTS) defined in ``dim`` on the grid."""
+    return hcs_variants(delta, t_over_tauc0, a2_0, dim)
 
 
 def with_dsmc(theory, dsmc_runs):

@@ -65,16 +65,17 @@ class CaseSetup:
     material: Material  # including A
     T0: float  # [J]
     delta: float  # dissipative parameter of the paper
-    n: float  # number density [m^-3]
+    n: float  # number density [m^-3], or [m^-2] in 2D
     packing_fraction: float
-    g2: float  # Carnahan-Starling contact value
+    g2: float  # contact value: Carnahan-Starling (3D), Henderson (2D)
     tauc0: float  # initial mean collision time [s]
     dt: float  # [s]
     steps: int
     sample_every: int  # steps
-    box: float  # edge of the periodic cube [m]
+    box: float  # edge of the periodic cube (square in 2D) [m]
     particles: int
     a2_initial: float
+    dimension: int = 3  # 2: spheres confined to a plane (quasi-2D)
 
     @property
     def collision_to_free_time(self):
@@ -96,10 +97,10 @@ def case_setup(config, case):
     else:
         A = case["A"]
     material = material.with_A(A)
-    phi = case["packing_fraction"]
-    n = phi / (math.pi * material.diameter**3 / 6)
-    g2 = float(contact_value(n, material.diameter))
-    tauc0 = float(mean_free_time(n, material.diameter, material.mass, T0, g2))
+    phi, dim = case["packing_fraction"], case.get("dimension", 3)
+    n = phi / (math.pi * material.diameter**3 / 6 if dim == 3 else math.pi * material.diameter**2 / 4)
+    g2 = float(contact_value(n, material.diameter, dim))
+    tauc0 = float(mean_free_time(n, material.diameter, material.mass, T0, g2, dim))
     g_max = config["g_max_over_thermal_speed"] * config["initial_thermal_speed"]
     dt = time_step(material, g_max, config["steps_per_collision"])
     sample_every = max(1, round(config["sampling_interval"] * tauc0 / dt))
@@ -116,9 +117,10 @@ def case_setup(config, case):
         dt,
         steps,
         sample_every,
-        box_length(case["particles"], material.diameter, phi),
+        box_length(case["particles"], material.diameter, phi, dim),
         case["particles"],
         case.get("a2_initial", 0.0),
+        dim,
     )
 
 

@@ -15,6 +15,8 @@ __all__ = [
     "contact_parameters",
     "time_step",
     "rayleigh_time",
+    "liggghts_density",
+    "dimension_variables",
     "MIN_STEPS_PER_COLLISION",
     "RAYLEIGH_FRACTION",
     "HERTZ_FRACTION",
@@ -36,14 +38,7 @@ class ContactParameters:
     poisson: float
 
     def liggghts_variables(self):
-        return {
-            "kn": self.kn,
-            "gamman": self.gamman,
-            "youngs": self.youngs,
-            "poisson": self.poisson,
-            "rayleigh_fraction": RAYLEIGH_FRACTION,
-            "hertz_fraction": HERTZ_FRACTION,
-        }
+        return {"kn": self.kn, "gamman": self.gamman, "youngs": self.youngs, "poisson": self.poisson}
 
 
 def contact_parameters(material: Material) -> ContactParameters:
@@ -78,3 +73,24 @@ def rayleigh_time(material: Material):
     """
     shear = material.youngs_modulus / (2 * (1 + material.poisson_ratio))
     return pi * material.radius * sqrt(material.density / shear) / (0.1631 * material.poisson_ratio + 0.8766)
+
+
+def liggghts_density(material: Material, dim=3):
+    """The per-atom density to give LIGGGHTS [kg/m^3]: in 2D it takes a particle's mass as density x pi r^2,
+    so the quasi-2D spheres of the paper (spheres confined to a plane) need (4/3) r rho."""
+    return material.density if dim == 3 else 4 / 3 * material.radius * material.density
+
+
+def dimension_variables(material: Material, dim=3):
+    """-var values for the dimension, and the guard's limits for LIGGGHTS's density convention.
+
+    fix check/timestep/gran estimates the Rayleigh time ~ sqrt(density) and the Hertz time
+    ~ mass^(2/5) from the per-atom density; with the 2D density of :func:`liggghts_density` its limits
+    are rescaled by the same factors, so that the guard tests the physical sphere.
+    """
+    ratio = material.density / liggghts_density(material, dim)
+    return {
+        "dimension": dim,
+        "rayleigh_fraction": RAYLEIGH_FRACTION * sqrt(ratio),
+        "hertz_fraction": HERTZ_FRACTION * ratio**0.4,
+    }

@@ -8,8 +8,8 @@ from pathlib import Path
 import numpy as np
 
 from .config import CaseSetup
-from .contact import contact_parameters
-from .initial_state import a2_standard_error, random_positions, sonine_a2, velocities, write_data_file
+from .contact import contact_parameters, dimension_variables, liggghts_density
+from .initial_state import a2_standard_error, random_positions, sample_sonine, velocities, write_data_file
 from .liggghts import loop_timing, run_liggghts
 from .moments import MOMENT_COLUMNS, read_moments
 
@@ -17,7 +17,8 @@ __all__ = ["make_initial_state", "run_hcs", "velocity_sums"]
 
 
 def velocity_sums(v):
-    """The sums in.hcs reduces inside LIGGGHTS (columns 2-7 of :data:`MOMENT_COLUMNS`), for velocities (N, 3)."""
+    """The sums in.hcs reduces inside LIGGGHTS (columns 2-7 of :data:`MOMENT_COLUMNS`), for velocities (N, d)."""
+    v = np.pad(v, ((0, 0), (0, 3 - v.shape[1])))
     v2 = np.sum(v * v, axis=1)
     sums = [*v.sum(axis=0), v2.sum(), (v2**2).sum(), (v2**3).sum()]
     return {name: float(value) for name, value in zip(MOMENT_COLUMNS[1:7], sums, strict=True)}
@@ -26,16 +27,18 @@ def velocity_sums(v):
 def make_initial_state(setup: CaseSetup, seed, data_path, summary_path):
     """Write the LIGGGHTS data file and a JSON summary (seed, sums, sample a2 and its error)."""
     rng = np.random.default_rng(seed)
-    pos, L = random_positions(setup.particles, setup.material.diameter, setup.packing_fraction, rng)
-    vel = velocities(setup.particles, setup.material.mass, setup.T0, rng, setup.a2_initial)
-    write_data_file(data_path, pos, vel, L, setup.material.diameter, setup.material.density)
+    dim = setup.dimension
+    pos, L = random_positions(setup.particles, setup.material.diameter, setup.packing_fraction, rng, dim=dim)
+    vel = velocities(setup.particles, setup.material.mass, setup.T0, rng, setup.a2_initial, dim)
+    write_data_file(data_path, pos, vel, L, setup.material.diameter, liggghts_density(setup.material, dim))
     summary = {
         "seed": int(seed),
         "particles": setup.particles,
         "box": L,
         **velocity_sums(vel),
-        "a2": float(sonine_a2(vel)),
-        "a2_err": a2_standard_error(vel),
+        "a2": sample_sonine(vel, 2, dim),
+        "a2_err": a2_standard_error(vel, dim),
+        "a3": sample_sonine(vel, 3, dim),
     }
     Path(summary_path).write_text(json.dumps(summary, indent=2))
 
@@ -52,6 +55,7 @@ def run_hcs(
         shutil.copy(data_path, scratch / "initial.data")
         variables = {
             **contact_parameters(setup.material).liggghts_variables(),
+            **dimension_variables(setup.material, setup.dimension),
             "dt": setup.dt,
             "steps": setup.steps,
             "sample_every": setup.sample_every,

@@ -1,6 +1,7 @@
 """Initial state of a homogeneous cooling run: non-overlapping spheres in a periodic cube with
 Maxwell (or Sonine-shaped) velocities, written as a LIGGGHTS data file."""
 
+import itertools
 import math
 
 import numpy as np
@@ -14,7 +15,7 @@ __all__ = [
     "random_positions",
     "velocities",
     "write_data_file",
-    "sonine_a2",
+    "sample_sonine",
     "a2_standard_error",
     "A2_RANGE",
 ]
@@ -25,19 +26,23 @@ MAX_PACKING_FRACTION = 0.3
 MIN_CELLS = 3
 
 
-def box_length(n_particles, diameter, packing_fraction):
-    """Edge of the cube holding ``n_particles`` spheres at ``packing_fraction`` [m]."""
-    return (n_particles * math.pi * diameter**3 / (6 * packing_fraction)) ** (1 / 3)
+def box_length(n_particles, diameter, packing_fraction, dim=3):
+    """Edge of the cube (square, in 2D) holding ``n_particles`` spheres at ``packing_fraction`` [m].
+
+    In 2D the packing fraction is the area fraction of the spheres' cross-sections, n pi sigma^2 / 4.
+    """
+    volume = math.pi * diameter**3 / 6 if dim == 3 else math.pi * diameter**2 / 4
+    return (n_particles * volume / packing_fraction) ** (1 / dim)
 
 
-def random_positions(n_particles, diameter, packing_fraction, rng, max_attempts_per_particle=10_000):
-    """Random sequential insertion with a cell list (O(N)): uniform, non-overlapping, periodic."""
+def random_positions(n_particles, diameter, packing_fraction, rng, max_attempts_per_particle=10_000, dim=3):
+    """Random sequential insertion with a cell list (O(N)): uniform, non-overlapping, periodic; (N, dim)."""
     if not 0 < packing_fraction <= MAX_PACKING_FRACTION:
         raise ValueError(
             f"packing_fraction must lie in (0, {MAX_PACKING_FRACTION}] (random insertion "
             f"cannot reach denser states), got {packing_fraction!r}"
         )
-    L = box_length(n_particles, diameter, packing_fraction)
+    L = box_length(n_particles, diameter, packing_fraction, dim)
     cells = max(1, int(L // diameter))
     if cells < MIN_CELLS:
         raise ValueError(
@@ -46,16 +51,16 @@ def random_positions(n_particles, diameter, packing_fraction, rng, max_attempts_
         )
     size = L / cells
     grid = {}
-    pos = np.empty((n_particles, 3))
+    pos = np.empty((n_particles, dim))
     d2 = diameter**2
-    offsets = [(i, j, k) for i in (-1, 0, 1) for j in (-1, 0, 1) for k in (-1, 0, 1)]
+    offsets = list(itertools.product((-1, 0, 1), repeat=dim))
     for n in range(n_particles):
         for _ in range(max_attempts_per_particle):
-            p = rng.uniform(0.0, L, 3)
+            p = rng.uniform(0.0, L, dim)
             c = tuple((p // size).astype(int) % cells)
             clash = False
             for o in offsets:
-                for q in grid.get(((c[0] + o[0]) % cells, (c[1] + o[1]) % cells, (c[2] + o[2]) % cells), ()):
+                for q in grid.get(tuple((ci + oi) % cells for ci, oi in zip(c, o, strict=True)), ()):
                     d = pos[q] - p
                     d -= L * np.round(d / L)
                     if d @ d < d2:
@@ -74,28 +79,38 @@ def random_positions(n_particles, diameter, packing_fraction, rng, max_attempts_
     return pos, L
 
 
-def sonine_a2(v):
-    """a2 = <c^4>/<c^4>_0 - 1 of a velocity sample in the frame of zero momentum (Eq. eq:SonineMoments)."""
+def sample_sonine(v, p, dim=3):
+    """Sonine coefficient a_p of a velocity sample (N, dim) in the frame of zero momentum (theory.sonine)."""
     v = v - v.mean(axis=0)
     v2 = np.sum(v * v, axis=1)
-    x = v2 / (2 / 3 * v2.mean())  # c^2 = v^2 / v_T^2
-    return float(sonine_coefficient(2, np.array([1.0, x.mean(), (x * x).mean()])))
+    x = v2 / (2 / dim * v2.mean())  # c^2 = v^2 / v_T^2
+    return float(sonine_coefficient(p, np.array([np.mean(x**k) for k in range(p + 1)]), dim))
 
 
-def a2_standard_error(v):
-    """Standard error of :func:`sonine_a2` of one sample of independent velocities (delta method)."""
+def a2_standard_error(v, dim=3):
+    """Standard error of :func:`sample_sonine` (p = 2) of one sample of independent velocities (delta method).
+
+    a2 = k m4 / m2^2 - 1 with m_j = <(v^2)^(j/2)>, k = d / (d + 2).
+    """
     v = v - v.mean(axis=0)
     x = np.sum(v * v, axis=1)
     m2, m4 = x.mean(), (x * x).mean()
-    grad = np.array([-1.2 * m4 / m2**3, 0.6 / m2**2])  # d a2 / d(m2, m4)
+    k = dim / (dim + 2)
+    grad = np.array([-2 * k * m4 / m2**3, k / m2**2])  # d a2 / d(m2, m4)
     cov = np.cov(np.stack([x, x * x]))
     return float(math.sqrt(grad @ cov @ grad / len(x)))
 
 
 def write_data_file(path, positions, vel, L, diameter, density):
-    """LIGGGHTS data file (atom_style granular: id type diameter density x y z; velocities with spin 0)."""
+    """LIGGGHTS data file (atom_style granular: id type diameter density x y z; velocities with spin 0).
+
+    Positions and velocities are (N, 3), or (N, 2) for spheres confined to the plane z = 0 (then the
+    periodic z extent is one diameter, and ``density`` is LIGGGHTS's 2D density, contact.liggghts_density).
+    """
     f = "{:.17g}".format
-    n = len(positions)
+    n, dim = positions.shape
+    positions, vel = (np.pad(a, ((0, 0), (0, 3 - dim))) for a in (positions, vel))
+    zlo, zhi = (0.0, L) if dim == 3 else (-diameter / 2, diameter / 2)
     lines = [
         "LIGGGHTS data file: homogeneous cooling state, initial configuration",
         "",
@@ -104,7 +119,7 @@ def write_data_file(path, positions, vel, L, diameter, density):
         "",
         f"0.0 {f(L)} xlo xhi",
         f"0.0 {f(L)} ylo yhi",
-        f"0.0 {f(L)} zlo zhi",
+        f"{f(zlo)} {f(zhi)} zlo zhi",
         "",
         "Atoms",
         "",

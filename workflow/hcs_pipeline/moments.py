@@ -107,9 +107,9 @@ def timeseries(moments, initial, setup):
     first = pd.DataFrame([{**{k: initial[k] for k in MOMENT_COLUMNS[1:7]}, "step": 0, "n_contact": 0}])
     df = pd.concat([first, moments], ignore_index=True)
     values = df[list(MOMENT_COLUMNS[1:7])].to_numpy(dtype=float)
-    N, m = setup.particles, setup.material.mass
+    N, m, dim = setup.particles, setup.material.mass, setup.dimension
     mean_v2 = values[:, 3] / N
-    v_T2 = 2 / 3 * mean_v2  # v_T^2 = 2T/m with T = m <v^2> / 3
+    v_T2 = 2 / dim * mean_v2  # v_T^2 = 2T/m with T = m <v^2> / d
     x_moments = np.stack(
         [np.ones(len(df)), mean_v2 / v_T2, values[:, 4] / N / v_T2**2, values[:, 5] / N / v_T2**3], axis=1
     )
@@ -117,9 +117,9 @@ def timeseries(moments, initial, setup):
         {
             "t": df["step"].to_numpy() * setup.dt,
             "t_over_tauc0": df["step"].to_numpy() * setup.dt / setup.tauc0,
-            "T_over_T0": m * mean_v2 / 3 / setup.T0,
-            "a2": sonine_coefficient(2, x_moments),
-            "a3": sonine_coefficient(3, x_moments),
+            "T_over_T0": m * mean_v2 / dim / setup.T0,
+            "a2": sonine_coefficient(2, x_moments, dim),
+            "a3": sonine_coefficient(3, x_moments, dim),
             "contact_fraction": df["n_contact"].to_numpy() / N,
         }
     )

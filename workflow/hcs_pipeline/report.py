@@ -82,6 +82,7 @@ def case_table(config, ensembles):
         rows.append(
             {
                 "case": setup.name,
+                "dimension": setup.dimension,
                 "delta": setup.delta,
                 "A [s]": setup.material.A,
                 "packing fraction": setup.packing_fraction,
@@ -95,6 +96,7 @@ def case_table(config, ensembles):
                 "collision / free time": setup.collision_to_free_time,
                 "contact fraction": ensemble["contact_fraction"].mean(),
                 "a2(0) measured": ensemble["a2"].iloc[0],
+                "a3(0) measured": ensemble["a3"].iloc[0],
                 "T/T0 at end": ensemble["T_over_T0"].iloc[-1],
             }
         )
@@ -125,6 +127,18 @@ def errata_table():
         if line.startswith(("| # ", "| E"))
     ]
     return pd.DataFrame(split[1:], columns=split[0])
+
+
+def _two_d_sentence(timestep, tolerance):
+    """The 2D sweep's result (the same spheres confined to a plane), if it was run."""
+    two_d = timestep[timestep["dimension"] == 2]
+    if two_d.empty:
+        return ""
+    err = float(two_d["max_abs_rel_err"].max())
+    return (
+        f" Confined to a plane (2D, fix enforce2d): largest |rel_err| <b>{err:.2e}</b> "
+        f"({'within' if err <= tolerance else 'ABOVE'} the tolerance)."
+    )
 
 
 def _img(path):
@@ -243,7 +257,8 @@ def build_report(
         "<p>LIGGGHTS <code>hertz/stiffness</code> with kn = (2/3) Y/(1-nu^2) and gamman = (3/2) A kn/M* "
         "integrates the viscoelastic force law; 'exact' integrates the same law with scipy. "
         f"Largest |rel_err| at the default time step: <b>{max_err:.2e}</b> "
-        f"({'within' if max_err <= tolerance else 'ABOVE'} the tolerance {tolerance:g}).</p>",
+        f"({'within' if max_err <= tolerance else 'ABOVE'} the tolerance {tolerance:g})."
+        f"{_two_d_sentence(timestep, tolerance)}</p>",
         _img(restitution_png),
         _table(restitution, "{:.6g}"),
         "<p>Time-step study (dt = t_col / n_dt):</p>",

@@ -148,7 +148,7 @@ def min_steps_per_collision(config):
 def estimate_cost(config, setup, case):
     """(bytes of the largest process, core-seconds) of one case: LIGGGHTS runs and DSMC."""
     cut = 1.1 * setup.material.diameter  # diameter plus the skin of in.hcs
-    bins = (setup.box / (0.5 * cut)) ** 3
+    bins = (setup.box / (0.5 * cut)) ** setup.dimension
     memory = _BASE_BYTES + setup.particles * BYTES_PER_PARTICLE + bins * _BYTES_PER_BIN
     liggghts = len(case["seeds"]) * setup.particles * setup.steps / PARTICLE_STEPS_PER_CORE_SECOND
     dsmc = config["dsmc"]

@@ -41,6 +41,14 @@ NDT_DEFAULT = f"{float(config['steps_per_collision']):.12g}"
 NDT_VALUES = sorted({f"{float(n):.12g}" for n in config["binary_collisions"]["timestep_study"]} | {NDT_DEFAULT}, key=float)
 
 
+def restitution_study():
+    """The binary-collision sweeps: every n_dt in 3D, and the default n_dt in 2D when a case is 2D."""
+    sweeps = [f"results/contact/sweep3d_ndt{ndt}.csv" for ndt in NDT_VALUES]
+    if any(case["dimension"] == 2 for case in config["cases"]):
+        sweeps.append(f"results/contact/sweep2d_ndt{NDT_DEFAULT}.csv")
+    return sweeps
+
+
 def liggghts_input(script):
     """The checkout's LIGGGHTS input script and its include files (the script first): rule inputs, so
     that editing any of them reruns what depends on it."""

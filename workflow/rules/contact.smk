@@ -2,24 +2,24 @@ rule sweep_restitution:
     input:
         liggghts=liggghts_input("in.binary"),
     output:
-        "results/contact/sweep_ndt{ndt}.csv",
+        "results/contact/sweep{dim}d_ndt{ndt}.csv",
     params:
         material=binary_material(config),
         speeds=[float(g) for g in binary_speeds(config)],
     conda:
         "../envs/pipeline.yaml"
     log:
-        "logs/sweep_restitution/ndt{ndt}.log",
+        "logs/sweep_restitution/{dim}d_ndt{ndt}.log",
     benchmark:
-        "results/benchmarks/sweep_restitution/ndt{ndt}.tsv"
+        "results/benchmarks/sweep_restitution/{dim}d_ndt{ndt}.tsv"
     script:
         "../scripts/sweep_restitution.py"
 
 
 rule summarize_restitution:
     input:
-        default=f"results/contact/sweep_ndt{NDT_DEFAULT}.csv",
-        study=expand("results/contact/sweep_ndt{ndt}.csv", ndt=NDT_VALUES),
+        default=f"results/contact/sweep3d_ndt{NDT_DEFAULT}.csv",
+        study=restitution_study(),
     output:
         table=report("results/contact/restitution.csv", caption="../report/restitution_table.rst",
                      category="Contact model"),

@@ -42,6 +42,10 @@ properties:
           items: {type: integer, minimum: 0, maximum: 4294967295}
         t_max: {type: number, exclusiveMinimum: 0, maximum: 10000, description: "run length [tau_c(0)]"}
         a2_initial: {type: number, minimum: -0.25, maximum: 0.6, default: 0.0}
+        dimension:
+          enum: [2, 3]
+          default: 3
+          description: "2: spheres confined to a plane (quasi-2D); packing_fraction is then the area fraction"
       oneOf:
         - required: [delta]
         - required: [A]

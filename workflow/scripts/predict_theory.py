@@ -8,4 +8,5 @@ from hcs_pipeline.config import case_ensemble, case_setup
 sys.stderr = open(snakemake.log[0], "w")
 setup = case_setup(snakemake.params.settings, snakemake.params.settings["case"])
 ensemble = case_ensemble(snakemake.input.ensemble, snakemake.params.settings, snakemake.params.settings["case"])
-predict(setup.delta, ensemble["t_over_tauc0"], ensemble["a2"].iloc[0]).to_csv(snakemake.output[0], index=False)
+theory = predict(setup.delta, ensemble["t_over_tauc0"], ensemble["a2"].iloc[0], setup.dimension)
+theory.to_csv(snakemake.output[0], index=False)
