@@ -17,7 +17,8 @@ wildcard_constraints:
     case="|".join(CASES),
     seed=r"\d+",
     ndt=r"\d+(\.\d+)?",
-    law="|".join(DSMC_LAWS),
+    law="exact|series|constant",
+    eps=r"\d+(\.\d+)?",
     dim="2|3",
 
 

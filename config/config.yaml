@@ -11,6 +11,8 @@ cases:
   - {name: delta01, delta: 0.1, packing_fraction: 0.05, particles: 2000, seeds: [1, 2, 3, 4], t_max: 60}
   - {name: delta03, delta: 0.3, packing_fraction: 0.05, particles: 2000, seeds: [1, 2, 3, 4], t_max: 60}
   # quasi-2D: the same spheres confined to a plane (paper, Section VI); area fraction 0.1
+  # the control: constant restitution (LIGGGHTS model hertz), Haff's law with the van Noije-Ernst a2
+  - {name: constant09, restitution: constant, epsilon: 0.9, packing_fraction: 0.05, particles: 2000, seeds: [1, 2, 3, 4], t_max: 60}
   - {name: delta01_2d, delta: 0.1, packing_fraction: 0.1, particles: 2000, seeds: [1, 2, 3, 4], t_max: 60, dimension: 2}
 sampling_interval: 0.25     # tau_c(0)
 steps_per_collision: 50

@@ -92,6 +92,16 @@ BAD = {
     "1000 binary speeds": (_set(["binary_collisions", "speeds"], 1000), ["speeds", "1000"]),
     "DSMC with 10 particles": (_set(["dsmc", "particles"], 10), ["particles", "10"]),
     "DSMC with one seed": (_set(["dsmc", "seeds"], 1), ["seeds", "1"]),
+    "constant restitution without epsilon": (_case(restitution="constant"), ["restitution", "constant"]),
+    "constant restitution and delta": (_case(restitution="constant", epsilon=0.9), ["valid under each of"]),
+    "epsilon without restitution": (
+        lambda c: (c["cases"][0].pop("delta"), c["cases"][0].update(epsilon=0.9)),
+        ["epsilon", "restitution"],
+    ),
+    "epsilon 1.5": (
+        lambda c: (c["cases"][0].pop("delta"), c["cases"][0].update(restitution="constant", epsilon=1.5)),
+        ["epsilon", "1.5"],
+    ),
     # whole-string names
     "name with a newline": (_case(name="a\n"), ["cases[0].name", "'a\\n'"]),
     "name with a semicolon": (_case(name="x;rm"), ["name", "'x;rm'"]),

@@ -127,3 +127,20 @@ def test_restitution_law_factory():
         ConstantLaw(1.5)
     with pytest.raises(ValueError, match="law must be one of"):
         restitution_law("hertz")
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_constant_restitution_theory(dim):
+    # Haff's law with the van Noije-Ernst a2 against the moment equations with exact constant-eps moments:
+    # after the relaxation they differ only by the first-Sonine error of a2 (a few per cent of a2)
+    from theory.hcs import constant_restitution_variants, van_noije_ernst_a2
+
+    eps = 0.8
+    s = np.linspace(0.0, 40.0, 81)
+    df = constant_restitution_variants(eps, s, dim=dim)
+    M2, M4 = moment_basis(2, 0.0, ConstantLaw(eps), dim), moment_basis(4, 0.0, ConstantLaw(eps), dim)
+    linear = (M4[0, 0] - (dim + 2) * M2[0, 0]) / ((dim + 2) * (M2[0, 0] + M2[0, 1] + M2[1, 0]) - M4[0, 1] - M4[1, 0])
+    assert van_noije_ernst_a2(eps, dim) == pytest.approx(linear, rel=1e-12)
+    assert df["a2_sonine_constant"].iloc[-1] == pytest.approx(van_noije_ernst_a2(eps, dim), rel=0.05)
+    assert np.max(np.abs(df["T_over_T0_sonine_constant"] / df["T_over_T0_haff"] - 1)) < 0.005
+    assert df["T_over_T0_haff"].iloc[0] == 1.0 and df["T_over_T0_haff"].iloc[-1] < 0.2

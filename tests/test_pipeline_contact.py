@@ -125,3 +125,15 @@ def test_a_killed_liggghts_says_which_signal(tmp_path, monkeypatch):
 def test_an_mpi_launch_failure_quotes_mpirun(tmp_path):
     with pytest.raises(LiggghtsError, match="exited with code .*slots"):
         run_liggghts(IN_BINARY, {}, tmp_path, mpi="mpirun", tasks=64)
+
+
+@pytest.mark.liggghts
+def test_constant_restitution_contact_is_constant(tmp_path):
+    # LIGGGHTS model hertz with coefficientRestitution: one epsilon at every impact speed (to the 1e-3 of
+    # the viscoelastic check), close to the requested value (it realises slightly more, measured 6e-4)
+    from hcs_pipeline.binary import constant_restitution_sweep
+
+    m = Material(1e9, 0.3, 2500.0, 1e-3)
+    df = constant_restitution_sweep(IN_BINARY, m, 0.9, [0.05, 0.5, 5.0], tmp_path)
+    assert df["spread"].abs().max() <= RESTITUTION_TOLERANCE
+    assert df["eps_liggghts"].mean() == pytest.approx(0.9, abs=2e-3)

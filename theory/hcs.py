@@ -50,7 +50,7 @@ from .coefficients import A21, A21_2D, A22, A22_2D, OMEGA2, OMEGA2_2D, Q0
 from .collision import delta as delta_of
 from .collision import thermal_speed
 from .collision_quadrature import MomentTable, sonine_moment_matrix
-from .laws import restitution_law
+from .laws import ConstantLaw, restitution_law
 from .moments import moment_matrices, mu2, mu4
 
 __all__ = [
@@ -67,6 +67,9 @@ __all__ = [
     "hcs_reduced",
     "homogeneous_cooling",
     "hcs_variants",
+    "van_noije_ernst_a2",
+    "constant_restitution_variants",
+    "CONSTANT_VARIANTS",
     "applicable_variants",
     "VARIANTS",
 ]
@@ -434,3 +437,65 @@ def hcs_variants(delta, t_over_tauc0, a2_0=0.0, dim=3, a3_0=0.0):
             if quantity in df:
                 columns[f"{quantity}_{variant}"] = df[quantity].to_numpy()
     return pd.DataFrame(columns)
+
+
+#: Variants of a gas with constant restitution (the control experiment): Haff's law with the first-Sonine
+#: a2, and the moment equations with quadrature moments of the constant law.
+CONSTANT_VARIANTS = ("haff", "sonine_constant")
+
+
+def van_noije_ernst_a2(epsilon, dim=3):
+    r"""First-Sonine a2 of the HCS for constant restitution.
+
+    .. math::
+        a_2 = \frac{16(1-\varepsilon)(1-2\varepsilon^2)}
+                   {9 + 24d - \varepsilon(41 - 8d) + 30\varepsilon^2(1-\varepsilon)}
+
+    T. P. C. van Noije and M. H. Ernst, "Velocity distributions in homogeneous granular fluids: the
+    free and the heated case", Granular Matter 1, 57 (1998).  It is the linearised
+    :math:`(d+2)\mu_2(1+a_2) = \mu_4` (Eq. ``eq:eqa2adiab`` with constant epsilon; tested against the
+    quadrature moments of ``theory.collision_quadrature``).
+
+    Parameters
+    ----------
+    epsilon : float
+        Restitution coefficient, in [0, 1].
+    dim : int
+
+    Examples
+    --------
+    >>> round(van_noije_ernst_a2(0.9), 5)
+    -0.01456
+    """
+    e = finite("epsilon", epsilon)
+    d = dimension(dim)
+    return 16 * (1 - e) * (1 - 2 * e**2) / (9 + 24 * d - e * (41 - 8 * d) + 30 * e**2 * (1 - e))
+
+
+def constant_restitution_variants(epsilon, t_over_tauc0, a2_0=0.0, dim=3):
+    r"""The constant-restitution gas on one grid: ``T_over_T0_<v>``, ``a2_<v>`` for :data:`CONSTANT_VARIANTS`.
+
+    ``haff``: Haff's law with the a2 correction, :math:`T/T_0 = (1 + s/s_H)^{-2}`,
+    :math:`1/s_H = \frac1d k\mu_2` with :math:`\mu_2` of the van Noije-Ernst a2 (:func:`van_noije_ernst_a2`,
+    P. K. Haff, J. Fluid Mech. 134, 401 (1983)) and :math:`k = B(0)\tau_c(0)`; a2 constant.
+    ``sonine_constant``: the moment equations (module docstring) with the exact quadrature moments of the
+    constant law, from ``a2_0``.
+    """
+    law = ConstantLaw(epsilon)
+    s = np.asarray(finite("t_over_tauc0", t_over_tauc0), dtype=float)
+    a2 = van_noije_ernst_a2(epsilon, dim)
+    table = MomentTable(law, 0.0, orders=(2, 4), dim=dim)
+    mu2_haff = table.moments(0.0, a2)[0]
+    k = _collision_units(dim)
+    grid = s if s[0] == 0 else np.concatenate([[0.0], s])
+    theta, a = _moment_ode(0.0, grid, [a2_0], dim, lambda dp, a: table.moments(dp, *a))
+    keep = slice(grid.size - s.size, None)
+    return pd.DataFrame(
+        {
+            "t_over_tauc0": s,
+            "T_over_T0_haff": (1 + s * k * mu2_haff / dim) ** -2.0,
+            "a2_haff": np.full(s.size, a2),
+            "T_over_T0_sonine_constant": theta[keep],
+            "a2_sonine_constant": a[0][keep],
+        }
+    )

@@ -8,7 +8,7 @@ import pandas as pd
 
 from theory import Material, collision_duration_exact, epsilon_exact, epsilon_series
 
-from .contact import contact_parameters, dimension_variables, liggghts_density, time_step
+from .contact import contact_variables, liggghts_density, time_step
 from .liggghts import LiggghtsError, loop_timing, run_liggghts
 
 __all__ = [
@@ -17,6 +17,8 @@ __all__ = [
     "run_binary",
     "sweep",
     "timestep_summary",
+    "constant_restitution_sweep",
+    "realised_epsilon",
     "RESTITUTION_TOLERANCE",
 ]
 
@@ -27,10 +29,11 @@ _GAP_STEPS = 5  # steps of free flight before contact
 _AFTER_CONTACT = 2.0  # run this many collision durations past first contact
 
 
-def binary_variables(material: Material, g, offset=0.0, steps_per_collision=50, dim=3):
+def binary_variables(material: Material, g, offset=0.0, steps_per_collision=50, dim=3, epsilon=None):
     """-var values of in.binary for normal impact speed g [m/s] at lateral offset (fraction of the diameter).
 
-    ``dim`` = 2: the same spheres confined to a plane (quasi-2D, as in the paper's Section VI).
+    ``dim`` = 2: the same spheres confined to a plane (quasi-2D, as in the paper's Section VI);
+    ``epsilon``: the constant-restitution contact instead of the viscoelastic one.
     """
     if not 0.0 <= offset < 0.9:
         raise ValueError(f"offset must lie in [0, 0.9), got {offset!r}")
@@ -39,8 +42,7 @@ def binary_variables(material: Material, g, offset=0.0, steps_per_collision=50, 
     gap = _GAP_STEPS * speed * dt
     steps = _GAP_STEPS + math.ceil(_AFTER_CONTACT * collision_duration_exact(g, material) / dt) + 10
     return {
-        **contact_parameters(material).liggghts_variables(),
-        **dimension_variables(material, dim),
+        **contact_variables(material, dim, epsilon),
         "diameter": material.diameter,
         "density": liggghts_density(material, dim),
         "speed": speed,
@@ -71,9 +73,9 @@ def restitution_from_final_state(values, diameter, g):
     return float(v @ normal) / g
 
 
-def run_binary(script, material, g, workdir, offset=0.0, steps_per_collision=50, log=None, dim=3):
+def run_binary(script, material, g, workdir, offset=0.0, steps_per_collision=50, log=None, dim=3, epsilon=None):
     """Run one collision with the input ``script`` (in.binary); returns (epsilon, LIGGGHTS wall time [s])."""
-    variables = binary_variables(material, g, offset, steps_per_collision, dim)
+    variables = binary_variables(material, g, offset, steps_per_collision, dim, epsilon)
     workdir = Path(workdir)
     (workdir / "binary_result.txt").unlink(missing_ok=True)
     text = run_liggghts(script, variables, workdir, log=log)
@@ -105,3 +107,32 @@ def timestep_summary(sweeps):
         .groupby(["dimension", "steps_per_collision"], as_index=False)
         .agg(max_abs_rel_err=("abs_rel_err", "max"), liggghts_wall_s=("wall_s", "sum"), runs=("g", "size"))
     )
+
+
+def constant_restitution_sweep(script, material, epsilon, speeds, workdir, steps_per_collision=50, log=None):
+    """The control contact over impact speeds: g, eps_liggghts, eps_requested, spread, wall_s.
+
+    ``spread`` is eps(g) / mean - 1: the contact must give one restitution coefficient at every speed, to
+    :data:`RESTITUTION_TOLERANCE`.  The mean is the value LIGGGHTS realises (not exactly the requested
+    one, see liggghts_inputs/contact_constant.in); the theory of the control case uses it.  Raises
+    LiggghtsError when the spread exceeds the tolerance.
+    """
+    rows = []
+    for i, g in enumerate(speeds):
+        folder = Path(workdir) / f"g{i:02d}"
+        eps, wall = run_binary(script, material, float(g), folder, 0.0, steps_per_collision, log, 3, epsilon)
+        rows.append({"g": float(g), "eps_liggghts": eps, "eps_requested": float(epsilon), "wall_s": wall})
+    df = pd.DataFrame(rows)
+    df["spread"] = df["eps_liggghts"] / df["eps_liggghts"].mean() - 1
+    worst = float(df["spread"].abs().max())
+    if worst > RESTITUTION_TOLERANCE:
+        raise LiggghtsError(
+            f"the constant-restitution contact (epsilon = {epsilon}) varies by {worst:.2e} over the "
+            f"impact speeds, more than {RESTITUTION_TOLERANCE}"
+        )
+    return df[["g", "eps_liggghts", "eps_requested", "spread", "wall_s"]]
+
+
+def realised_epsilon(path):
+    """The restitution coefficient the control contact realises: the mean of its sweep (read from ``path``)."""
+    return float(pd.read_csv(path)["eps_liggghts"].mean())

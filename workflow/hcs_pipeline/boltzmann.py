@@ -13,14 +13,22 @@ class DsmcError(RuntimeError):
     """A DSMC run whose counters show it did not sample the intended law."""
 
 
-def run_dsmc(setup, t_max, law, particles, seeds, sample_interval, log=None):
+def run_dsmc(setup, t_max, law, particles, seeds, sample_interval, log=None, epsilon=None):
     """Seed mean and standard error of T/T0, a2, a3 on the DEM's sampling interval (t in tau_c(0)).
 
-    Time is in the case's tau_c(0) (with its g2), so the curves overlay the DEM output.  Refuses a
+    Time is in the case's tau_c(0) (with its g2), so the curves overlay the DEM output; ``epsilon`` is
+    the constant law's coefficient (a control case).  Refuses a
     run in which the law's impact parameter left its table; reports the counters to ``log``.
     """
     out = dsmc.ensemble(
-        setup.delta, t_max, particles, seeds, restitution_law(law), setup.a2_initial, setup.dimension, sample_interval
+        setup.delta,
+        t_max,
+        particles,
+        seeds,
+        restitution_law(law, epsilon),
+        setup.a2_initial,
+        setup.dimension,
+        sample_interval,
     )
     counters = out.attrs
     if log is not None:

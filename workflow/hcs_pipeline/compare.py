@@ -3,7 +3,7 @@
 import numpy as np
 import pandas as pd
 
-from theory.hcs import VARIANTS, hcs_variants
+from theory.hcs import CONSTANT_VARIANTS, VARIANTS, hcs_variants
 
 __all__ = ["predict", "with_dsmc", "compare", "T_Z_LIMIT", "A2_Z_LIMIT"]
 
@@ -32,7 +32,7 @@ def with_dsmc(theory, dsmc_runs):
 
 def _variants(theory):
     dsmc = sorted(c[len("a2_err_") :] for c in theory if c.startswith("a2_err_dsmc_"))
-    return [v for v in VARIANTS if f"a2_{v}" in theory] + dsmc
+    return [v for v in (*VARIANTS, *CONSTANT_VARIANTS) if f"a2_{v}" in theory] + dsmc
 
 
 def _verdict(t_rel, t_z, a2_z, n_seeds):

@@ -76,6 +76,7 @@ class CaseSetup:
     particles: int
     a2_initial: float
     dimension: int = 3  # 2: spheres confined to a plane (quasi-2D)
+    epsilon: float | None = None  # constant restitution (the control gas); None: viscoelastic
 
     @property
     def collision_to_free_time(self):
@@ -85,7 +86,9 @@ class CaseSetup:
 
     @property
     def initial_restitution(self):
-        """Exact restitution coefficient at the thermal speed v_T(0)."""
+        """Restitution coefficient at the thermal speed v_T(0) (exact law, or the constant one)."""
+        if self.epsilon is not None:
+            return self.epsilon
         return float(epsilon_exact((2 * self.T0 / self.material.mass) ** 0.5, self.material))
 
 
@@ -95,7 +98,7 @@ def case_setup(config, case):
     if "delta" in case:
         A = dissipation_for_delta(case["delta"], material, T0)
     else:
-        A = case["A"]
+        A = case.get("A", 0.0)  # a constant-restitution case has no viscoelastic damping
     material = material.with_A(A)
     phi, dim = case["packing_fraction"], case.get("dimension", 3)
     n = phi / (math.pi * material.diameter**3 / 6 if dim == 3 else math.pi * material.diameter**2 / 4)
@@ -121,6 +124,7 @@ def case_setup(config, case):
         case["particles"],
         case.get("a2_initial", 0.0),
         dim,
+        case.get("epsilon"),
     )
 
 

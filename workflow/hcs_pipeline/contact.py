@@ -17,6 +17,7 @@ __all__ = [
     "rayleigh_time",
     "liggghts_density",
     "dimension_variables",
+    "contact_variables",
     "MIN_STEPS_PER_COLLISION",
     "RAYLEIGH_FRACTION",
     "HERTZ_FRACTION",
@@ -73,6 +74,15 @@ def rayleigh_time(material: Material):
     """
     shear = material.youngs_modulus / (2 * (1 + material.poisson_ratio))
     return pi * material.radius * sqrt(material.density / shear) / (0.1631 * material.poisson_ratio + 0.8766)
+
+
+def contact_variables(material: Material, dim=3, epsilon=None):
+    """Every -var of the contact: the viscoelastic law (contact_model.in) or, given ``epsilon``, the
+    constant-restitution control (contact_constant.in), in ``dim`` dimensions."""
+    variables = {**contact_parameters(material).liggghts_variables(), **dimension_variables(material, dim)}
+    if epsilon is not None:
+        variables.update(constant_restitution=1, epsilon=float(epsilon))
+    return variables
 
 
 def liggghts_density(material: Material, dim=3):

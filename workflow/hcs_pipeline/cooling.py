@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from .config import CaseSetup
-from .contact import contact_parameters, dimension_variables, liggghts_density
+from .contact import contact_variables, liggghts_density
 from .initial_state import a2_standard_error, random_positions, sample_sonine, velocities, write_data_file
 from .liggghts import loop_timing, run_liggghts
 from .moments import MOMENT_COLUMNS, read_moments
@@ -54,8 +54,7 @@ def run_hcs(
     try:
         shutil.copy(data_path, scratch / "initial.data")
         variables = {
-            **contact_parameters(setup.material).liggghts_variables(),
-            **dimension_variables(setup.material, setup.dimension),
+            **contact_variables(setup.material, setup.dimension, setup.epsilon),
             "dt": setup.dt,
             "steps": setup.steps,
             "sample_every": setup.sample_every,

@@ -15,7 +15,11 @@ _STYLE = {
     "sonine_exact": dict(color="C2", ls="-", label="moments by quadrature, exact eps"),
     "sonine_series": dict(color="C1", ls="--", label="moments by quadrature, series eps"),
     "sonine3_exact": dict(color="C4", ls=":", label="quadrature with a2, a3, exact eps"),
+    "haff": dict(color="C0", ls="--", label="Haff's law, van Noije-Ernst a2"),
+    "sonine_constant": dict(color="k", ls="-", label="moments by quadrature, constant eps"),
 }
+#: The curves of the time-evolution figure (the quadrature variants are in the attribution figure).
+_EVOLUTION = ("numerical", "adiabatic", "linear", "haff", "sonine_constant")
 
 
 def plot_case(ensemble, theory, title, short_window, path):
@@ -39,7 +43,7 @@ def plot_case(ensemble, theory, title, short_window, path):
             ts = theory["t_over_tauc0"]
             tsel = (ts >= lo) & (ts <= hi)
             for variant, style in _STYLE.items():
-                if f"{q}_{variant}" in theory and variant in ("numerical", "adiabatic", "linear"):
+                if f"{q}_{variant}" in theory and variant in _EVOLUTION:
                     ax.plot(ts[tsel], theory[f"{q}_{variant}"][tsel], lw=1.4, **style)
             ax.set_xlabel("t / tau_c(0)")
             ax.set_ylabel(ylabel)

@@ -190,6 +190,52 @@ def attribution_section(attribution, deltas, figures):
     return parts
 
 
+def control_section(comparison, sweeps):
+    """'Control: constant restitution': the contact's realised epsilon and the DEM against Haff's law.
+
+    ``sweeps``: {case: DataFrame of binary.constant_restitution_sweep}.
+    """
+    if not sweeps:
+        return []
+    parts = [
+        "<h2>Control: constant restitution</h2>",
+        "<p>The same spheres with LIGGGHTS's velocity-independent contact (<code>model hertz</code>, "
+        "<code>coefficientRestitution</code>): the field's best-established result, Haff's law with the "
+        "first-Sonine a2 of van Noije &amp; Ernst, tests the whole DEM measurement chain. The contact's "
+        "restitution is measured by binary collisions over the impact speeds; the theory and the DSMC use "
+        "the value it realises.</p>",
+    ]
+    rows = []
+    for case, sweep in sweeps.items():
+        rows.append(
+            {
+                "case": case,
+                "epsilon requested": sweep["eps_requested"].iloc[0],
+                "epsilon realised (mean)": sweep["eps_liggghts"].mean(),
+                "max |eps(g)/mean - 1|": sweep["spread"].abs().max(),
+                "speeds": len(sweep),
+            }
+        )
+    parts.append(_table(pd.DataFrame(rows), "{:.6g}"))
+    shown = comparison[comparison["case"].isin(list(sweeps))]
+    parts += [
+        "<p>DEM against the constant-restitution theory and DSMC:</p>",
+        _table(shown[["case", "variant", "window", "T_max_rel_dev", "T_max_z", "a2_mean_dev", "a2_rms_z", "verdict"]]),
+    ]
+    return parts
+
+
+def claims_section(claims):
+    """'The paper's claims, tested': claims.csv (hcs_pipeline.claims), each verdict computed from the run."""
+    return [
+        "<h2>The paper's claims, tested</h2>",
+        "<p>Each qualitative claim of the paper's HCS section, what in this run tests it, the number behind the "
+        "verdict (DEM seed means with standard errors, the theory on the same grid, LIGGGHTS binary "
+        "collisions). Claims that need a case this configuration does not have say so.</p>",
+        _table(claims),
+    ]
+
+
 def build_report(
     *,
     config,
@@ -205,6 +251,8 @@ def build_report(
     commit,
     attribution,
     attribution_figures,
+    control_sweeps=None,
+    claims=None,
     tolerance=RESTITUTION_TOLERANCE,
 ):
     """HTML text of the report.  ``cases``: DataFrame with one row per case (set-up and measured
@@ -245,9 +293,11 @@ def build_report(
         "distance, not a significance test.</p>",
         _table(comparison),
     ]
-    parts += attribution_section(
-        attribution, dict(zip(cases["case"], cases["delta"], strict=True)), attribution_figures
-    )
+    deltas = dict(zip(cases["case"], cases["delta"], strict=True))
+    parts += attribution_section(attribution, deltas, attribution_figures)
+    parts += control_section(comparison, control_sweeps or {})
+    if claims is not None:
+        parts += claims_section(claims)
     parts.append("<h2>T/T0 and a2 against time</h2>")
     for case, fig in figures.items():
         parts += [f"<h3>{html.escape(case)}</h3>", _img(fig)]

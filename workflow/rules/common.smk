@@ -13,7 +13,7 @@ os.environ.update(PYTHONPATH=os.pathsep.join(_OWN_CODE + _INHERITED))
 from snakemake.exceptions import WorkflowError
 
 from hcs_pipeline.boltzmann import DSMC_LAWS
-from hcs_pipeline.config import ConfigError, binary_material, binary_speeds
+from hcs_pipeline.config import ConfigError, base_material, binary_material, binary_speeds
 from hcs_pipeline.config import case_settings as settings_of_case
 from hcs_pipeline.liggghts import INPUT_FILES
 from hcs_pipeline.validation import duplicate_keys, preflight, validate_config
@@ -39,6 +39,29 @@ onstart:
 CASES = {case["name"]: case for case in config["cases"]}
 NDT_DEFAULT = f"{float(config['steps_per_collision']):.12g}"
 NDT_VALUES = sorted({f"{float(n):.12g}" for n in config["binary_collisions"]["timestep_study"]} | {NDT_DEFAULT}, key=float)
+
+
+VISCOELASTIC_CASES = [name for name, case in CASES.items() if case.get("restitution") != "constant"]
+
+
+def is_control(case):
+    return CASES[case].get("restitution") == "constant"
+
+
+def dsmc_laws(case):
+    """DSMC laws of a case: exact and series for the viscoelastic gas, the constant law for a control."""
+    return ("constant",) if is_control(case) else DSMC_LAWS
+
+
+def dsmc_files(case):
+    return [f"results/hcs/{case}/dsmc_{law}.csv" for law in dsmc_laws(case)]
+
+
+def control_sweep(wildcards):
+    """Input function: the binary-collision sweep that measures a control case's realised epsilon."""
+    if not is_control(wildcards.case):
+        return []
+    return [f"results/contact/constant_eps{CASES[wildcards.case]['epsilon']:.12g}.csv"]
 
 
 def restitution_study():

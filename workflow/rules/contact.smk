@@ -16,6 +16,23 @@ rule sweep_restitution:
         "../scripts/sweep_restitution.py"
 
 
+rule sweep_constant_restitution:
+    input:
+        liggghts=liggghts_input("in.binary"),
+    output:
+        "results/contact/constant_eps{eps}.csv",
+    params:
+        material=base_material(config),
+        speeds=[float(g) for g in binary_speeds(config)],
+        ndt=NDT_DEFAULT,
+    conda:
+        "../envs/pipeline.yaml"
+    log:
+        "logs/sweep_constant_restitution/eps{eps}.log",
+    script:
+        "../scripts/sweep_constant_restitution.py"
+
+
 rule summarize_restitution:
     input:
         default=f"results/contact/sweep3d_ndt{NDT_DEFAULT}.csv",

@@ -70,6 +70,8 @@ rule average_seeds:
 
 
 rule run_dsmc:
+    input:
+        restitution=control_sweep,
     output:
         "results/hcs/{case}/dsmc_{law}.csv",
     params:
@@ -88,6 +90,7 @@ rule run_dsmc:
 rule predict_theory:
     input:
         ensemble="results/hcs/{case}/ensemble.csv",
+        restitution=control_sweep,
     output:
         "results/hcs/{case}/theory.csv",
     params:
@@ -104,12 +107,12 @@ rule compare_theory:
     input:
         ensembles=expand("results/hcs/{case}/ensemble.csv", case=CASES),
         theories=expand("results/hcs/{case}/theory.csv", case=CASES),
-        dsmc_exact=expand("results/hcs/{case}/dsmc_exact.csv", case=CASES),
-        dsmc_series=expand("results/hcs/{case}/dsmc_series.csv", case=CASES),
+        dsmc=[path for case in CASES for path in dsmc_files(case)],
     output:
         report("results/hcs/comparison.csv", caption="../report/comparison.rst", category="Comparison"),
     params:
         config=config,
+        dsmc={case: dict(zip(dsmc_laws(case), dsmc_files(case))) for case in CASES},
         comparison=config["comparison"],
     conda:
         "../envs/pipeline.yaml"
@@ -139,14 +142,15 @@ rule plot_case:
 
 rule attribute_differences:
     input:
-        ensembles=expand("results/hcs/{case}/ensemble.csv", case=CASES),
-        theories=expand("results/hcs/{case}/theory.csv", case=CASES),
-        dsmc_exact=expand("results/hcs/{case}/dsmc_exact.csv", case=CASES),
-        dsmc_series=expand("results/hcs/{case}/dsmc_series.csv", case=CASES),
+        ensembles=expand("results/hcs/{case}/ensemble.csv", case=VISCOELASTIC_CASES),
+        theories=expand("results/hcs/{case}/theory.csv", case=VISCOELASTIC_CASES),
+        dsmc_exact=expand("results/hcs/{case}/dsmc_exact.csv", case=VISCOELASTIC_CASES),
+        dsmc_series=expand("results/hcs/{case}/dsmc_series.csv", case=VISCOELASTIC_CASES),
     output:
         report("results/hcs/attribution.csv", caption="../report/attribution.rst", category="Comparison"),
     params:
         config=config,
+        cases=VISCOELASTIC_CASES,
     conda:
         "../envs/pipeline.yaml"
     log:
@@ -172,3 +176,21 @@ rule plot_attribution:
         "logs/plot_attribution/{case}.log",
     script:
         "../scripts/plot_attribution.py"
+
+
+rule check_claims:
+    input:
+        theories=expand("results/hcs/{case}/theory.csv", case=VISCOELASTIC_CASES),
+        dsmc=expand("results/hcs/{case}/dsmc_exact.csv", case=VISCOELASTIC_CASES),
+        restitution="results/contact/restitution.csv",
+    output:
+        report("results/hcs/claims.csv", caption="../report/claims.rst", category="Comparison"),
+    params:
+        config=config,
+        cases=[CASES[c] for c in VISCOELASTIC_CASES],
+    conda:
+        "../envs/pipeline.yaml"
+    log:
+        "logs/check_claims/claims.log",
+    script:
+        "../scripts/check_claims.py"

@@ -5,7 +5,9 @@ rule render_report:
         timestep="results/contact/timestep.csv",
         comparison="results/hcs/comparison.csv",
         attribution="results/hcs/attribution.csv",
-        attribution_figures=expand("results/hcs/{case}/attribution.png", case=CASES),
+        claims="results/hcs/claims.csv",
+        attribution_figures=expand("results/hcs/{case}/attribution.png", case=VISCOELASTIC_CASES),
+        control_sweeps=[f"results/contact/constant_eps{CASES[c]['epsilon']:.12g}.csv" for c in CASES if is_control(c)],
         figures=expand("results/hcs/{case}/evolution.png", case=CASES),
         ensembles=expand("results/hcs/{case}/ensemble.csv", case=CASES),
         stats=[f"results/hcs/{c}/seed{s}/run.json" for c in CASES for s in seeds_of(c)],
@@ -16,6 +18,8 @@ rule render_report:
         "results/report/index.html",
     params:
         config=config,
+        viscoelastic=VISCOELASTIC_CASES,
+        controls=[c for c in CASES if is_control(c)],
         warnings=CONFIG_WARNINGS,
     conda:
         "../envs/pipeline.yaml"

@@ -46,9 +46,18 @@ properties:
           enum: [2, 3]
           default: 3
           description: "2: spheres confined to a plane (quasi-2D); packing_fraction is then the area fraction"
+        restitution:
+          enum: [viscoelastic, constant]
+          description: "constant: the control gas, LIGGGHTS model hertz with coefficientRestitution (needs epsilon)"
+        epsilon: {type: number, minimum: 0.05, maximum: 1, description: "constant restitution coefficient"}
+      dependentRequired:
+        epsilon: [restitution]
+      if: {required: [restitution], properties: {restitution: {const: constant}}}
+      then: {required: [epsilon]}
       oneOf:
         - required: [delta]
         - required: [A]
+        - {required: [restitution, epsilon], properties: {restitution: {const: constant}}}
   sampling_interval: {type: number, exclusiveMinimum: 0, maximum: 1000, default: 0.25, description: "[tau_c(0)]"}
   steps_per_collision:
     type: number

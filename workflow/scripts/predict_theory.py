@@ -1,12 +1,21 @@
-"""Rule predict_theory: every theory variant with the case's delta and the measured a2(0)."""
+"""Rule predict_theory: every theory variant with the case's delta (or constant epsilon) and measured a2(0)."""
 
 import sys
 
+from hcs_pipeline.binary import realised_epsilon
 from hcs_pipeline.compare import predict
 from hcs_pipeline.config import case_ensemble, case_setup
+from theory.hcs import constant_restitution_variants
 
 sys.stderr = open(snakemake.log[0], "w")
-setup = case_setup(snakemake.params.settings, snakemake.params.settings["case"])
-ensemble = case_ensemble(snakemake.input.ensemble, snakemake.params.settings, snakemake.params.settings["case"])
-theory = predict(setup.delta, ensemble["t_over_tauc0"], ensemble["a2"].iloc[0], setup.dimension)
+settings = snakemake.params.settings
+setup = case_setup(settings, settings["case"])
+ensemble = case_ensemble(snakemake.input.ensemble, settings, settings["case"])
+grid, a2_0 = ensemble["t_over_tauc0"], ensemble["a2"].iloc[0]
+if setup.epsilon is None:
+    theory = predict(setup.delta, grid, a2_0, setup.dimension)
+else:  # the control gas, at the epsilon its contact realises
+    theory = constant_restitution_variants(
+        realised_epsilon(snakemake.input.restitution[0]), grid, a2_0, setup.dimension
+    )
 theory.to_csv(snakemake.output[0], index=False)

@@ -26,6 +26,12 @@ html_text = build_report(
     liggghts=liggghts_version(Path(inp.logs[0]).read_text(errors="replace")),
     commit=git_commit(Path(snakemake.scriptdir)),
     attribution=pd.read_csv(inp.attribution),
-    attribution_figures=dict(zip(names, inp.attribution_figures, strict=True)),
+    attribution_figures={
+        name: f for name, f in zip(snakemake.params.viscoelastic, inp.attribution_figures, strict=True)
+    },
+    claims=pd.read_csv(inp.claims),
+    control_sweeps={
+        name: pd.read_csv(f) for name, f in zip(snakemake.params.controls, inp.control_sweeps, strict=True)
+    },
 )
 Path(snakemake.output[0]).write_text(html_text)

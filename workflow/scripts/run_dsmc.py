@@ -2,6 +2,7 @@
 
 import sys
 
+from hcs_pipeline.binary import realised_epsilon
 from hcs_pipeline.boltzmann import run_dsmc
 from hcs_pipeline.config import case_setup
 
@@ -17,5 +18,6 @@ out = run_dsmc(
     range(1, reference["seeds"] + 1),
     settings["sampling_interval"],
     log=sys.stderr,
+    epsilon=realised_epsilon(snakemake.input.restitution[0]) if snakemake.input.restitution else None,
 )
 out.to_csv(snakemake.output[0], index=False)

@@ -1,0 +1,30 @@
+"""Rule check_claims: the paper's qualitative HCS claims, each with its verdict from this run's data."""
+
+import sys
+
+import numpy as np
+import pandas as pd
+
+from hcs_pipeline.claims import evaluate_claims
+from hcs_pipeline.config import case_setup
+
+sys.stderr = open(snakemake.log[0], "w")
+config = snakemake.params.config
+inp = snakemake.input
+cases = []
+for case, theory_path, dsmc_path in zip(snakemake.params.cases, inp.theories, inp.dsmc, strict=True):
+    setup, theory, dsmc = case_setup(config, case), pd.read_csv(theory_path), pd.read_csv(dsmc_path)
+    s = theory["t_over_tauc0"]
+    on_grid = pd.DataFrame(
+        {
+            "t_over_tauc0": s,
+            **{c: np.interp(s, dsmc["t_over_tauc0"], dsmc[c]) for c in ("T_over_T0", "T_over_T0_err", "a2", "a2_err")},
+        }
+    )
+    cases.append(
+        {"name": setup.name, "delta": setup.delta, "dimension": setup.dimension, "theory": theory, "dsmc": on_grid}
+    )
+table = evaluate_claims(
+    cases, pd.read_csv(inp.restitution), config["binary_collisions"]["delta"], config["initial_thermal_speed"]
+)
+table.to_csv(snakemake.output[0], index=False)
