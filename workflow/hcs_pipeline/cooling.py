@@ -12,6 +12,7 @@ from .contact import contact_variables, liggghts_density
 from .initial_state import a2_standard_error, random_positions, sample_sonine, velocities, write_data_file
 from .liggghts import loop_timing, run_liggghts
 from .moments import MOMENT_COLUMNS, read_moments
+from .progress import Progress
 
 __all__ = ["make_initial_state", "run_hcs", "velocity_sums"]
 
@@ -61,7 +62,8 @@ def run_hcs(
             "skin": 0.1 * setup.material.diameter,
             "vtk_every": int(vtk_every),
         }
-        text = run_liggghts(script, variables, scratch, mpi=mpi, tasks=tasks, log=log)
+        progress = Progress(setup, log) if log is not None else None
+        text = run_liggghts(script, variables, scratch, mpi=mpi, tasks=tasks, log=log, on_line=progress)
         wall, steps, atoms, procs = loop_timing(text)
         if atoms != setup.particles:
             raise RuntimeError(f"LIGGGHTS ran with {atoms} atoms, expected {setup.particles}")

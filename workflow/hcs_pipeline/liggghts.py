@@ -13,6 +13,7 @@ import re
 import shutil
 import signal
 import subprocess
+import tempfile
 from pathlib import Path
 
 __all__ = [
@@ -118,10 +119,11 @@ def loop_timing(text):
     return wall, int(steps), atoms, procs
 
 
-def run_liggghts(script, variables, workdir, mpi=None, tasks=1, log=None):
+def run_liggghts(script, variables, workdir, mpi=None, tasks=1, log=None, on_line=None):
     """Run the LIGGGHTS input ``script`` (its include files beside it) in ``workdir``; return the log text.
 
-    The command line and the run's whole stdout and stderr go to ``log`` (a text stream) when given.
+    The command line and the run's whole stdout and stderr go to ``log`` (a text stream) when given;
+    ``on_line`` is called with each stdout line while the run goes (e.g. a progress.Progress).
     Raises LiggghtsError (see :func:`check_process`) when the run did not finish cleanly.
     """
     require_liggghts()
@@ -132,11 +134,22 @@ def run_liggghts(script, variables, workdir, mpi=None, tasks=1, log=None):
     env = dict(os.environ)
     if tasks > 1 and os.geteuid() == 0:  # Open MPI refuses root unless told (CI and containers run as root)
         env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    proc = subprocess.run(argv, cwd=workdir, capture_output=True, text=True, errors="replace", env=env)
+    with tempfile.TemporaryFile(mode="w+", errors="replace") as err:  # stderr to a file: no pipe deadlock
+        proc = subprocess.Popen(
+            argv, cwd=workdir, stdout=subprocess.PIPE, stderr=err, text=True, errors="replace", env=env
+        )
+        lines = []
+        for line in proc.stdout:
+            lines.append(line)
+            if on_line is not None:
+                on_line(line)
+        returncode = proc.wait()
+        err.seek(0)
+        stdout, stderr = "".join(lines), err.read()
     if log is not None:
-        log.write(" ".join(argv) + "\n--- stdout ---\n" + proc.stdout + "\n--- stderr ---\n" + proc.stderr + "\n")
+        log.write(" ".join(argv) + "\n--- stdout ---\n" + stdout + "\n--- stderr ---\n" + stderr + "\n")
         log.flush()
     log_file = workdir / "log.liggghts"
     text = log_file.read_text(errors="replace") if log_file.exists() else ""
-    check_process(proc.returncode, text, proc.stdout, proc.stderr)
+    check_process(returncode, text, stdout, stderr)
     return text

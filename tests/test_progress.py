@@ -1,0 +1,47 @@
+"""Progress lines of a running LIGGGHTS job, from its thermo output, at most every interval seconds."""
+
+import dataclasses
+import io
+
+import pytest
+
+from hcs_pipeline.config import case_setup
+from hcs_pipeline.progress import Progress
+
+from test_config import valid_config
+
+
+def test_progress_lines_are_rate_limited_and_say_what_is_left():
+    config = valid_config()
+    setup = dataclasses.replace(case_setup(config, config["cases"][0]), steps=1000)
+    now = [0.0]
+    log = io.StringIO()
+    progress = Progress(setup, log, interval=30.0, clock=lambda: now[0])
+    ke0 = setup.particles * 3 / 2 * setup.T0  # T = T0
+    for step, t, ke in [
+        (0, 0.0, ke0),
+        (100, 10.0, ke0),
+        (300, 31.0, ke0 / 2),
+        (400, 40.0, ke0 / 2),
+        (1000, 90.0, ke0 / 4),
+    ]:
+        now[0] = t
+        progress(f"{step:>8} {setup.particles:>6} {ke:.6e}\n")
+    progress("Loop time of 90 on 1 procs for 1000 steps with 300 atoms\n")  # not a thermo line
+    lines = log.getvalue().splitlines()
+    assert len(lines) == 2  # at 31 s (the first after 30 s) and at the last step
+    assert lines[0].startswith("progress: 30.0 % (step 300 of 1000)") and "T/T0 = 0.5," in lines[0]
+    assert f"{300 * setup.particles / 31:.2g} particle-steps/s" in lines[0] and "about 1 min 12 s left" in lines[0]
+    assert lines[1].startswith("progress: 100.0 %") and "T/T0 = 0.25," in lines[1] and "about 0 s left" in lines[1]
+
+
+@pytest.mark.liggghts
+def test_the_run_log_shows_progress(tiny_run):
+    import pandas as pd
+
+    log = (tiny_run / "logs/run_hcs/tiny_seed1.log").read_text()
+    final = [line for line in log.splitlines() if line.startswith("progress: 100.0 %")]
+    assert final, log[-2000:]
+    T_end = float(final[0].split("T/T0 = ")[1].split(",")[0])
+    ts = pd.read_csv(tiny_run / "results/hcs/tiny/seed1/timeseries.csv")
+    assert T_end == pytest.approx(ts["T_over_T0"].iloc[-1], rel=1e-3)
