@@ -45,3 +45,33 @@ def test_the_run_log_shows_progress(tiny_run):
     T_end = float(final[0].split("T/T0 = ")[1].split(",")[0])
     ts = pd.read_csv(tiny_run / "results/hcs/tiny/seed1/timeseries.csv")
     assert T_end == pytest.approx(ts["T_over_T0"].iloc[-1], rel=1e-3)
+
+
+@pytest.mark.liggghts
+def test_progress_arrives_while_the_run_goes(tmp_path):
+    # LIGGGHTS fully buffers its stdout into a pipe; stdbuf makes it line-buffered, so progress lines come
+    # during the run (several in a run of a few seconds) and the rate is LIGGGHTS's own, not inflated
+    import json
+
+    from hcs_pipeline.cooling import make_initial_state, run_hcs
+
+    from paths import IN_HCS
+
+    config = valid_config()
+    setup = case_setup(config, {**config["cases"][0], "particles": 2000, "t_max": 6})
+    make_initial_state(setup, 1, tmp_path / "i.data", tmp_path / "i.json")
+    log = io.StringIO()
+    stats = run_hcs(
+        IN_HCS,
+        setup,
+        tmp_path / "i.data",
+        json.loads((tmp_path / "i.json").read_text()),
+        tmp_path / "m.txt",
+        tmp_path / "l.txt",
+        log=log,
+        progress_interval=0.3,
+    )
+    lines = [line for line in log.getvalue().splitlines() if line.startswith("progress:")]
+    assert len(lines) >= 3, lines
+    rate = float(lines[-1].split(" particle-steps/s")[0].split(", ")[-1])
+    assert 0.5 < rate / stats["particle_steps_per_s"] < 2

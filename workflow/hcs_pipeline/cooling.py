@@ -12,7 +12,7 @@ from .contact import contact_variables, liggghts_density
 from .initial_state import a2_standard_error, random_positions, sample_sonine, velocities, write_data_file
 from .liggghts import loop_timing, run_liggghts
 from .moments import MOMENT_COLUMNS, read_moments
-from .progress import Progress
+from .progress import PROGRESS_INTERVAL, Progress
 
 __all__ = ["make_initial_state", "run_hcs", "velocity_sums"]
 
@@ -45,7 +45,17 @@ def make_initial_state(setup: CaseSetup, seed, data_path, summary_path):
 
 
 def run_hcs(
-    script, setup: CaseSetup, data_path, initial, moments_path, log_path, mpi=None, tasks=1, vtk_every=0, log=None
+    script,
+    setup: CaseSetup,
+    data_path,
+    initial,
+    moments_path,
+    log_path,
+    mpi=None,
+    tasks=1,
+    vtk_every=0,
+    log=None,
+    progress_interval=PROGRESS_INTERVAL,
 ):
     """Run the input ``script`` (in.hcs) in a scratch folder; move moments.txt and the log into place only
     when the run finished and its moments.txt passes :func:`read_moments` (``initial``: the t = 0 sums)."""
@@ -62,7 +72,7 @@ def run_hcs(
             "skin": 0.1 * setup.material.diameter,
             "vtk_every": int(vtk_every),
         }
-        progress = Progress(setup, log) if log is not None else None
+        progress = Progress(setup, log, progress_interval) if log is not None else None
         text = run_liggghts(script, variables, scratch, mpi=mpi, tasks=tasks, log=log, on_line=progress)
         wall, steps, atoms, procs = loop_timing(text)
         if atoms != setup.particles:

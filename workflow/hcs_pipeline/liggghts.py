@@ -65,9 +65,14 @@ def _format(name, value):
 
 
 def liggghts_command(input_file, variables, mpi=None, tasks=1, executable="liggghts"):
-    """argv for one LIGGGHTS run; ``mpi`` (e.g. "mpirun") is used when tasks > 1."""
+    """argv for one LIGGGHTS run; ``mpi`` (e.g. "mpirun") is used when tasks > 1.
+
+    LIGGGHTS's stdio buffers its stdout fully when it is a pipe, so the thermo lines would arrive at the
+    end of the run; coreutils' stdbuf makes them line-buffered (progress.Progress reads them as they come).
+    """
     argv = [] if tasks == 1 or not mpi else [*str(mpi).split(), "-n", str(int(tasks))]
-    argv += [executable, "-in", str(input_file), "-log", "log.liggghts", "-echo", "none"]
+    argv += [*(["stdbuf", "-oL"] if shutil.which("stdbuf") else []), executable]
+    argv += ["-in", str(input_file), "-log", "log.liggghts", "-echo", "none"]
     for name, value in variables.items():
         argv += ["-var", name, _format(name, value)]
     return argv
