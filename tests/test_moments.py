@@ -74,3 +74,19 @@ def test_ensemble_mean_and_standard_error():
     assert (df["n_seeds"] == 3).all()
     with pytest.raises(ValueError, match="share the time grid"):
         ensemble([runs[0], runs[1].iloc[:3]])
+
+
+def test_two_dimensional_normalisations():
+    # in 2D: T = m <v^2> / 2, v_T^2 = <v^2>, a2 = <c^4>/<c^4>_0 - 1 with <c^4>_0 = 2 (d(d+2)/4)
+    import dataclasses
+
+    setup = dataclasses.replace(_setup(), dimension=2)
+    rng = np.random.default_rng(4)
+    v = rng.normal(size=(setup.particles, 2)) * math.sqrt(setup.T0 / setup.material.mass)
+    v -= v.mean(axis=0)
+    ts = timeseries(_moments_frame([v * math.sqrt(0.5)], setup), velocity_sums(v), setup)
+    v2 = np.sum(v * v, axis=1)
+    assert ts["T_over_T0"].iloc[0] == pytest.approx(setup.material.mass * v2.mean() / 2 / setup.T0, rel=1e-12)
+    assert ts["T_over_T0"].iloc[1] / ts["T_over_T0"].iloc[0] == pytest.approx(0.5, rel=1e-12)
+    c4 = np.mean((v2 / v2.mean()) ** 2)
+    assert ts["a2"].iloc[0] == pytest.approx(c4 / 2 - 1, rel=1e-10)
