@@ -43,7 +43,10 @@ def test_time_step_from_hertz_time():
 def test_liggghts_command_accepts_only_numbers_and_plain_paths():
     argv = liggghts_command(Path("/x/in.hcs"), {"dt": 1e-7, "steps": 10, "inputs": Path("/a/b_c-1")})
     i = argv.index("liggghts")
-    assert argv[:i] in ([], ["stdbuf", "-oL"])  # line-buffered stdout where coreutils has stdbuf
+    # dies with its parent (util-linux setpriv); line-buffered stdout (coreutils stdbuf)
+    assert argv[:i] == ["setpriv", "--pdeathsig", "KILL", "stdbuf", "-oL"]
+    mpi = liggghts_command(Path("/x/in.hcs"), {}, mpi="mpirun", tasks=2)
+    assert mpi[: mpi.index("liggghts")] == ["setpriv", "--pdeathsig", "KILL", "mpirun", "-n", "2", *argv[:i]]
     assert argv[i : i + 3] == ["liggghts", "-in", "/x/in.hcs"]
     assert ["-var", "dt", "1e-07"] == argv[i + 7 : i + 10] and ["-var", "steps", "10"] == argv[i + 10 : i + 13]
     for name, value in [
@@ -56,7 +59,6 @@ def test_liggghts_command_accepts_only_numbers_and_plain_paths():
     ]:
         with pytest.raises(ValueError):
             liggghts_command(Path("in.hcs"), {name: value})
-    assert liggghts_command(Path("in"), {}, mpi="mpirun", tasks=4)[:3] == ["mpirun", "-n", "4"]  # mpirun first
 
 
 def test_check_log_quotes_the_offending_line():

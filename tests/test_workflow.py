@@ -114,7 +114,9 @@ def test_liggghts_failure_quotes_log_and_leaves_nothing(tmp_path):
             tmp_path / "out/moments.txt",
             tmp_path / "out/log.liggghts",
         )
-    assert not (tmp_path / "out/moments.txt").exists() and list((tmp_path / "out").iterdir()) == []
+    # nothing but the checkpoint folder, which has no checkpoint (the first segment failed)
+    assert [p.name for p in (tmp_path / "out").iterdir()] == ["checkpoint"]
+    assert not list((tmp_path / "out/checkpoint").glob("restart.*"))
 
 
 def test_snakemake_lint_is_clean():

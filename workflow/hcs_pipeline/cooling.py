@@ -1,20 +1,23 @@
 """Homogeneous-cooling runs: the initial state and one LIGGGHTS run, with all-or-nothing outputs."""
 
+import io
 import json
+import os
 import shutil
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
+from .checkpoint import CheckpointFolder, fingerprint
 from .config import CaseSetup
 from .contact import contact_variables, liggghts_density
 from .initial_state import a2_standard_error, random_positions, sample_sonine, velocities, write_data_file
-from .liggghts import loop_timing, run_liggghts
-from .moments import MOMENT_COLUMNS, read_moments
+from .liggghts import INPUT_FILES, loop_timing, run_liggghts
+from .moments import MOMENT_COLUMNS, read_moments, read_segment
 from .progress import PROGRESS_INTERVAL, Progress
+from .validation import PARTICLE_STEPS_PER_CORE_SECOND
 
-__all__ = ["make_initial_state", "run_hcs", "velocity_sums"]
+__all__ = ["make_initial_state", "run_hcs", "segment_steps", "velocity_sums"]
 
 
 def velocity_sums(v):
@@ -44,6 +47,14 @@ def make_initial_state(setup: CaseSetup, seed, data_path, summary_path):
     Path(summary_path).write_text(json.dumps(summary, indent=2))
 
 
+def segment_steps(setup: CaseSetup, minutes, tasks=1):
+    """Steps per run segment (one checkpoint each): about ``minutes`` of predicted run time, a whole
+    number of samples.  Predicted, not measured, so that a resumed run repeats the segments of an
+    uninterrupted one exactly."""
+    steps = minutes * 60 * PARTICLE_STEPS_PER_CORE_SECOND * tasks / setup.particles
+    return setup.sample_every * max(1, min(setup.steps // setup.sample_every, round(steps / setup.sample_every)))
+
+
 def run_hcs(
     script,
     setup: CaseSetup,
@@ -56,39 +67,68 @@ def run_hcs(
     vtk_every=0,
     log=None,
     progress_interval=PROGRESS_INTERVAL,
+    checkpoint_minutes=5.0,
 ):
-    """Run the input ``script`` (in.hcs) in a scratch folder; move moments.txt and the log into place only
-    when the run finished and its moments.txt passes :func:`read_moments` (``initial``: the t = 0 sums)."""
+    """Run the input ``script`` (in.hcs) in segments of :func:`segment_steps`, each ending with a
+    checkpoint (:mod:`checkpoint`), continuing from the last intact checkpoint of a killed run.
+
+    moments.txt and the log are moved into place only when the run finished and its moments.txt
+    passes :func:`read_moments` (``initial``: the t = 0 sums); then the checkpoints are removed.
+    A resumed run gives the same moments.txt, byte for byte, as an uninterrupted one on as many ranks.
+    """
     moments_path, log_path = Path(moments_path), Path(log_path)
-    moments_path.parent.mkdir(parents=True, exist_ok=True)
-    scratch = Path(tempfile.mkdtemp(prefix="run_", dir=moments_path.parent))
-    try:
-        shutil.copy(data_path, scratch / "initial.data")
-        variables = {
-            **contact_variables(setup.material, setup.dimension, setup.epsilon),
-            "dt": setup.dt,
-            "steps": setup.steps,
-            "sample_every": setup.sample_every,
-            "skin": 0.1 * setup.material.diameter,
-            "vtk_every": int(vtk_every),
-        }
-        progress = Progress(setup, log, progress_interval) if log is not None else None
-        text = run_liggghts(script, variables, scratch, mpi=mpi, tasks=tasks, log=log, on_line=progress)
+    log = log if log is not None else io.StringIO()
+    variables = {
+        **contact_variables(setup.material, setup.dimension, setup.epsilon),
+        "dt": setup.dt,
+        "sample_every": setup.sample_every,
+        "skin": 0.1 * setup.material.diameter,
+        "vtk_every": int(vtk_every),
+    }
+    per_segment = segment_steps(setup, checkpoint_minutes, tasks)
+    script = Path(script)
+    inputs = [script.parent / name for name in INPUT_FILES[script.name]]
+    key = fingerprint(*inputs, Path(data_path), variables, setup.steps, per_segment, tasks)
+    folder = CheckpointFolder(moments_path.parent / "checkpoint", key, " ".join(MOMENT_COLUMNS), log)
+    progress = Progress(setup, log, progress_interval)
+    with folder.owned():
+        resumed = folder.resume()
+        step = resumed.step if resumed else 0
+        while step < setup.steps:
+            n = min(per_segment, setup.steps - step)
+            work = folder.folder / "segment"
+            shutil.rmtree(work, ignore_errors=True)
+            work.mkdir()
+            if step:
+                shutil.copy(folder.folder / f"restart.{step}", work / "state.restart")
+            else:
+                shutil.copy(data_path, work / "initial.data")
+            run_liggghts(script, {**variables, "steps": n, "resume": int(step > 0)}, work, mpi, tasks, log, progress)
+            rows = read_segment(work / "moments.txt", step, n, setup.sample_every)
+            if vtk_every and (work / "post").exists():
+                (folder.folder / "vtk").mkdir(exist_ok=True)
+                for dump in (work / "post").iterdir():
+                    os.replace(dump, folder.folder / "vtk" / dump.name)
+            folder.commit(step + n, work / "state.restart", rows, (work / "log.liggghts").read_text())
+            step += n
+        text = folder.log_file.read_text()
         wall, steps, atoms, procs = loop_timing(text)
         if atoms != setup.particles:
             raise RuntimeError(f"LIGGGHTS ran with {atoms} atoms, expected {setup.particles}")
-        read_moments(scratch / "moments.txt", setup, initial)
-        shutil.move(scratch / "log.liggghts", log_path)
-        shutil.move(scratch / "moments.txt", moments_path)
-        if vtk_every and (scratch / "post").exists():
+        read_moments(folder.moments, setup, initial)
+        moments_path.parent.mkdir(parents=True, exist_ok=True)
+        if vtk_every and (folder.folder / "vtk").exists():
             shutil.rmtree(moments_path.parent / "vtk", ignore_errors=True)
-            shutil.move(scratch / "post", moments_path.parent / "vtk")
-        return {
-            "wall_s": wall,
-            "steps": steps,
-            "atoms": atoms,
-            "procs": procs,
-            "particle_steps_per_s": atoms * steps / wall if wall > 0 else float("nan"),
-        }
-    finally:
-        shutil.rmtree(scratch, ignore_errors=True)
+            shutil.move(folder.folder / "vtk", moments_path.parent / "vtk")
+        shutil.move(folder.log_file, log_path)
+        shutil.move(folder.moments, moments_path)
+        folder.remove()
+    return {
+        "wall_s": wall,
+        "steps": steps,
+        "atoms": atoms,
+        "procs": procs,
+        "segments": -(-setup.steps // per_segment),
+        "resumed_at_step": resumed.step if resumed else 0,
+        "particle_steps_per_s": atoms * steps / wall if wall > 0 else float("nan"),
+    }

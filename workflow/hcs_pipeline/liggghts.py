@@ -34,6 +34,7 @@ INPUT_FILES = {
 }
 _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 _PATH = re.compile(r"^[A-Za-z0-9_./+-]+$")
+_DIE_WITH_PARENT = ["setpriv", "--pdeathsig", "KILL"] if shutil.which("setpriv") else []
 _LOOP = re.compile(r"^Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 
 
@@ -69,9 +70,11 @@ def liggghts_command(input_file, variables, mpi=None, tasks=1, executable="liggg
 
     LIGGGHTS's stdio buffers its stdout fully when it is a pipe, so the thermo lines would arrive at the
     end of the run; coreutils' stdbuf makes them line-buffered (progress.Progress reads them as they come).
+    util-linux's setpriv gives the MPI launcher and each LIGGGHTS process the parent-death signal SIGKILL:
+    no LIGGGHTS outlives a killed job (interrupts.py).
     """
-    argv = [] if tasks == 1 or not mpi else [*str(mpi).split(), "-n", str(int(tasks))]
-    argv += [*(["stdbuf", "-oL"] if shutil.which("stdbuf") else []), executable]
+    argv = [] if tasks == 1 or not mpi else [*_DIE_WITH_PARENT, *str(mpi).split(), "-n", str(int(tasks))]
+    argv += [*_DIE_WITH_PARENT, *(["stdbuf", "-oL"] if shutil.which("stdbuf") else []), executable]
     argv += ["-in", str(input_file), "-log", "log.liggghts", "-echo", "none"]
     for name, value in variables.items():
         argv += ["-var", name, _format(name, value)]
@@ -124,6 +127,15 @@ def loop_timing(text):
     return wall, int(steps), atoms, procs
 
 
+def _stop(proc, grace=5.0):
+    proc.terminate()  # mpirun passes SIGTERM on to its ranks
+    try:
+        proc.wait(grace)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
+
+
 def run_liggghts(script, variables, workdir, mpi=None, tasks=1, log=None, on_line=None):
     """Run the LIGGGHTS input ``script`` (its include files beside it) in ``workdir``; return the log text.
 
@@ -144,11 +156,15 @@ def run_liggghts(script, variables, workdir, mpi=None, tasks=1, log=None, on_lin
             argv, cwd=workdir, stdout=subprocess.PIPE, stderr=err, text=True, errors="replace", env=env
         )
         lines = []
-        for line in proc.stdout:
-            lines.append(line)
-            if on_line is not None:
-                on_line(line)
-        returncode = proc.wait()
+        try:
+            for line in proc.stdout:
+                lines.append(line)
+                if on_line is not None:
+                    on_line(line)
+            returncode = proc.wait()
+        except BaseException:  # SIGTERM (interrupts.exit_on_sigterm), Ctrl-C: stop LIGGGHTS now
+            _stop(proc)
+            raise
         err.seek(0)
         stdout, stderr = "".join(lines), err.read()
     if log is not None:

@@ -15,6 +15,7 @@ __all__ = [
     "MomentError",
     "MOMENT_COLUMNS",
     "read_moments",
+    "read_segment",
     "timeseries",
     "ensemble",
     "read_timeseries",
@@ -43,18 +44,10 @@ def _fail(path, line, check, detail):
     raise MomentError(f"{path}, line {line}: {check}: {detail}")
 
 
-def read_moments(path, setup, initial):
-    """moments.txt of in.hcs, verified against the run it must come from.
-
-    Checks, each failure naming the file, the line and the check: a regular file of plausible size
-    (a write to a full disk or to /dev/full leaves a short file or none); the header is the column
-    contract :data:`MOMENT_COLUMNS`; exactly ``setup.steps / setup.sample_every`` rows whose steps
-    run from ``sample_every`` to ``steps`` in steps of ``sample_every``; every value finite; the
-    total momentum within :data:`MOMENTUM_TOLERANCE`; T never above T0 by more than
-    :data:`TEMPERATURE_RISE_TOLERANCE`.  ``initial``: the t = 0 sums (initial.json).
-    """
-    path = Path(path)
-    expected = setup.steps // setup.sample_every
+def _rows(path, start, steps, sample_every):
+    """The numbers of a moments file covering steps ``start`` (excluded) to ``start + steps``: size,
+    header, row count, columns, finite numbers and the step sequence checked."""
+    expected = steps // sample_every
     if not path.is_file():
         raise MomentError(f"{path}: not a regular file (check: moments.txt exists)")
     if path.stat().st_size > (expected + 1) * _BYTES_PER_LINE:
@@ -70,7 +63,7 @@ def read_moments(path, setup, initial):
             len(lines),
             "number of samples",
             f"{len(lines) - 1} rows, expected {expected} "
-            f"({setup.steps} steps sampled every {setup.sample_every}); a killed run or a full disk",
+            f"({steps} steps sampled every {sample_every}); a killed run or a full disk",
         )
     rows = []
     for number, line in enumerate(lines[1:], start=2):
@@ -83,9 +76,31 @@ def read_moments(path, setup, initial):
             _fail(path, number, "numbers", f"not a number in {line!r}")
         if not all(math.isfinite(v) for v in values):
             _fail(path, number, "finite values", line)
-        if values[0] != (number - 1) * setup.sample_every:
-            _fail(path, number, "steps", f"step {values[0]:g}, expected {(number - 1) * setup.sample_every}")
+        if values[0] != start + (number - 1) * sample_every:
+            _fail(path, number, "steps", f"step {values[0]:g}, expected {start + (number - 1) * sample_every}")
         rows.append(values)
+    return rows
+
+
+def read_segment(path, start, steps, sample_every):
+    """The data lines of the moments.txt of one run segment (steps ``start`` + 1 to ``start + steps``),
+    verified as :func:`read_moments` verifies a whole run's rows."""
+    _rows(Path(path), start, steps, sample_every)
+    return "".join(Path(path).read_text().splitlines(keepends=True)[1:])
+
+
+def read_moments(path, setup, initial):
+    """moments.txt of in.hcs, verified against the run it must come from.
+
+    Checks, each failure naming the file, the line and the check: a regular file of plausible size
+    (a write to a full disk or to /dev/full leaves a short file or none); the header is the column
+    contract :data:`MOMENT_COLUMNS`; exactly ``setup.steps / setup.sample_every`` rows whose steps
+    run from ``sample_every`` to ``steps`` in steps of ``sample_every``; every value finite; the
+    total momentum within :data:`MOMENTUM_TOLERANCE`; T never above T0 by more than
+    :data:`TEMPERATURE_RISE_TOLERANCE`.  ``initial``: the t = 0 sums (initial.json).
+    """
+    path = Path(path)
+    rows = _rows(path, 0, setup.steps, setup.sample_every)
     df = pd.DataFrame(rows, columns=list(MOMENT_COLUMNS))
     N, m = setup.particles, setup.material.mass
     drift = np.linalg.norm(df[["sum_vx", "sum_vy", "sum_vz"]].to_numpy(), axis=1) / (N * math.sqrt(2 * setup.T0 / m))

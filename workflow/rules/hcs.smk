@@ -24,6 +24,7 @@ rule run_hcs:
     params:
         settings=case_settings,
         vtk_every=config["vtk_every"],
+        checkpoint_minutes=config["checkpoint_minutes"],
     threads: config["mpi_ranks"]
     resources:
         tasks=config["mpi_ranks"],

@@ -72,6 +72,7 @@ properties:
     default: 5.0
     description: "fastest normal impact the time step must resolve, in units of v_T(0)"
   mpi_ranks: {type: integer, minimum: 1, maximum: 1024, default: 1, description: "MPI ranks per LIGGGHTS run"}
+  checkpoint_minutes: {type: number, exclusiveMinimum: 0, maximum: 1440, default: 5, description: "predicted LIGGGHTS run time between two checkpoints (restart files) of a cooling run [min]"}
   vtk_every: {type: integer, minimum: 0, maximum: 2147483647, default: 0, description: "VTK dump interval in steps (0: none)"}
   budget:
     type: object

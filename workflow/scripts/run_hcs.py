@@ -1,4 +1,4 @@
-"""Rule run_hcs: one LIGGGHTS homogeneous-cooling run (through MPI when tasks > 1)."""
+"""Rule run_hcs: one LIGGGHTS homogeneous-cooling run (through MPI when tasks > 1), checkpointed."""
 
 import json
 import sys
@@ -6,8 +6,11 @@ from pathlib import Path
 
 from hcs_pipeline.config import case_setup
 from hcs_pipeline.cooling import run_hcs
+from hcs_pipeline.interrupts import exit_on_sigterm, stop_when_orphaned
 
 sys.stderr = open(snakemake.log[0], "w")
+exit_on_sigterm()
+stop_when_orphaned()
 setup = case_setup(snakemake.params.settings, snakemake.params.settings["case"])
 initial = json.loads(Path(snakemake.input.initial).read_text())
 stats = run_hcs(
@@ -20,6 +23,7 @@ stats = run_hcs(
     mpi=snakemake.resources.mpi,
     tasks=snakemake.resources.tasks,
     vtk_every=snakemake.params.vtk_every,
+    checkpoint_minutes=snakemake.params.checkpoint_minutes,
     log=sys.stderr,
 )
 stats.update(

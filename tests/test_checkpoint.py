@@ -1,0 +1,242 @@
+"""Checkpoints: a cooling run killed with SIGKILL continues from its last intact checkpoint and gives
+the moments.txt of an uninterrupted run, byte for byte (same segments, same ranks)."""
+
+import io
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+from hcs_pipeline.checkpoint import KEEP, CheckpointFolder
+from hcs_pipeline.config import case_setup
+from hcs_pipeline.cooling import make_initial_state, run_hcs, segment_steps
+from hcs_pipeline.interrupts import descendants
+from hcs_pipeline.moments import MOMENT_COLUMNS, read_moments, timeseries
+
+from paths import IN_HCS, ROOT
+from test_config import valid_config
+
+HEADER = " ".join(MOMENT_COLUMNS)
+SEGMENTS = 8
+
+
+def _folder(path, key="k", log=None):
+    return CheckpointFolder(path, key, HEADER, log or io.StringIO())
+
+
+def _commit(folder, step, payload=b"state"):
+    restart = folder.folder / "segment.restart"
+    restart.write_bytes(payload * 100)
+    folder.commit(step, restart, f"{step} 0 0 0 1 1 1 0\n", f"log {step}\n")
+
+
+def test_commit_and_resume_keep_the_last_checkpoints(tmp_path):
+    folder = _folder(tmp_path / "ck")
+    with folder.owned():
+        assert folder.resume() is None
+        for step in (10, 20, 30):
+            _commit(folder, step)
+        assert sorted(p.name for p in folder.folder.glob("restart.*")) == ["restart.20", "restart.30"][-KEEP:]
+        # a segment killed after appending its rows: the bytes beyond the manifest are cut off
+        with open(folder.moments, "a") as fh:
+            fh.write("40 0 0 0 1 1 1 0\n")
+    log = io.StringIO()
+    again = _folder(tmp_path / "ck", log=log)
+    with again.owned():
+        c = again.resume()
+    assert c.step == 30 and "resuming at step 30" in log.getvalue()
+    assert again.moments.read_text().splitlines() == [
+        HEADER,
+        "10 0 0 0 1 1 1 0",
+        "20 0 0 0 1 1 1 0",
+        "30 0 0 0 1 1 1 0",
+    ]
+
+
+@pytest.mark.parametrize(
+    "damage, message",
+    [
+        (lambda p: os.truncate(p, 17), "has 17 bytes, 500 were written"),
+        (lambda p: p.write_bytes(b"x" * 500), "does not match its SHA-256"),
+        (lambda p: p.unlink(), "is missing"),
+    ],
+)
+def test_a_damaged_checkpoint_falls_back_to_the_one_before(tmp_path, damage, message):
+    folder = _folder(tmp_path / "ck")
+    with folder.owned():
+        folder.resume()
+        _commit(folder, 10)
+        _commit(folder, 20)
+    damage(tmp_path / "ck/restart.20")
+    log = io.StringIO()
+    again = _folder(tmp_path / "ck", log=log)
+    with again.owned():
+        assert again.resume().step == 10
+    assert f"checkpoint at step 20 skipped: {tmp_path / 'ck/restart.20'} {message}" in log.getvalue()
+    assert again.moments.read_text().splitlines()[-1] == "10 0 0 0 1 1 1 0"
+    # both damaged: back to t = 0, with an empty moments file
+    damage(tmp_path / "ck/restart.10") if (tmp_path / "ck/restart.10").exists() else None
+    with _folder(tmp_path / "ck", log=log).owned() as third:
+        assert third.resume() is None
+    assert third.moments.read_text() == HEADER + "\n" and not list(third.folder.glob("restart.*"))
+
+
+def test_checkpoints_of_other_settings_are_discarded(tmp_path):
+    with _folder(tmp_path / "ck", key="old").owned() as folder:
+        folder.resume()
+        _commit(folder, 10)
+    log = io.StringIO()
+    with _folder(tmp_path / "ck", key="new", log=log).owned() as folder:
+        assert folder.resume() is None
+    assert "made with other settings; discarded" in log.getvalue()
+
+
+def test_an_orphaned_owner_is_stopped_before_the_folder_is_taken(tmp_path):
+    holder = subprocess.Popen(
+        [
+            sys.executable,
+            "-c",
+            "import io, sys, time; sys.path[:0] = sys.argv[2:]\n"
+            "from hcs_pipeline.checkpoint import CheckpointFolder\n"
+            "with CheckpointFolder(sys.argv[1], 'k', 'h', io.StringIO()).owned():\n"
+            "    print('owned', flush=True); time.sleep(600)",
+            str(tmp_path / "ck"),
+            str(ROOT),
+            str(ROOT / "workflow"),
+        ],
+        stdout=subprocess.PIPE,
+        text=True,
+    )
+    assert holder.stdout.readline().strip() == "owned"
+    log = io.StringIO()
+    with _folder(tmp_path / "ck", log=log).owned():
+        assert holder.wait(timeout=1) == -signal.SIGTERM
+    assert f"a previous run (PID {holder.pid}) still holds" in log.getvalue()
+
+
+def _minutes_for(setup, segments, tasks):
+    """checkpoint_minutes that cut the run into ``segments`` segments."""
+    per = setup.steps // segments
+    minutes = per * setup.particles / (60 * 4.5e7 * tasks)
+    assert -(-setup.steps // segment_steps(setup, minutes, tasks)) == segments
+    return minutes
+
+
+_DRIVER = """
+import json, sys
+sys.path[:0] = [sys.argv[1], sys.argv[1] + '/workflow']
+import dataclasses
+from pathlib import Path
+from hcs_pipeline.config import case_setup
+from hcs_pipeline.cooling import run_hcs
+setup = case_setup(*json.loads(sys.argv[3]))
+tmp = Path(sys.argv[2])
+initial = json.loads((tmp / 'initial.json').read_text())
+run_hcs(sys.argv[4], setup, tmp / 'initial.data', initial, tmp / 'run/moments.txt', tmp / 'run/log.liggghts',
+        mpi='mpirun', tasks=int(sys.argv[5]), checkpoint_minutes=float(sys.argv[6]))
+"""
+
+
+def _checkpoints(tmp_path):
+    try:
+        return json.loads((tmp_path / "run/checkpoint/manifest.json").read_text())["checkpoints"]
+    except (OSError, ValueError):
+        return []
+
+
+def _running(pid):
+    """Alive and not a zombie (PID 1 of a container may not reap orphans)."""
+    try:
+        return open(f"/proc/{pid}/stat").read().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+def _liggghts_pids(pid):
+    found = []
+    for child in descendants(pid):
+        try:
+            if b"liggghts" in open(f"/proc/{child}/cmdline", "rb").read():
+                found.append(child)
+        except OSError:
+            pass
+    return found
+
+
+@pytest.mark.liggghts
+@pytest.mark.parametrize("tasks, victim, corrupt", [(1, "liggghts", False), (2, "job", False), (1, "job", True)])
+def test_a_run_killed_with_sigkill_resumes_and_matches_an_uninterrupted_run(tmp_path, tasks, victim, corrupt):
+    # victim: LIGGGHTS alone, or the job script (as on node loss; its LIGGGHTS must die with it);
+    # corrupt: the newest restart file is then truncated, so the run resumes from the one before
+    config = valid_config()
+    case = {**config["cases"][0], "particles": 500, "t_max": 8}
+    setup = case_setup(config, case)
+    minutes = _minutes_for(setup, SEGMENTS, tasks)
+    make_initial_state(setup, 3, tmp_path / "initial.data", tmp_path / "initial.json")
+    initial = json.loads((tmp_path / "initial.json").read_text())
+
+    def uninterrupted(name):
+        run_hcs(IN_HCS, setup, tmp_path / "initial.data", initial, tmp_path / f"{name}/moments.txt",
+                tmp_path / f"{name}/log.liggghts", mpi="mpirun", tasks=tasks, checkpoint_minutes=minutes)  # fmt: skip
+        return (tmp_path / f"{name}/moments.txt").read_bytes()
+
+    reference = uninterrupted("reference")
+    assert not (tmp_path / "reference/checkpoint").exists()  # removed once the run finished
+
+    job = subprocess.Popen(
+        [
+            sys.executable,
+            "-c",
+            _DRIVER,
+            str(ROOT),
+            str(tmp_path),
+            json.dumps([config, case]),
+            str(IN_HCS),
+            str(tasks),
+            repr(minutes),
+        ],  # fmt: skip
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    deadline = time.monotonic() + 120
+    while True:  # mid-run: in the third segment or later
+        assert job.poll() is None and time.monotonic() < deadline, job.stderr.read() if job.poll() else "timeout"
+        liggghts = _liggghts_pids(job.pid)
+        if len(_checkpoints(tmp_path)) >= 2 and liggghts:
+            try:
+                os.kill(liggghts[0] if victim == "liggghts" else job.pid, signal.SIGKILL)
+                break
+            except ProcessLookupError:  # that segment had just finished
+                pass
+        time.sleep(0.02)
+    job.wait(timeout=30)
+    deadline = time.monotonic() + 10
+    while any(_running(p) for p in liggghts) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert not any(_running(p) for p in liggghts)  # no orphan LIGGGHTS (or mpirun) left running
+    if victim == "liggghts":
+        assert "killed by signal SIGKILL (9)" in job.stderr.read()
+    checkpoints = _checkpoints(tmp_path)
+    killed_at = checkpoints[-1]["step"]
+    assert 0 < killed_at < setup.steps and not (tmp_path / "run/moments.txt").exists()
+    if corrupt:
+        os.truncate(tmp_path / "run/checkpoint" / checkpoints[-1]["restart"], 1000)
+        killed_at = checkpoints[-2]["step"]
+
+    log = io.StringIO()
+    run = (tmp_path / "run/moments.txt", tmp_path / "run/log.liggghts")
+    stats = run_hcs(IN_HCS, setup, tmp_path / "initial.data", initial, *run, "mpirun", tasks, log=log,
+                    checkpoint_minutes=minutes)  # fmt: skip
+    assert stats["resumed_at_step"] == killed_at and f"resuming at step {killed_at}" in log.getvalue()
+    assert ("has 1000 bytes" in log.getvalue()) == corrupt
+    assert stats["steps"] == setup.steps  # the log of the killed segments is kept, the killed one dropped
+    resumed = (tmp_path / "run/moments.txt").read_bytes()
+    assert resumed == reference  # bit-identical: the same segments from the same restart files
+    moments = read_moments(tmp_path / "run/moments.txt", setup, initial)  # one time axis, no gap, no duplicate
+    T = timeseries(moments, initial, setup)["T_over_T0"].to_numpy()
+    assert (abs(T[1:] / T[:-1] - 1) < 0.05).all()  # continuous across the resume point
+    assert not (tmp_path / "run/checkpoint").exists()

@@ -1,0 +1,201 @@
+"""Checkpoints of a cooling run, so that a killed run continues where it stopped.
+
+A run is a sequence of LIGGGHTS segments of a fixed number of steps; each ends with a restart file.
+The checkpoint folder (``results/hcs/<case>/seed<N>/checkpoint/``, not a declared output, so
+Snakemake's clean-up of incomplete outputs leaves it) holds:
+
+- ``moments.txt`` and ``log.liggghts``: the verified rows and the logs of the finished segments;
+- ``restart.<step>``: the LIGGGHTS state after a segment (the last :data:`KEEP` are kept);
+- ``manifest.json``: the settings' fingerprint and, per checkpoint, its step, the restart file's size
+  and SHA-256, and how many bytes of ``moments.txt`` and ``log.liggghts`` belong to it.
+
+The manifest is replaced atomically after the files it names are complete, so a kill at any moment
+leaves the last manifest true; bytes beyond it (a segment killed after appending) are cut off on
+resume.  A checkpoint whose restart file is missing or does not match its size and hash is skipped
+with a log message, and the run falls back to the one before, or to t = 0.  A checkpoint made with
+other settings (a different fingerprint) is discarded.
+"""
+
+import contextlib
+import errno
+import fcntl
+import hashlib
+import json
+import os
+import shutil
+import signal
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+__all__ = ["Checkpoint", "CheckpointFolder", "fingerprint", "KEEP"]
+
+#: Checkpoints kept: the newest and one to fall back to.
+KEEP = 2
+MANIFEST = "manifest.json"
+_LOCK = "owner.lock"
+#: Seconds a new run waits for a previous owner of the folder (an orphaned job) to stop.
+OWNER_STOP_TIMEOUT = 30.0
+
+
+def _sha256(path):
+    digest = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
+
+
+def fingerprint(*parts):
+    """SHA-256 of the files (Path) and values (anything JSON can write) a run's result depends on."""
+    digest = hashlib.sha256()
+    for part in parts:
+        digest.update(_sha256(part).encode() if isinstance(part, Path) else json.dumps(part, sort_keys=True).encode())
+    return digest.hexdigest()
+
+
+@dataclass(frozen=True)
+class Checkpoint:
+    step: int
+    restart: str  # file name in the folder
+    size: int
+    sha256: str
+    moments_bytes: int
+    log_bytes: int
+
+
+def _fsync_write(path, text):
+    with open(path, "w") as fh:
+        fh.write(text)
+        fh.flush()
+        os.fsync(fh.fileno())
+
+
+class CheckpointFolder:
+    """The checkpoint folder of one run; ``log``: a text stream for what is resumed, skipped or discarded."""
+
+    def __init__(self, folder, fingerprint, header, log):
+        self.folder, self.fingerprint, self.header, self.log = Path(folder), fingerprint, header, log
+        self.moments, self.log_file = self.folder / "moments.txt", self.folder / "log.liggghts"
+
+    def _say(self, text):
+        self.log.write(f"checkpoint: {text}\n")
+        self.log.flush()
+
+    def _entries(self):
+        try:
+            manifest = json.loads((self.folder / MANIFEST).read_text())
+        except FileNotFoundError:
+            return None
+        except (OSError, ValueError) as err:
+            self._say(f"{self.folder / MANIFEST} unreadable ({err}); starting from t = 0")
+            return None
+        if manifest.get("fingerprint") != self.fingerprint:
+            self._say(f"{self.folder} was made with other settings; discarded, starting from t = 0")
+            return None
+        return [Checkpoint(**entry) for entry in manifest["checkpoints"]]
+
+    def _valid(self, c):
+        path = self.folder / c.restart
+        if not path.is_file():
+            return f"{path} is missing"
+        if path.stat().st_size != c.size:
+            return f"{path} has {path.stat().st_size} bytes, {c.size} were written"
+        if _sha256(path) != c.sha256:
+            return f"{path} does not match its SHA-256"
+        for file, length in ((self.moments, c.moments_bytes), (self.log_file, c.log_bytes)):
+            if not file.is_file() or file.stat().st_size < length:
+                return f"{file} is shorter than the {length} bytes written up to step {c.step}"
+        return None
+
+    def resume(self):
+        """The newest intact checkpoint, with the files cut back to it; or None (the folder is then
+        emptied and ``moments.txt`` holds only the header)."""
+        entries = self._entries() or []
+        for c in reversed(entries):
+            problem = self._valid(c)
+            if problem is None:
+                for file, length in ((self.moments, c.moments_bytes), (self.log_file, c.log_bytes)):
+                    os.truncate(file, length)
+                self._write_manifest(entries[: entries.index(c) + 1])
+                self._say(f"resuming at step {c.step} from {self.folder / c.restart}")
+                return c
+            self._say(f"checkpoint at step {c.step} skipped: {problem}")
+        self.clear()
+        self.folder.mkdir(parents=True, exist_ok=True)
+        _fsync_write(self.moments, self.header + "\n")
+        _fsync_write(self.log_file, "")
+        return None
+
+    def _write_manifest(self, entries):
+        tmp = self.folder / (MANIFEST + ".tmp")
+        _fsync_write(tmp, json.dumps({"fingerprint": self.fingerprint, "checkpoints": [asdict(c) for c in entries]}))
+        os.replace(tmp, self.folder / MANIFEST)
+
+    def commit(self, step, restart, rows, log_text):
+        """Record a finished segment: its restart file (moved in), its verified moment rows and its log."""
+        entries = self._entries() or []
+        for file, text in ((self.moments, rows), (self.log_file, log_text)):
+            with open(file, "a") as fh:
+                fh.write(text)
+                fh.flush()
+                os.fsync(fh.fileno())
+        name = f"restart.{step}"
+        os.replace(restart, self.folder / name)
+        c = Checkpoint(
+            step,
+            name,
+            (self.folder / name).stat().st_size,
+            _sha256(self.folder / name),
+            self.moments.stat().st_size,
+            self.log_file.stat().st_size,
+        )
+        kept = [*entries, c][-KEEP:]
+        self._write_manifest(kept)
+        for old in entries:
+            if old not in kept:
+                (self.folder / old.restart).unlink(missing_ok=True)
+
+    def clear(self):
+        """Remove everything but the owner lock (held by this run)."""
+        if self.folder.exists():
+            for path in self.folder.iterdir():
+                if path.name != _LOCK:
+                    shutil.rmtree(path) if path.is_dir() and not path.is_symlink() else path.unlink()
+
+    @contextlib.contextmanager
+    def owned(self):
+        """Hold the folder's lock for the run.  A previous owner still running (a job orphaned when
+        Snakemake was killed) is sent SIGTERM first and given :data:`OWNER_STOP_TIMEOUT` s to stop."""
+        self.folder.mkdir(parents=True, exist_ok=True)
+        with open(self.folder / _LOCK, "a+") as lock:
+            if not _try_lock(lock):
+                lock.seek(0)
+                pid = int(lock.read().strip() or 0)
+                self._say(f"a previous run (PID {pid}) still holds {self.folder}; stopping it")
+                if pid > 0:
+                    with contextlib.suppress(ProcessLookupError):
+                        os.kill(pid, signal.SIGTERM)
+                deadline = time.monotonic() + OWNER_STOP_TIMEOUT
+                while not _try_lock(lock):
+                    if time.monotonic() > deadline:
+                        raise RuntimeError(f"{self.folder}: PID {pid} did not stop within {OWNER_STOP_TIMEOUT:g} s")
+                    time.sleep(0.2)
+            lock.seek(0)
+            lock.truncate()
+            lock.write(str(os.getpid()))
+            lock.flush()
+            yield self
+
+    def remove(self):
+        shutil.rmtree(self.folder, ignore_errors=True)
+
+
+def _try_lock(fh):
+    try:
+        fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        return True
+    except OSError as err:
+        if err.errno in (errno.EAGAIN, errno.EACCES):
+            return False
+        raise
