@@ -14,7 +14,7 @@ import pytest
 from hcs_pipeline.checkpoint import KEEP, CheckpointFolder
 from hcs_pipeline.config import case_setup
 from hcs_pipeline.cooling import make_initial_state, run_hcs, segment_steps
-from hcs_pipeline.interrupts import descendants
+from hcs_pipeline.interrupts import _stat, descendants
 from hcs_pipeline.moments import MOMENT_COLUMNS, read_moments, timeseries
 
 from paths import IN_HCS, ROOT
@@ -149,11 +149,7 @@ def _checkpoints(tmp_path):
 
 
 def _running(pid):
-    """Alive and not a zombie (PID 1 of a container may not reap orphans)."""
-    try:
-        return open(f"/proc/{pid}/stat").read().rsplit(")", 1)[1].split()[0] != "Z"
-    except OSError:
-        return False
+    return _stat(pid) is not None  # neither gone nor a zombie
 
 
 def _liggghts_pids(pid):

@@ -91,6 +91,8 @@ def run_hcs(
     key = fingerprint(*inputs, Path(data_path), variables, setup.steps, per_segment, tasks)
     folder = CheckpointFolder(moments_path.parent / "checkpoint", key, " ".join(MOMENT_COLUMNS), log)
     progress = Progress(setup, log, progress_interval)
+    for stale in moments_path.parent.glob("run_*"):  # scratch folders of killed runs of earlier versions
+        shutil.rmtree(stale, ignore_errors=True)
     with folder.owned():
         resumed = folder.resume()
         step = resumed.step if resumed else 0

@@ -27,13 +27,14 @@ ORPHAN_POLL = 1.0
 
 
 def _stat(pid):
-    """(parent PID, start time in clock ticks) of a process, or None when it is gone."""
+    """(parent PID, start time in clock ticks) of a process, or None when it is gone or a zombie (the
+    PID 1 of a container may never reap an orphan)."""
     try:
         text = Path(f"/proc/{pid}/stat").read_text()
     except OSError:
         return None
     fields = text[text.rindex(")") + 2 :].split()  # the command name may contain spaces and ')'
-    return int(fields[1]), int(fields[19])
+    return None if fields[0] == "Z" else (int(fields[1]), int(fields[19]))
 
 
 def _children():

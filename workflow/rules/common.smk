@@ -15,6 +15,7 @@ from snakemake.exceptions import WorkflowError
 from hcs_pipeline.boltzmann import DSMC_LAWS
 from hcs_pipeline.config import ConfigError, base_material, binary_material, binary_speeds
 from hcs_pipeline.config import case_settings as settings_of_case
+from hcs_pipeline.interrupts import forward_interrupt_to_jobs
 from hcs_pipeline.liggghts import INPUT_FILES
 from hcs_pipeline.validation import duplicate_keys, preflight, validate_config
 
@@ -34,6 +35,7 @@ onstart:
         preflight(config)
     except ConfigError as err:
         raise WorkflowError(f"Pre-flight check failed: {err}")
+    forward_interrupt_to_jobs()
 
 
 CASES = {case["name"]: case for case in config["cases"]}
