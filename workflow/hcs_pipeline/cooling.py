@@ -15,7 +15,7 @@ from .initial_state import a2_standard_error, random_positions, sample_sonine, v
 from .liggghts import INPUT_FILES, loop_timing, run_liggghts
 from .moments import MOMENT_COLUMNS, read_moments, read_segment
 from .progress import PROGRESS_INTERVAL, Progress
-from .validation import PARTICLE_STEPS_PER_CORE_SECOND
+from .validation import liggghts_seconds
 
 __all__ = ["make_initial_state", "run_hcs", "segment_steps", "velocity_sums"]
 
@@ -51,7 +51,7 @@ def segment_steps(setup: CaseSetup, minutes, tasks=1):
     """Steps per run segment (one checkpoint each): about ``minutes`` of predicted run time, a whole
     number of samples.  Predicted, not measured, so that a resumed run repeats the segments of an
     uninterrupted one exactly."""
-    steps = minutes * 60 * PARTICLE_STEPS_PER_CORE_SECOND * tasks / setup.particles
+    steps = minutes * 60 / liggghts_seconds(setup, tasks) * setup.steps
     return setup.sample_every * max(1, min(setup.steps // setup.sample_every, round(steps / setup.sample_every)))
 
 

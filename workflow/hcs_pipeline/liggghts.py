@@ -149,6 +149,10 @@ def run_liggghts(script, variables, workdir, mpi=None, tasks=1, log=None, on_lin
     workdir.mkdir(parents=True, exist_ok=True)
     argv = liggghts_command(script, {"inputs": script.parent, **variables}, mpi, tasks)
     env = dict(os.environ)
+    if tasks == 1 or not mpi:
+        # a serial run in a SLURM job step must not join the step's PMIx job: Open MPI would then take it
+        # for rank 0 of the step, and slurmstepd cancels the step when that rank finishes
+        env = {k: v for k, v in env.items() if not k.startswith(("PMIX_", "SLURM_"))}
     if tasks > 1 and os.geteuid() == 0:  # Open MPI refuses root unless told (CI and containers run as root)
         env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     with tempfile.TemporaryFile(mode="w+", errors="replace") as err:  # stderr to a file: no pipe deadlock

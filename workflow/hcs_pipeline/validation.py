@@ -74,6 +74,8 @@ _BASE_BYTES = 100e6
 _BYTES_PER_BIN = 8  # LIGGGHTS bins of half the cut-off (diameter + skin), one int per bin and per stencil
 #: Speeds for the time estimate, measured on this machine (README, "Performance").
 PARTICLE_STEPS_PER_CORE_SECOND = 4.5e7
+#: Minutes a cluster job gets beyond its predicted run time (queueing excluded: Python, LIGGGHTS start-up).
+RUNTIME_START_UP_MINUTES = 5
 DSMC_COLLISIONS_PER_CORE_SECOND = 2.5e6
 
 
@@ -145,12 +147,28 @@ def min_steps_per_collision(config):
     return hertz_contact_time(g_max, material) / (RAYLEIGH_FRACTION * rayleigh_time(material))
 
 
-def estimate_cost(config, setup, case):
-    """(bytes of the largest process, core-seconds) of one case: LIGGGHTS runs and DSMC."""
+def liggghts_bytes(setup):
+    """Memory of one LIGGGHTS cooling run (all ranks)."""
     cut = 1.1 * setup.material.diameter  # diameter plus the skin of in.hcs
     bins = (setup.box / (0.5 * cut)) ** setup.dimension
-    memory = _BASE_BYTES + setup.particles * BYTES_PER_PARTICLE + bins * _BYTES_PER_BIN
-    liggghts = len(case["seeds"]) * setup.particles * setup.steps / PARTICLE_STEPS_PER_CORE_SECOND
+    return _BASE_BYTES + setup.particles * BYTES_PER_PARTICLE + bins * _BYTES_PER_BIN
+
+
+def liggghts_seconds(setup, tasks=1):
+    """Predicted wall time of one LIGGGHTS cooling run on ``tasks`` ranks (at the measured speed)."""
+    return setup.particles * setup.steps / (PARTICLE_STEPS_PER_CORE_SECOND * tasks)
+
+
+def runtime_minutes(setup, tasks=1, attempt=1):
+    """Wall-time limit of one cooling run on a cluster: twice the prediction plus start-up, doubled on
+    each retry (a retry after a time-limit kill resumes from the checkpoint, so it needs less)."""
+    return math.ceil(2**attempt * liggghts_seconds(setup, tasks) / 60) + RUNTIME_START_UP_MINUTES
+
+
+def estimate_cost(config, setup, case):
+    """(bytes of the largest process, core-seconds) of one case: LIGGGHTS runs and DSMC."""
+    memory = liggghts_bytes(setup)
+    liggghts = len(case["seeds"]) * liggghts_seconds(setup)
     dsmc = config["dsmc"]
     collisions = 2 * dsmc["seeds"] * dsmc["particles"] * case["t_max"] / 2  # two laws, <= 1 collision per tau_c
     memory = max(memory, _BASE_BYTES + 100 * dsmc["particles"])

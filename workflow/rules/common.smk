@@ -1,3 +1,4 @@
+import math
 import os
 import sys
 from pathlib import Path
@@ -13,11 +14,11 @@ os.environ.update(PYTHONPATH=os.pathsep.join(_OWN_CODE + _INHERITED))
 from snakemake.exceptions import WorkflowError
 
 from hcs_pipeline.boltzmann import DSMC_LAWS
-from hcs_pipeline.config import ConfigError, base_material, binary_material, binary_speeds
+from hcs_pipeline.config import ConfigError, base_material, binary_material, binary_speeds, case_setup
 from hcs_pipeline.config import case_settings as settings_of_case
 from hcs_pipeline.interrupts import forward_interrupt_to_jobs
 from hcs_pipeline.liggghts import INPUT_FILES
-from hcs_pipeline.validation import duplicate_keys, preflight, validate_config
+from hcs_pipeline.validation import duplicate_keys, liggghts_bytes, preflight, runtime_minutes, validate_config
 
 for _path in workflow.configfiles:
     for _key in duplicate_keys(_path):
@@ -44,6 +45,20 @@ NDT_VALUES = sorted({f"{float(n):.12g}" for n in config["binary_collisions"]["ti
 
 
 VISCOELASTIC_CASES = [name for name, case in CASES.items() if case.get("restitution") != "constant"]
+
+
+def mpi_launcher(wildcards):
+    """srun inside a SLURM allocation (the slurm executor and its job steps), mpirun elsewhere."""
+    plugin = workflow.executor_plugin
+    return "srun" if plugin is not None and plugin.name.startswith("slurm") else "mpirun"
+
+
+# Snakemake's mpi resource only for runs on several ranks: the SLURM executor refuses it for one task
+MPI_LAUNCHER = {"mpi": mpi_launcher} if config["mpi_ranks"] > 1 else {}
+
+
+def run_setup(wildcards):
+    return case_setup(config, CASES[wildcards.case])
 
 
 def is_control(case):

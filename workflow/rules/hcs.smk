@@ -28,7 +28,9 @@ rule run_hcs:
     threads: config["mpi_ranks"]
     resources:
         tasks=config["mpi_ranks"],
-        mpi="mpirun",
+        **MPI_LAUNCHER,
+        runtime=lambda wildcards, attempt: runtime_minutes(run_setup(wildcards), config["mpi_ranks"], attempt),
+        mem_mb=lambda wildcards: math.ceil(liggghts_bytes(run_setup(wildcards)) / 2**20),
     conda:
         "../envs/pipeline.yaml"
     log:

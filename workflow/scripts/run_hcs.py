@@ -20,7 +20,7 @@ stats = run_hcs(
     initial,
     snakemake.output.moments,
     snakemake.output.log,
-    mpi=snakemake.resources.mpi,
+    mpi=getattr(snakemake.resources, "mpi", None),  # only for runs on several ranks
     tasks=snakemake.resources.tasks,
     vtk_every=snakemake.params.vtk_every,
     checkpoint_minutes=snakemake.params.checkpoint_minutes,
