@@ -23,7 +23,9 @@ from hcs_pipeline.validation import liggghts_seconds, validate_config  # noqa: E
 
 CONFIG = {
     "material": {"youngs_modulus": 1.0e9, "poisson_ratio": 0.3, "density": 2500.0, "diameter": 1.0e-3},
-    "cases": [{"name": "bench", "delta": 0.1, "packing_fraction": 0.05, "particles": 10000, "seeds": [1, 2], "t_max": 2}],
+    "cases": [
+        {"name": "bench", "delta": 0.1, "packing_fraction": 0.05, "particles": 10000, "seeds": [1, 2], "t_max": 2}
+    ],
 }
 
 

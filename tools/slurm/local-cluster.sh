@@ -2,6 +2,7 @@
 # A one-node SLURM cluster on this machine, for testing the workflow's SLURM profile for real.
 #   bash tools/slurm/local-cluster.sh start   # install slurm-wlm and munge if missing, configure, start, wait
 #   bash tools/slurm/local-cluster.sh stop    # cancel all jobs, stop the daemons
+#   bash tools/slurm/local-cluster.sh install # only install the packages (.ci/install does this)
 # Run as root (as CI does). The node gets this machine's CPUs and memory (from `slurmd -C`), one
 # partition `local`, no accounting (the executor plugin then asks squeue, so MinJobAge is long).
 # An /etc/slurm/slurm.conf not written by this script (a real cluster's) is never overwritten.
@@ -102,7 +103,8 @@ stop() {
 }
 
 case "${1:-}" in
+  install) install ;;
   start) start ;;
   stop) stop ;;
-  *) echo "usage: $0 start|stop" >&2; exit 2 ;;
+  *) echo "usage: $0 install|start|stop" >&2; exit 2 ;;
 esac

@@ -47,9 +47,11 @@ class ConfigError(ValueError):
     """A configuration value that would give a meaningless or impossible run."""
 
 
-def base_material(config):
+def base_material(config, case=None):
+    """The configured material; with ``case``, its own Young's modulus (a member of a family) if it has one."""
     m = config["material"]
-    return Material(m["youngs_modulus"], m["poisson_ratio"], m["density"], m["diameter"])
+    Y = (case or {}).get("youngs_modulus", m["youngs_modulus"])
+    return Material(Y, m["poisson_ratio"], m["density"], m["diameter"])
 
 
 def initial_temperature(config, material):
@@ -93,7 +95,7 @@ class CaseSetup:
 
 
 def case_setup(config, case):
-    material = base_material(config)
+    material = base_material(config, case)
     T0 = initial_temperature(config, material)
     if "delta" in case:
         A = dissipation_for_delta(case["delta"], material, T0)

@@ -133,3 +133,35 @@ def plot_attribution(ensemble, theory, dsmc_exact, dsmc_series, title, path):
     fig.suptitle(title)
     fig.savefig(path, dpi=100)
     plt.close(fig)
+
+
+def plot_extrapolation(table, members, axes, path):
+    """One panel per quantity and axis: the member means with standard errors against the axis (the
+    members of that axis and the base), the fit along it with the other axes at the base, down to 0, and
+    the extrapolated hard-sphere, dilute value (star) at 0; one colour per time.
+
+    ``table``: extrapolation.csv rows of one family; ``members``: DataFrame with a row per member and time
+    and quantity (member, t_over_tauc0, quantity, mean, err, and the axis columns); ``axes``: axis names."""
+    quantities = list(dict.fromkeys(table["quantity"]))
+    fig, grid = plt.subplots(len(quantities), len(axes), figsize=(4.8 * len(axes), 3.6 * len(quantities)),
+                             squeeze=False, layout="constrained")  # fmt: skip
+    base = members.iloc[0]
+    for i, q in enumerate(quantities):
+        for j, axis in enumerate(axes):
+            ax = grid[i, j]
+            others = [a for a in axes if a != axis]
+            on_axis = members[np.all([np.isclose(members[a], base[a]) for a in others], axis=0)] if others else members
+            for k, (t, rows) in enumerate(table[table["quantity"] == q].groupby("t_over_tauc0")):
+                row = rows.iloc[0]
+                pts = on_axis[(on_axis["quantity"] == q) & (on_axis["t_over_tauc0"] == t)]
+                ax.errorbar(pts[axis], pts["mean"], yerr=pts["err"], fmt="o", color=f"C{k}", label=f"t = {t:g}")
+                x = np.linspace(0, float(members[axis].max()) * 1.05, 50)
+                y = row["limit"] + row[f"slope_{axis}"] * x + sum(row[f"slope_{a}"] * base[a] for a in others)
+                ax.plot(x, y, color=f"C{k}", lw=1)
+                ax.errorbar([0], [row["limit"]], yerr=[row["limit_err"]], fmt="*", ms=10, color=f"C{k}")
+            ax.set_xlabel(axis.replace("_", " ") + " (t = 0)" if axis == "collision_to_free_time" else axis)
+            ax.set_ylabel(q)
+            ax.grid(alpha=0.3)
+    grid[0, 0].legend(fontsize=8, title="tau_c(0); star: hard-sphere dilute")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

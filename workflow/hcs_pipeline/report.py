@@ -225,6 +225,35 @@ def control_section(comparison, sweeps):
     return parts
 
 
+def extrapolation_section(extrapolation, figures):
+    """'DEM in the hard-sphere, dilute limit': extrapolation.csv (hcs_pipeline.extrapolation) and its plots."""
+    if extrapolation.empty:
+        return []
+    parts = [
+        "<h2>DEM in the hard-sphere, dilute limit</h2>",
+        "<p>Each family runs one case at several stiffnesses and packing fractions (same delta, same seeds). "
+        "At fixed times T/T0 and a2 are fitted linearly against the collision/free-time ratio at t = 0 and "
+        "phi, seed by seed; 'limit' is the intercept (hard spheres, phi &rarr; 0) with the standard error of "
+        "the per-seed intercepts, 'share_*' the part of the base case's value that each axis accounts for, "
+        "'limit_minus_boltzmann' the limit's difference from DSMC (the Boltzmann-Enskog solution). chi2_dof "
+        "uses the member standard errors, which ignore the seeds' correlation (common random numbers).</p>",
+    ]
+    for family, rows in extrapolation.groupby("family", sort=False):
+        last = rows[(rows["quantity"] == "T_over_T0")].iloc[-1]
+        z = last["limit_minus_boltzmann"] / last["limit_minus_boltzmann_err"]
+        parts.append(
+            f"<p><b>{html.escape(str(family))}</b> at t = {last['t_over_tauc0']:g} tau_c(0): DEM base "
+            f"T/T0 = {last['base']:.4f} &plusmn; {last['base_err']:.4f}, hard-sphere dilute limit "
+            f"{last['limit']:.4f} &plusmn; {last['limit_err']:.4f}, DSMC {last['boltzmann']:.4f}: the limit "
+            f"differs from the Boltzmann solution by {100 * last['limit_minus_boltzmann'] / last['boltzmann']:+.2f} % "
+            f"({z:+.1f} standard errors).</p>"
+        )
+    parts.append(_table(extrapolation))
+    for family, fig in figures.items():
+        parts += [f"<h3>{html.escape(family)}</h3>", _img(fig)]
+    return parts
+
+
 def claims_section(claims):
     """'The paper's claims, tested': claims.csv (hcs_pipeline.claims), each verdict computed from the run."""
     return [
@@ -253,6 +282,8 @@ def build_report(
     attribution_figures,
     control_sweeps=None,
     claims=None,
+    extrapolation=None,
+    extrapolation_figures=None,
     tolerance=RESTITUTION_TOLERANCE,
 ):
     """HTML text of the report.  ``cases``: DataFrame with one row per case (set-up and measured
@@ -296,6 +327,8 @@ def build_report(
     deltas = dict(zip(cases["case"], cases["delta"], strict=True))
     parts += attribution_section(attribution, deltas, attribution_figures)
     parts += control_section(comparison, control_sweeps or {})
+    if extrapolation is not None:
+        parts += extrapolation_section(extrapolation, extrapolation_figures or {})
     if claims is not None:
         parts += claims_section(claims)
     parts.append("<h2>T/T0 and a2 against time</h2>")

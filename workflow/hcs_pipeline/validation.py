@@ -27,6 +27,7 @@ from theory.moments import mu2_expansion_ratio
 
 from .config import ConfigError, base_material, case_setup, initial_temperature
 from .contact import RAYLEIGH_FRACTION, rayleigh_time
+from .extrapolation import expand_families
 from .initial_state import MIN_CELLS
 
 __all__ = [
@@ -120,17 +121,21 @@ def _non_finite(value, path="config"):
 
 
 def validate_config(config):
-    """Check ``config`` (filling in the schema's defaults); raise ConfigError or return the warnings."""
+    """Check ``config`` (filling in the schema's defaults, expanding families into their members: the
+    member cases replace the family's case, and ``config["families"]`` names them); raise ConfigError or
+    return the warnings."""
     from snakemake.utils import validate
 
     for path, value in _non_finite(config):
         raise ConfigError(f"{path} = {value!r}: must be a finite number")
     validate(config, str(SCHEMA))
+    config["cases"], families = expand_families(config["cases"], config["material"]["youngs_modulus"])
+    config["families"] = {**config.get("families", {}), **families}  # validating twice keeps them
     return check_config(config)
 
 
 def _check_case_delta(config, case, where):
-    material = base_material(config)
+    material = base_material(config, case)
     if "A" in case:
         value = delta_of(material.with_A(case["A"]), initial_temperature(config, material))
         if value > DELTA_MAX:
@@ -140,9 +145,10 @@ def _check_case_delta(config, case, where):
             )
 
 
-def min_steps_per_collision(config):
-    """Smallest n_dt that passes LIGGGHTS's Rayleigh guard for this material (fix check/timestep/gran)."""
-    material = base_material(config)
+def min_steps_per_collision(config, case=None):
+    """Smallest n_dt that passes LIGGGHTS's Rayleigh guard for this material, or the case's (fix
+    check/timestep/gran)."""
+    material = base_material(config, case)
     g_max = config["g_max_over_thermal_speed"] * config["initial_thermal_speed"]
     return hertz_contact_time(g_max, material) / (RAYLEIGH_FRACTION * rayleigh_time(material))
 
@@ -204,6 +210,11 @@ def check_config(config):
     for i, case in enumerate(config["cases"]):
         where = f"cases[{i}] ({case['name']})"
         _check_case_delta(config, case, where)
+        if config["steps_per_collision"] < min_steps_per_collision(config, case):
+            raise ConfigError(
+                f"{where}: youngs_modulus = {case['youngs_modulus']!r} needs steps_per_collision >= "
+                f"{math.ceil(min_steps_per_collision(config, case) * 100) / 100:g} (LIGGGHTS's Rayleigh guard)"
+            )
         try:
             setup = case_setup(config, case)
         except (ValueError, ArithmeticError) as err:

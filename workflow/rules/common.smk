@@ -40,6 +40,7 @@ onstart:
 
 
 CASES = {case["name"]: case for case in config["cases"]}
+FAMILIES = config["families"]  # {family: [member cases, the base first]}
 NDT_DEFAULT = f"{float(config['steps_per_collision']):.12g}"
 NDT_VALUES = sorted({f"{float(n):.12g}" for n in config["binary_collisions"]["timestep_study"]} | {NDT_DEFAULT}, key=float)
 

@@ -197,3 +197,33 @@ rule check_claims:
         "logs/check_claims/claims.log",
     script:
         "../scripts/check_claims.py"
+
+
+rule extrapolate_family:
+    input:
+        runs=lambda wc: [f"results/hcs/{m}/seed{s}/timeseries.csv" for m in FAMILIES[wc.family] for s in seeds_of(m)],
+        dsmc=lambda wc: dsmc_files(wc.family)[0],
+    output:
+        table="results/hcs/{family}/extrapolation.csv",
+        plot="results/hcs/{family}/extrapolation.png",
+    params:
+        settings=lambda wc: {m: settings_of_case(config, CASES[m]) for m in FAMILIES[wc.family]},
+    wildcard_constraints:
+        family="|".join(FAMILIES) or "^$",
+    conda:
+        "../envs/pipeline.yaml"
+    log:
+        "logs/extrapolate_family/{family}.log",
+    script:
+        "../scripts/extrapolate_family.py"
+
+
+rule collect_extrapolation:
+    input:
+        expand("results/hcs/{family}/extrapolation.csv", family=FAMILIES),
+    output:
+        "results/hcs/extrapolation.csv",
+    log:
+        "logs/collect_extrapolation.log",
+    script:
+        "../scripts/collect_extrapolation.py"

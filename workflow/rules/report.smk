@@ -6,6 +6,8 @@ rule render_report:
         comparison="results/hcs/comparison.csv",
         attribution="results/hcs/attribution.csv",
         claims="results/hcs/claims.csv",
+        extrapolation="results/hcs/extrapolation.csv",
+        extrapolation_figures=expand("results/hcs/{family}/extrapolation.png", family=FAMILIES),
         attribution_figures=expand("results/hcs/{case}/attribution.png", case=VISCOELASTIC_CASES),
         control_sweeps=[f"results/contact/constant_eps{CASES[c]['epsilon']:.12g}.csv" for c in CASES if is_control(c)],
         figures=expand("results/hcs/{case}/evolution.png", case=CASES),
@@ -20,6 +22,7 @@ rule render_report:
         config=config,
         viscoelastic=VISCOELASTIC_CASES,
         controls=[c for c in CASES if is_control(c)],
+        families=list(FAMILIES),
         warnings=CONFIG_WARNINGS,
     conda:
         "../envs/pipeline.yaml"

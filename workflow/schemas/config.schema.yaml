@@ -50,6 +50,25 @@ properties:
           enum: [viscoelastic, constant]
           description: "constant: the control gas, LIGGGHTS model hertz with coefficientRestitution (needs epsilon)"
         epsilon: {type: number, minimum: 0.05, maximum: 1, description: "constant restitution coefficient"}
+        youngs_modulus: {type: number, minimum: 1.0e+6, maximum: 2.0e+12, description: "this case's Young's modulus [Pa] (default: material's)"}
+        family:
+          type: object
+          additionalProperties: false
+          minProperties: 1
+          description: "run the case also at these settings, one at a time, and extrapolate DEM to the hard-sphere, dilute limit"
+          properties:
+            youngs_modulus:
+              type: array
+              minItems: 1
+              maxItems: 6
+              uniqueItems: true
+              items: {type: number, minimum: 1.0e+6, maximum: 2.0e+12}
+            packing_fraction:
+              type: array
+              minItems: 1
+              maxItems: 6
+              uniqueItems: true
+              items: {type: number, exclusiveMinimum: 0, maximum: 0.3}
       dependentRequired:
         epsilon: [restitution]
       if: {required: [restitution], properties: {restitution: {const: constant}}}
@@ -72,6 +91,7 @@ properties:
     default: 5.0
     description: "fastest normal impact the time step must resolve, in units of v_T(0)"
   mpi_ranks: {type: integer, minimum: 1, maximum: 1024, default: 1, description: "MPI ranks per LIGGGHTS run"}
+  families: {type: object, description: "filled in by the check: {case: [member cases]} of the cases with a family"}
   checkpoint_minutes: {type: number, exclusiveMinimum: 0, maximum: 1440, default: 5, description: "predicted LIGGGHTS run time between two checkpoints (restart files) of a cooling run [min]"}
   vtk_every: {type: integer, minimum: 0, maximum: 2147483647, default: 0, description: "VTK dump interval in steps (0: none)"}
   budget:

@@ -30,6 +30,8 @@ html_text = build_report(
         name: f for name, f in zip(snakemake.params.viscoelastic, inp.attribution_figures, strict=True)
     },
     claims=pd.read_csv(inp.claims),
+    extrapolation=pd.read_csv(inp.extrapolation),
+    extrapolation_figures=dict(zip(snakemake.params.families, inp.extrapolation_figures, strict=True)),
     control_sweeps={
         name: pd.read_csv(f) for name, f in zip(snakemake.params.controls, inp.control_sweeps, strict=True)
     },

@@ -1,0 +1,102 @@
+"""Families of cases and the extrapolation of DEM to the hard-sphere, dilute limit."""
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+from hcs_pipeline.config import case_setup
+from hcs_pipeline.extrapolation import expand_families, extrapolate, fit_family, values_at
+from hcs_pipeline.validation import ConfigError, validate_config
+
+from test_config import valid_config
+from tiny_run import TINY, snakemake_run
+
+
+def test_a_family_expands_into_a_star_of_members_around_its_case():
+    case = {"name": "d", "delta": 0.1, "family": {"youngs_modulus": [4e9, 1.6e10], "packing_fraction": [0.1]}}
+    cases, families = expand_families([case, {"name": "other"}], 1e9)
+    assert families == {"d": ["d", "d-Y1", "d-Y2", "d-phi1"]}
+    assert [c["name"] for c in cases] == ["d", "d-Y1", "d-Y2", "d-phi1", "other"]
+    assert cases[0]["youngs_modulus"] == 1e9 and "family" not in cases[0]
+    assert cases[2]["youngs_modulus"] == 1.6e10 and cases[3] == {**cases[0], "name": "d-phi1", "packing_fraction": 0.1}
+
+
+def test_members_differ_only_in_their_setting():
+    config = valid_config()
+    config["cases"][0]["family"] = {"youngs_modulus": [1.6e10], "packing_fraction": [0.1]}
+    validate_config(config)
+    validate_config(config)  # a second check (Snakemake's job processes) keeps the families
+    assert config["families"] == {"a": ["a", "a-Y1", "a-phi1"]}
+    base, stiff, dense = (case_setup(config, c) for c in config["cases"])
+    assert stiff.material.youngs_modulus == 1.6e10 and stiff.delta == pytest.approx(base.delta, rel=1e-12)
+    assert stiff.collision_to_free_time == pytest.approx(base.collision_to_free_time * 16**-0.4, rel=1e-9)
+    assert dense.packing_fraction == 0.1 and dense.material == base.material
+
+
+def test_a_member_too_stiff_for_the_time_step_guard_is_refused():
+    # the Rayleigh guard's n_dt minimum grows as Y^(1/10): 13.54 at 1 GPa, 17.86 at 16 GPa
+    config = {**valid_config(), "steps_per_collision": 14}
+    config["cases"][0]["family"] = {"youngs_modulus": [1.6e10]}
+    with pytest.raises(
+        ConfigError, match=r"cases\[1\] \(a-Y1\): youngs_modulus = 16000000000.0 needs steps_per_collision >= 17.86"
+    ):
+        validate_config(config)
+
+
+def test_the_fit_recovers_a_plane_and_its_intercept_error_comes_from_the_seeds():
+    rng = np.random.default_rng(1)
+    x = np.array([[0.01, 0.05], [0.005, 0.05], [0.003, 0.05], [0.02, 0.1]])
+    truth = 0.5 + 2.0 * x[:, 0] - 0.3 * x[:, 1]
+    offsets = rng.normal(0, 0.01, size=(8, 1))  # common random numbers: one offset per seed, all members
+    per_seed = truth + offsets + rng.normal(0, 1e-4, size=(8, 4))
+    fit = fit_family(x, per_seed)
+    assert fit["params"][0] == pytest.approx(0.5 + offsets.mean(), abs=5e-4)
+    assert fit["params_err"][0] == pytest.approx(offsets.std(ddof=1) / np.sqrt(8), rel=0.1)
+    assert fit["params"][1:] == pytest.approx([2.0, -0.3], abs=0.05)
+    assert fit["dof"] == 1 and fit["chi2_dof"] < 1  # member errors include the common offsets
+
+
+def test_extrapolation_rows_and_shares():
+    t = np.linspace(0, 10, 41)
+    runs = {
+        m: [
+            pd.DataFrame({"t_over_tauc0": t, "T_over_T0": 1 / (1 + (0.1 + k * x) * t) + s * 1e-3, "a2": 0 * t + k * x})
+            for s in range(3)
+        ]  # fmt: skip
+        for m, x, k in (("b", 0.01, 1.0), ("b-Y1", 0.004, 1.0))
+    }
+    dsmc = pd.DataFrame({"t_over_tauc0": t, "T_over_T0": 1 / (1 + 0.1 * t), "T_over_T0_err": 0 * t + 1e-4,
+                         "a2": 0 * t, "a2_err": 0 * t + 1e-4})  # fmt: skip
+    table = extrapolate("b", ["b", "b-Y1"], {"collision_to_free_time": [0.01, 0.004]}, runs, [5.0, 10.0], dsmc)
+    assert list(table["quantity"]) == ["T_over_T0", "T_over_T0", "a2", "a2"]
+    a2 = table[table["quantity"] == "a2"].iloc[0]
+    assert a2["limit"] == pytest.approx(0, abs=1e-12) and a2["share_collision_to_free_time"] == pytest.approx(0.01)
+    T = table.iloc[0]
+    assert T["base"] == pytest.approx(T["limit"] + T["share_collision_to_free_time"], rel=1e-9)
+    assert T["limit_minus_boltzmann"] == pytest.approx(1e-3, abs=3e-4)  # the seeds' mean offset, and curvature
+    assert values_at(runs["b"], [2.5])["a2"].shape == (3, 1)
+
+
+@pytest.mark.liggghts
+def test_a_family_runs_end_to_end_and_its_limit_is_the_refit_intercept(tmp_path):
+    family = {**TINY["cases"][0], "family": {"youngs_modulus": [4.0e9], "packing_fraction": [0.1]}}
+    proc = snakemake_run(tmp_path, {**TINY, "cases": [family]})
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    table = pd.read_csv(tmp_path / "results/hcs/extrapolation.csv")
+    assert set(table["family"]) == {"tiny"} and list(table["t_over_tauc0"]) == pytest.approx([3.0, 3.0], abs=0.01)
+    # refit by hand from the members' timeseries: T/T0 at t_max against (tau_col/tau_free, phi), per seed
+    config = yaml.safe_load((tmp_path / "config.yaml").read_text())
+    validate_config(config)
+    T = table[table["quantity"] == "T_over_T0"].iloc[0]
+    x, y = [], []
+    for case in config["cases"]:
+        setup = case_setup(config, case)
+        x.append([1, setup.collision_to_free_time, setup.packing_fraction])
+        runs = [pd.read_csv(tmp_path / f"results/hcs/{case['name']}/seed{s}/timeseries.csv") for s in case["seeds"]]
+        y.append([np.interp(T["t_over_tauc0"], r["t_over_tauc0"], r["T_over_T0"]) for r in runs])
+    intercepts = np.linalg.solve(np.array(x), np.array(y))[0]  # three members, three parameters
+    assert T["limit"] == pytest.approx(intercepts.mean(), rel=1e-9)
+    assert T["limit_err"] == pytest.approx(intercepts.std(ddof=1) / np.sqrt(2), rel=1e-6)
+    report = (tmp_path / "results/report/index.html").read_text()
+    assert "DEM in the hard-sphere, dilute limit" in report and 'alt="extrapolation.png"' in report

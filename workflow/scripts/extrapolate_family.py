@@ -1,0 +1,29 @@
+"""Rule extrapolate_family: one family's DEM values at fixed times, fitted against the soft contact and the
+density and extrapolated to the hard-sphere, dilute limit (hcs_pipeline.extrapolation)."""
+
+import sys
+
+import pandas as pd
+
+from hcs_pipeline.config import case_setup
+from hcs_pipeline.extrapolation import EXTRAPOLATION_TIMES, extrapolate, member_table
+from hcs_pipeline.moments import read_timeseries
+from hcs_pipeline.plots import plot_extrapolation
+
+sys.stderr = open(snakemake.log[0], "w")
+settings = snakemake.params.settings  # {member: case_settings}
+members = list(settings)
+setups = {m: case_setup(s, s["case"]) for m, s in settings.items()}
+runs, paths = {}, iter(snakemake.input.runs)
+for m in members:
+    runs[m] = [read_timeseries(next(paths), setups[m]) for _ in settings[m]["case"]["seeds"]]
+values = {
+    "collision_to_free_time": [setups[m].collision_to_free_time for m in members],
+    "packing_fraction": [setups[m].packing_fraction for m in members],
+}
+axes = {name: v for name, v in values.items() if len(set(v)) > 1}  # the axes this family varies
+t_max = min(float(r[0]["t_over_tauc0"].iloc[-1]) for r in runs.values())
+times = sorted({t for t in EXTRAPOLATION_TIMES if t < t_max} | {t_max})
+table = extrapolate(snakemake.wildcards.family, members, axes, runs, times, pd.read_csv(snakemake.input.dsmc))
+table.to_csv(snakemake.output.table, index=False)
+plot_extrapolation(table, member_table(members, values, runs, times), list(axes), snakemake.output.plot)
