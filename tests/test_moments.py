@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 
 from hcs_pipeline.config import case_setup
-from hcs_pipeline.cooling import velocity_sums
+from hcs_pipeline.cooling import state_sums
 from hcs_pipeline.moments import ensemble, timeseries
 from theory.sonine import sonine_coefficient
 
@@ -28,10 +28,15 @@ def test_sonine_coefficients_from_moments():
     assert sonine_coefficient(2, np.array([1.0, 1.5, 15 / 4])) == pytest.approx(0.0, abs=1e-15)
 
 
+def _sums(v, setup):
+    positions = np.random.default_rng(5).uniform(0, setup.box, size=v.shape)
+    return state_sums(positions, v, setup.box)
+
+
 def _moments_frame(v_list, setup):
     rows = []
     for i, v in enumerate(v_list, start=1):
-        rows.append({"step": i * setup.sample_every, **velocity_sums(v), "n_contact": 3})
+        rows.append({"step": i * setup.sample_every, **_sums(v, setup), "n_contact": 3})
     return pd.DataFrame(rows)
 
 
@@ -42,7 +47,7 @@ def test_timeseries_temperature_and_a2():
     v0 = rng.normal(size=(setup.particles, 3)) * scale
     v0 -= v0.mean(axis=0)
     v1 = v0 * math.sqrt(0.5)  # cooled to half the temperature, same shape
-    ts = timeseries(_moments_frame([v1], setup), velocity_sums(v0), setup)
+    ts = timeseries(_moments_frame([v1], setup), _sums(v0, setup), setup)
     T0_sample = setup.material.mass * np.mean(np.sum(v0 * v0, axis=1)) / 3
     assert ts["T_over_T0"].iloc[1] / ts["T_over_T0"].iloc[0] == pytest.approx(0.5, rel=1e-12)
     assert ts["T_over_T0"].iloc[0] == pytest.approx(T0_sample / setup.T0)
@@ -64,11 +69,15 @@ def test_ensemble_mean_and_standard_error():
                 "a2": k * grid,
                 "a3": 0 * grid,
                 "contact_fraction": 0 * grid,
+                "shear_signal": 1 + k * grid,
+                "density_signal": 1 - k * grid,
             }
         )
         for k in (0.1, 0.2, 0.3)
     ]
     df = ensemble(runs)
+    assert df["shear_signal_max"].to_numpy() == pytest.approx(1 + 0.3 * grid)  # the worst seed
+    assert df["density_signal_max"].to_numpy() == pytest.approx(1 - 0.1 * grid)
     assert df["T_over_T0"].to_numpy() == pytest.approx(1 - 0.2 * grid)
     assert df["a2_err"].to_numpy() == pytest.approx(0.1 * grid / math.sqrt(3))
     assert (df["n_seeds"] == 3).all()
@@ -84,7 +93,7 @@ def test_two_dimensional_normalisations():
     rng = np.random.default_rng(4)
     v = rng.normal(size=(setup.particles, 2)) * math.sqrt(setup.T0 / setup.material.mass)
     v -= v.mean(axis=0)
-    ts = timeseries(_moments_frame([v * math.sqrt(0.5)], setup), velocity_sums(v), setup)
+    ts = timeseries(_moments_frame([v * math.sqrt(0.5)], setup), _sums(v, setup), setup)
     v2 = np.sum(v * v, axis=1)
     assert ts["T_over_T0"].iloc[0] == pytest.approx(setup.material.mass * v2.mean() / 2 / setup.T0, rel=1e-12)
     assert ts["T_over_T0"].iloc[1] / ts["T_over_T0"].iloc[0] == pytest.approx(0.5, rel=1e-12)

@@ -13,7 +13,7 @@ import pytest
 
 from hcs_pipeline import cooling
 from hcs_pipeline.config import case_setup
-from hcs_pipeline.cooling import make_initial_state, run_hcs, velocity_sums
+from hcs_pipeline.cooling import make_initial_state, run_hcs, state_sums
 from hcs_pipeline.moments import (
     MOMENT_COLUMNS,
     MomentError,
@@ -37,11 +37,12 @@ def run(tmp_path):
     rng = np.random.default_rng(3)
     v = rng.normal(size=(setup.particles, 3)) * math.sqrt(setup.T0 / setup.material.mass)
     v -= v.mean(axis=0)
-    initial = velocity_sums(v)
+    positions = rng.uniform(0, setup.box, size=v.shape)
+    initial = state_sums(positions, v, setup.box)
     lines = [" ".join(MOMENT_COLUMNS)]
     for k in range(1, 5):
-        s = velocity_sums(v * 0.95**k)
-        lines.append(" ".join([str(k * setup.sample_every), *(repr(s[c]) for c in MOMENT_COLUMNS[1:7]), "2"]))
+        s = {**state_sums(positions, v * 0.95**k, setup.box), "n_contact": 2, "step": k * setup.sample_every}
+        lines.append(" ".join(repr(s[c]) for c in MOMENT_COLUMNS))
     moments = tmp_path / "moments.txt"
     moments.write_text("\n".join(lines) + "\n")
     ts = timeseries(read_moments(moments, setup, initial), initial, setup)
@@ -72,7 +73,7 @@ MOMENT_CORRUPTIONS = {
     "inf value": (lambda ls: _set_field(ls, 3, "sum_v2", "inf"), "line 4: finite values"),
     "text in a number": (lambda ls: _set_field(ls, 1, "sum_vx", "1.2.3"), "line 2: numbers"),
     "truncated line": (lambda ls: [*ls[:-1], " ".join(ls[-1].split()[:5])], "line 5: columns: 5 fields"),
-    "extra column": (lambda ls: [*ls[:-1], ls[-1] + " 7"], "line 5: columns: 9 fields"),
+    "extra column": (lambda ls: [*ls[:-1], ls[-1] + " 7"], "line 5: columns: 11 fields, expected 10"),
     "lines swapped": (lambda ls: [ls[0], ls[2], ls[1], *ls[3:]], "line 2: steps"),
     "a step skipped": (lambda ls: _set_field(ls, 4, "step", "999999"), "line 5: steps"),
     "momentum drift": (lambda ls: _set_field(ls, 2, "sum_vy", "1.0"), "line 3: momentum"),

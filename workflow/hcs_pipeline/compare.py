@@ -1,5 +1,7 @@
 """Theory on the simulation's time grid, and the comparison statistics with a verdict in words."""
 
+import math
+
 import numpy as np
 import pandas as pd
 
@@ -48,17 +50,20 @@ def _verdict(t_rel, t_z, a2_z, n_seeds):
     return f"{head}: {t_text}; {a2_text}"
 
 
-def compare(case, ensemble, theory, early_window, late_window_start):
+def compare(case, ensemble, theory, early_window, late_window_start, homogeneous_until=math.inf):
     """One row per theory variant and window ('early': [0, early_window], 'late': [late_start, end]).
 
-    A variant with standard errors of its own (DSMC) is compared in the combined error.
+    A variant with standard errors of its own (DSMC) is compared in the combined error.  Samples from
+    ``homogeneous_until`` on (homogeneity.homogeneous_until: the gas has left the homogeneous state the
+    theory describes) are left out.
     """
     s = ensemble["t_over_tauc0"].to_numpy()
-    windows = {"early": (0.0, early_window), "late": (late_window_start, float(s[-1]))}
+    end = min(float(s[-1]), homogeneous_until)
+    windows = {"early": (0.0, min(early_window, end)), "late": (late_window_start, end)}
     rows = []
     for variant in _variants(theory):
         for window, (lo, hi) in windows.items():
-            sel = (s >= lo) & (s <= hi) & (s > 0)  # t = 0 is fixed by construction
+            sel = (s >= lo) & (s <= hi) & (s > 0) & (s < homogeneous_until)  # t = 0 is fixed by construction
             row = {
                 "case": case,
                 "variant": variant,
@@ -67,9 +72,13 @@ def compare(case, ensemble, theory, early_window, late_window_start):
                 "t_to": hi,
                 "n_points": int(sel.sum()),
                 "n_seeds": int(ensemble["n_seeds"].iloc[0]),
+                "homogeneous_until": homogeneous_until,
             }
             if row["n_points"] == 0:
-                rows.append({**row, "verdict": "window empty (run shorter than the window)"})
+                reason = (
+                    "the gas left the homogeneous state" if lo >= homogeneous_until else "run shorter than the window"
+                )
+                rows.append({**row, "verdict": f"window empty ({reason})"})
                 continue
             T_sim, T_th = ensemble["T_over_T0"].to_numpy()[sel], theory[f"T_over_T0_{variant}"].to_numpy()[sel]
             a_sim, a_th = ensemble["a2"].to_numpy()[sel], theory[f"a2_{variant}"].to_numpy()[sel]

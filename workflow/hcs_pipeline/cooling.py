@@ -11,13 +11,14 @@ import numpy as np
 from .checkpoint import CheckpointFolder, fingerprint
 from .config import CaseSetup
 from .contact import contact_variables, liggghts_density
+from .homogeneity import mode_sums
 from .initial_state import a2_standard_error, random_positions, sample_sonine, velocities, write_data_file
 from .liggghts import INPUT_FILES, loop_timing, run_liggghts
 from .moments import MOMENT_COLUMNS, read_moments, read_segment
 from .progress import PROGRESS_INTERVAL, Progress
 from .validation import liggghts_seconds
 
-__all__ = ["make_initial_state", "run_hcs", "segment_steps", "velocity_sums"]
+__all__ = ["make_initial_state", "run_hcs", "segment_steps", "state_sums", "velocity_sums"]
 
 
 def velocity_sums(v):
@@ -26,6 +27,12 @@ def velocity_sums(v):
     v2 = np.sum(v * v, axis=1)
     sums = [*v.sum(axis=0), v2.sum(), (v2**2).sum(), (v2**3).sum()]
     return {name: float(value) for name, value in zip(MOMENT_COLUMNS[1:7], sums, strict=True)}
+
+
+def state_sums(positions, velocities, box):
+    """Everything in.hcs reduces for a state but the contact count: :func:`velocity_sums` and the
+    homogeneity mode sums (homogeneity.mode_sums)."""
+    return {**velocity_sums(velocities), **mode_sums(positions, velocities, box)}
 
 
 def make_initial_state(setup: CaseSetup, seed, data_path, summary_path):
@@ -39,7 +46,7 @@ def make_initial_state(setup: CaseSetup, seed, data_path, summary_path):
         "seed": int(seed),
         "particles": setup.particles,
         "box": L,
-        **velocity_sums(vel),
+        **state_sums(pos, vel, L),
         "a2": sample_sonine(vel, 2, dim),
         "a2_err": a2_standard_error(vel, dim),
         "a3": sample_sonine(vel, 3, dim),

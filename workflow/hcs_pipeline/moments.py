@@ -11,6 +11,8 @@ import pandas as pd
 
 from theory.sonine import sonine_coefficient
 
+from .homogeneity import signals
+
 __all__ = [
     "MomentError",
     "MOMENT_COLUMNS",
@@ -32,8 +34,19 @@ MOMENTUM_TOLERANCE = 1e-8
 TEMPERATURE_RISE_TOLERANCE = 1e-3
 #: The columns of moments.txt, as in.hcs prints them (its fix print title; tests/test_moments.py
 #: checks in.hcs against this tuple).
-MOMENT_COLUMNS = ("step", "sum_vx", "sum_vy", "sum_vz", "sum_v2", "sum_v4", "sum_v6", "n_contact")
-_BYTES_PER_LINE = 200  # a moments.txt line is at most 8 numbers of 25 characters
+MOMENT_COLUMNS = (
+    "step",
+    "sum_vx",
+    "sum_vy",
+    "sum_vz",
+    "sum_v2",
+    "sum_v4",
+    "sum_v6",
+    "n_contact",
+    "shear_modes",
+    "density_modes",
+)
+_BYTES_PER_LINE = 250  # a moments.txt line is at most 10 numbers of 25 characters
 
 
 class MomentError(RuntimeError):
@@ -115,11 +128,12 @@ def read_moments(path, setup, initial):
 
 
 def timeseries(moments, initial, setup):
-    """Per-run table: t, t_over_tauc0, T_over_T0, a2, a3, contact_fraction.
+    """Per-run table: t, t_over_tauc0, T_over_T0, a2, a3, contact_fraction, shear_signal, density_signal
+    (homogeneity.signals).
 
     ``moments``: DataFrame of :func:`read_moments` (verified); ``initial``: dict of the t = 0 sums.
     """
-    first = pd.DataFrame([{**{k: initial[k] for k in MOMENT_COLUMNS[1:7]}, "step": 0, "n_contact": 0}])
+    first = pd.DataFrame([{**{k: initial[k] for k in MOMENT_COLUMNS if k in initial}, "step": 0, "n_contact": 0}])
     df = pd.concat([first, moments], ignore_index=True)
     values = df[list(MOMENT_COLUMNS[1:7])].to_numpy(dtype=float)
     N, m, dim = setup.particles, setup.material.mass, setup.dimension
@@ -136,13 +150,27 @@ def timeseries(moments, initial, setup):
             "a2": sonine_coefficient(2, x_moments, dim),
             "a3": sonine_coefficient(3, x_moments, dim),
             "contact_fraction": df["n_contact"].to_numpy() / N,
+            **dict(
+                zip(
+                    ("shear_signal", "density_signal"),
+                    signals(df["shear_modes"].to_numpy(), df["density_modes"].to_numpy(), values[:, 3], N, dim),
+                    strict=True,
+                )
+            ),
         }
     )
 
 
-_TIMESERIES_COLUMNS = ("t", "t_over_tauc0", "T_over_T0", "a2", "a3", "contact_fraction")
+_SIGNALS = ("shear_signal", "density_signal")
+_TIMESERIES_COLUMNS = ("t", "t_over_tauc0", "T_over_T0", "a2", "a3", "contact_fraction", *_SIGNALS)
 _QUANTITIES = ("T_over_T0", "a2", "a3", "contact_fraction")
-_ENSEMBLE_COLUMNS = ("t", "t_over_tauc0", *(f"{q}{e}" for q in _QUANTITIES for e in ("", "_err")), "n_seeds")
+_ENSEMBLE_COLUMNS = (
+    "t",
+    "t_over_tauc0",
+    *(f"{q}{e}" for q in _QUANTITIES for e in ("", "_err")),
+    *(f"{q}_max" for q in _SIGNALS),
+    "n_seeds",
+)
 
 
 def _read_table(path, columns, rows, allow_nan=()):
@@ -192,19 +220,21 @@ def read_ensemble(path, setup, n_seeds):
 def ensemble(runs):
     """Average per-seed timeseries (same time grid) with standard errors of the mean.
 
-    Columns: t, t_over_tauc0, then X and X_err for T_over_T0, a2, a3, contact_fraction; n_seeds.
-    With one seed the errors are NaN.
+    Columns: t, t_over_tauc0, then X and X_err for T_over_T0, a2, a3, contact_fraction; the largest
+    shear_signal and density_signal over the seeds (X_max); n_seeds.  With one seed the errors are NaN.
     """
     grid = runs[0]["t_over_tauc0"].to_numpy()
     for r in runs[1:]:
         if len(r) != len(grid) or not np.allclose(r["t_over_tauc0"], grid):
             raise ValueError("seeds of one case must share the time grid")
     out = {"t": runs[0]["t"].to_numpy(), "t_over_tauc0": grid}
-    for col in ("T_over_T0", "a2", "a3", "contact_fraction"):
+    for col in _QUANTITIES:
         stack = np.stack([r[col].to_numpy() for r in runs])
         out[col] = stack.mean(axis=0)
         out[f"{col}_err"] = (
             stack.std(axis=0, ddof=1) / math.sqrt(len(runs)) if len(runs) > 1 else np.full(len(grid), np.nan)
         )
+    for col in _SIGNALS:
+        out[f"{col}_max"] = np.max([r[col].to_numpy() for r in runs], axis=0)
     out["n_seeds"] = len(runs)
     return pd.DataFrame(out)

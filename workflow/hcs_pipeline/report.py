@@ -7,6 +7,7 @@ import subprocess
 from datetime import UTC, datetime
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import yaml
 
@@ -18,6 +19,7 @@ from .attribution import PARTS, summary_sentence
 from .binary import RESTITUTION_TOLERANCE
 from .compare import A2_Z_LIMIT, T_Z_LIMIT
 from .config import case_setup
+from .homogeneity import FALSE_ALARM, homogeneous_until, limits
 
 __all__ = [
     "liggghts_version",
@@ -98,9 +100,24 @@ def case_table(config, ensembles):
                 "a2(0) measured": ensemble["a2"].iloc[0],
                 "a3(0) measured": ensemble["a3"].iloc[0],
                 "T/T0 at end": ensemble["T_over_T0"].iloc[-1],
+                "max shear signal": ensemble["shear_signal_max"].max(),
+                "max density signal": ensemble["density_signal_max"].max(),
+                "homogeneous until [tau_c(0)]": homogeneous_until(ensemble, setup.dimension),
             }
         )
     return pd.DataFrame(rows)
+
+
+def homogeneity_warnings(cases):
+    """One sentence per case whose gas left the homogeneous state (``cases``: :func:`case_table`)."""
+    left = cases[np.isfinite(cases["homogeneous until [tau_c(0)]"])]
+    return [
+        f"{row['case']}: the gas left the homogeneous state at t = {row['homogeneous until [tau_c(0)]']:.3g} "
+        f"tau_c(0) (a Fourier mode of the box scale above its threshold: shear signal up to "
+        f"{row['max shear signal']:.3g}, density signal up to {row['max density signal']:.3g}); the comparison "
+        "leaves out the rest of the run"
+        for _, row in left.iterrows()
+    ]
 
 
 def theory_table(dim):
@@ -298,6 +315,7 @@ def build_report(
         "coefficients for granular gases</i>, as implemented in the <code>theory</code> package "
         "(corrected for the errata in theory/ERRATA.md).</p>",
     ]
+    warnings = [*warnings, *homogeneity_warnings(cases)]
     if warnings:
         parts.append(
             "<div class='warn'><b>Configuration warnings</b><ul>"
@@ -311,7 +329,11 @@ def build_report(
         "tau_c(0) = 1/(4 sqrt(pi) g2 n sigma^2 sqrt(T0/m)), g2 from Carnahan-Starling. The theory curves use "
         "the same delta, tau_c(0) and the measured a2(0). 'collision / free time' is the duration of a "
         "collision at the thermal speed over tau_c(0); the contact fraction is the mean fraction of "
-        "particles in contact (both small in the hard-sphere limit the theory assumes).</p>",
+        "particles in contact (both small in the hard-sphere limit the theory assumes). The shear and density "
+        "signals are the energies of the box-scale Fourier modes of momentum and density over their values in "
+        f"a homogeneous gas (about 1); above {limits(3)[0]:.2f} and {limits(3)[1]:.2f} (3D; "
+        f"{limits(2)[0]:.2f}, {limits(2)[1]:.2f} in 2D), which a homogeneous gas exceeds with probability "
+        f"{FALSE_ALARM:g} per sample, the gas has left the homogeneous state.</p>",
         _table(cases),
     ]
     parts += [

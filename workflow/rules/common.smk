@@ -49,9 +49,11 @@ VISCOELASTIC_CASES = [name for name, case in CASES.items() if case.get("restitut
 
 
 def mpi_launcher(wildcards):
-    """srun inside a SLURM allocation (the slurm executor and its job steps), mpirun elsewhere."""
+    """srun under the slurm executor (which submits) and inside a SLURM job (which re-evaluates the
+    resources in its own Snakemake), mpirun elsewhere."""
     plugin = workflow.executor_plugin
-    return "srun" if plugin is not None and plugin.name.startswith("slurm") else "mpirun"
+    slurm = "SLURM_JOB_ID" in os.environ or (plugin is not None and plugin.name.startswith("slurm"))
+    return "srun" if slurm else "mpirun"
 
 
 # Snakemake's mpi resource only for runs on several ranks: the SLURM executor refuses it for one task

@@ -6,6 +6,7 @@ import pandas as pd
 
 from hcs_pipeline.compare import compare, with_dsmc
 from hcs_pipeline.config import case_ensemble
+from hcs_pipeline.homogeneity import homogeneous_until
 
 sys.stderr = open(snakemake.log[0], "w")
 config = snakemake.params.config
@@ -15,5 +16,6 @@ for case, ensemble, theory in zip(config["cases"], snakemake.input.ensembles, sn
     dsmc = {law: pd.read_csv(path) for law, path in snakemake.params.dsmc[case["name"]].items()}
     reference = with_dsmc(pd.read_csv(theory), dsmc)
     ens = case_ensemble(ensemble, config, case)
-    tables.append(compare(case["name"], ens, reference, windows["early_window"], windows["late_window_start"]))
+    until = homogeneous_until(ens, case["dimension"])
+    tables.append(compare(case["name"], ens, reference, windows["early_window"], windows["late_window_start"], until))
 pd.concat(tables, ignore_index=True).to_csv(snakemake.output[0], index=False)
