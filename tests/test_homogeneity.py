@@ -39,9 +39,21 @@ def test_signals_of_a_homogeneous_gas_are_about_one_and_rarely_cross_the_limits(
 
 def test_the_comparison_leaves_out_what_follows_an_instability():
     t = np.linspace(0, 10, 11)
-    runs = [pd.DataFrame({"t": t, "t_over_tauc0": t, "T_over_T0": 1 / (1 + 0.1 * t) + k / 10, "a2": k + 0 * t, "a3": 0 * t,
-                          "contact_fraction": 0 * t, "shear_signal": np.where(t > 6.5, 20.0, 1.0) + k,
-                          "density_signal": 1 + 0 * t}) for k in (0, 0.01)]  # fmt: skip
+    runs = [
+        pd.DataFrame(
+            {
+                "t": t,
+                "t_over_tauc0": t,
+                "T_over_T0": 1 / (1 + 0.1 * t) + k / 10,
+                "a2": k + 0 * t,
+                "a3": 0 * t,
+                "contact_fraction": 0 * t,
+                "shear_signal": np.where(t > 6.5, 20.0, 1.0) + k,
+                "density_signal": 1 + 0 * t,
+            }
+        )  # fmt: skip
+        for k in (0, 0.01)
+    ]
     ens = ensemble(runs)
     assert homogeneous_until(ens, 3) == 7.0
     theory = pd.DataFrame({"t_over_tauc0": t, "T_over_T0_x": 1 / (1 + 0.1 * t), "a2_x": 0 * t})
@@ -49,6 +61,16 @@ def test_the_comparison_leaves_out_what_follows_an_instability():
                    homogeneous_until(ens, 3))  # fmt: skip
     late = rows[rows["window"] == "late"].iloc[0]
     assert late["t_to"] == 7.0 and late["n_points"] == 1  # t = 6 only; 7 to 10 left out
+
+
+def test_a_box_beyond_the_critical_size_is_warned_about_before_any_job():
+    config = valid_config()
+    assert not any("critical size" in w for w in validate_config(config))  # 24 diameters, critical 49
+    config = valid_config()
+    config["cases"] = [{"name": "u", "restitution": "constant", "epsilon": 0.5, "packing_fraction": 0.25,
+                        "particles": 4000, "seeds": [1, 2], "t_max": 20, "dimension": 2}]  # fmt: skip
+    warnings = [w for w in validate_config(config) if "critical size" in w]
+    assert len(warnings) == 1 and "the box (112 diameters) is larger than" in warnings[0]
 
 
 @pytest.mark.liggghts

@@ -19,7 +19,10 @@ import math
 import numpy as np
 from scipy.stats import gamma
 
-__all__ = ["FALSE_ALARM", "mode_sums", "signals", "limits", "homogeneous_until"]
+from theory.hcs import constant_restitution_variants, hcs_reduced
+from theory.transport import eta0
+
+__all__ = ["FALSE_ALARM", "mode_sums", "signals", "limits", "homogeneous_until", "critical_size"]
 
 #: Probability that a homogeneous gas crosses a threshold in one sample.
 FALSE_ALARM = 1e-6
@@ -55,3 +58,23 @@ def homogeneous_until(ensemble, dim):
     shear_limit, density_limit = limits(dim)
     bad = (ensemble["shear_signal_max"] > shear_limit) | (ensemble["density_signal_max"] > density_limit)
     return float(ensemble["t_over_tauc0"][bad].iloc[0]) if bad.any() else math.inf
+
+
+def critical_size(setup):
+    """Linear-stability estimate of the box edge beyond which the shear mode of the homogeneous cooling
+    state grows, at t = 0 (the viscoelastic gas becomes more elastic as it cools, so later it is stabler).
+
+    A transverse velocity mode decays at the rate eta k^2 / rho while the thermal speed decays at zeta/2
+    (dT/dt = -zeta T); the mode grows relative to it for k below k_c = sqrt(zeta rho / (2 eta)), so for
+    boxes L > 2 pi / k_c.  eta: the dilute elastic viscosity (theory.transport.eta0; Enskog's density
+    corrections raise it, so dense boxes are estimated on the unstable side); zeta(0) from the theory's
+    T(t) (sonine_exact, or Haff for a constant-restitution gas) over the first 0.01 tau_c(0).
+    """
+    s = np.array([0.0, 0.01])
+    if setup.epsilon is None:
+        T = hcs_reduced(setup.delta, s, "sonine_exact", dim=setup.dimension)["T_over_T0"].to_numpy()
+    else:
+        T = constant_restitution_variants(setup.epsilon, s, dim=setup.dimension)["T_over_T0_haff"].to_numpy()
+    zeta = -math.log(T[1]) / (s[1] * setup.tauc0)
+    rho = setup.n * setup.material.mass
+    return 2 * math.pi * math.sqrt(2 * float(eta0(setup.T0, setup.material, setup.dimension)) / (rho * zeta))

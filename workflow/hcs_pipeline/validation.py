@@ -28,6 +28,7 @@ from theory.moments import mu2_expansion_ratio
 from .config import ConfigError, base_material, case_setup, initial_temperature
 from .contact import RAYLEIGH_FRACTION, rayleigh_time
 from .extrapolation import expand_families
+from .homogeneity import critical_size
 from .initial_state import MIN_CELLS
 
 __all__ = [
@@ -268,6 +269,14 @@ def check_config(config):
                 f"{where}: delta = {setup.delta:.3g}: the O(delta'^2) term of mu2 is {100 * expansion:.0f}% "
                 f"of its O(delta') term (> {100 * EXPANSION_WARNING:.0f}%): the paper's expansion in "
                 "delta' is not converged (see the attribution table)"
+            )
+        critical = critical_size(setup)
+        if setup.box > critical:
+            warnings.append(
+                f"{where}: the box ({setup.box / setup.material.diameter:.0f} diameters) is larger than the "
+                f"linear-stability estimate of the critical size ({critical / setup.material.diameter:.0f}): "
+                "the shear mode may grow and the gas leave the homogeneous state (the homogeneity guard then "
+                "cuts the comparison)"
             )
         ratio = setup.collision_to_free_time
         if ratio > COLLISION_TIME_WARNING:
