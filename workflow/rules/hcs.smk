@@ -223,6 +223,8 @@ rule collect_extrapolation:
         expand("results/hcs/{family}/extrapolation.csv", family=FAMILIES),
     output:
         "results/hcs/extrapolation.csv",
+    conda:
+        "../envs/pipeline.yaml"
     log:
         "logs/collect_extrapolation.log",
     script:
