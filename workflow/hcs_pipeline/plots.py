@@ -136,12 +136,13 @@ def plot_attribution(ensemble, theory, dsmc_exact, dsmc_series, title, path):
 
 
 def plot_extrapolation(table, members, axes, path):
-    """One panel per quantity and axis: the member means with standard errors against the axis (the
-    members of that axis and the base), the fit along it with the other axes at the base, down to 0, and
-    the extrapolated hard-sphere, dilute value (star) at 0; one colour per time.
+    """One panel per quantity and axis: the member means with standard errors against the axis, with the
+    other axes' fitted effect taken out (a partial-regression plot: the points lie on the line when the
+    linear fit holds), the fit down to 0, and the hard-sphere, dilute limit (star) at 0; one colour per
+    time.  T/T0 is shown relative to the Boltzmann solution (DSMC) at the same time, in per cent.
 
-    ``table``: extrapolation.csv rows of one family; ``members``: DataFrame with a row per member and time
-    and quantity (member, t_over_tauc0, quantity, mean, err, and the axis columns); ``axes``: axis names."""
+    ``table``: extrapolation.csv rows of one family; ``members``: extrapolation.member_table (one row per
+    member, time and quantity, with the axis columns); ``axes``: axis names."""
     quantities = list(dict.fromkeys(table["quantity"]))
     fig, grid = plt.subplots(len(quantities), len(axes), figsize=(4.8 * len(axes), 3.6 * len(quantities)),
                              squeeze=False, layout="constrained")  # fmt: skip
@@ -149,18 +150,23 @@ def plot_extrapolation(table, members, axes, path):
     for i, q in enumerate(quantities):
         for j, axis in enumerate(axes):
             ax = grid[i, j]
-            others = [a for a in axes if a != axis]
-            on_axis = members[np.all([np.isclose(members[a], base[a]) for a in others], axis=0)] if others else members
             for k, (t, rows) in enumerate(table[table["quantity"] == q].groupby("t_over_tauc0")):
                 row = rows.iloc[0]
-                pts = on_axis[(on_axis["quantity"] == q) & (on_axis["t_over_tauc0"] == t)]
-                ax.errorbar(pts[axis], pts["mean"], yerr=pts["err"], fmt="o", color=f"C{k}", label=f"t = {t:g}")
+                scale, offset = (100 / row["boltzmann"], 100.0) if q == "T_over_T0" else (1.0, 0.0)
+                pts = members[(members["quantity"] == q) & (members["t_over_tauc0"] == t)]
+                others = sum(row[f"slope_{a}"] * (pts[a] - base[a]) for a in axes if a != axis)
+                ax.errorbar(pts[axis], (pts["mean"] - others) * scale - offset, yerr=pts["err"] * scale, fmt="o",
+                            color=f"C{k}", label=f"t = {t:.3g}")  # fmt: skip
                 x = np.linspace(0, float(members[axis].max()) * 1.05, 50)
-                y = row["limit"] + row[f"slope_{axis}"] * x + sum(row[f"slope_{a}"] * base[a] for a in others)
-                ax.plot(x, y, color=f"C{k}", lw=1)
-                ax.errorbar([0], [row["limit"]], yerr=[row["limit_err"]], fmt="*", ms=10, color=f"C{k}")
-            ax.set_xlabel(axis.replace("_", " ") + " (t = 0)" if axis == "collision_to_free_time" else axis)
-            ax.set_ylabel(q)
+                at_base = sum(row[f"slope_{a}"] * base[a] for a in axes if a != axis)
+                y = row["limit"] + row[f"slope_{axis}"] * x + at_base
+                ax.plot(x, y * scale - offset, color=f"C{k}", lw=1)
+                ax.errorbar([0], [row["limit"] * scale - offset], yerr=[row["limit_err"] * scale], fmt="*", ms=10,
+                            color=f"C{k}")  # fmt: skip
+            ax.set_xlabel(
+                "collision / free time (t = 0)" if axis == "collision_to_free_time" else axis.replace("_", " ")
+            )
+            ax.set_ylabel("T / T_DSMC - 1 [%]" if q == "T_over_T0" else q)
             ax.grid(alpha=0.3)
     grid[0, 0].legend(fontsize=8, title="tau_c(0); star: hard-sphere dilute")
     fig.savefig(path, dpi=110)
