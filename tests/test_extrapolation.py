@@ -68,7 +68,8 @@ def test_extrapolation_rows_and_shares():
     }
     dsmc = pd.DataFrame({"t_over_tauc0": t, "T_over_T0": 1 / (1 + 0.1 * t), "T_over_T0_err": 0 * t + 1e-4,
                          "a2": 0 * t, "a2_err": 0 * t + 1e-4})  # fmt: skip
-    table = extrapolate("b", ["b", "b-Y1"], {"collision_to_free_time": [0.01, 0.004]}, runs, [5.0, 10.0], dsmc)
+    table = extrapolate("b", ["b", "b-Y1"], {"collision_to_free_time": [0.01, 0.004]}, runs, [5.0, 10.0], dsmc, 7.5)
+    assert list(table["homogeneous"]) == [True, False, True, False]  # a member left the homogeneous state at 7.5
     assert list(table["quantity"]) == ["T_over_T0", "T_over_T0", "a2", "a2"]
     a2 = table[table["quantity"] == "a2"].iloc[0]
     assert a2["limit"] == pytest.approx(0, abs=1e-12) and a2["share_collision_to_free_time"] == pytest.approx(0.01)
@@ -98,5 +99,17 @@ def test_a_family_runs_end_to_end_and_its_limit_is_the_refit_intercept(tmp_path)
     intercepts = np.linalg.solve(np.array(x), np.array(y))[0]  # three members, three parameters
     assert T["limit"] == pytest.approx(intercepts.mean(), rel=1e-9)
     assert T["limit_err"] == pytest.approx(intercepts.std(ddof=1) / np.sqrt(2), rel=1e-6)
+    assert table["homogeneous"].all()  # 200 particles, 3 tau_c(0): no mode grows
     report = (tmp_path / "results/report/index.html").read_text()
     assert "DEM in the hard-sphere, dilute limit" in report and 'alt="extrapolation.png"' in report
+
+
+def test_the_report_quotes_the_last_time_at_which_every_member_was_homogeneous():
+    from hcs_pipeline.report import extrapolation_section
+
+    row = {"family": "f", "quantity": "T_over_T0", "base": 0.5, "base_err": 0.01, "limit": 0.49, "limit_err": 0.01,
+           "boltzmann": 0.48, "limit_minus_boltzmann": 0.01, "limit_minus_boltzmann_err": 0.01}  # fmt: skip
+    table = pd.DataFrame([{**row, "t_over_tauc0": 10.0, "homogeneous": True},
+                          {**row, "t_over_tauc0": 60.0, "homogeneous": False}])  # fmt: skip
+    text = "".join(extrapolation_section(table, {}))
+    assert "at t = 10 tau_c(0)" in text and "Later times (homogeneous = False)" in text

@@ -16,6 +16,8 @@ the per-seed intercepts; the fit's quality is chi^2 per degree of freedom of the
 with their standard errors.
 """
 
+import math
+
 import numpy as np
 import pandas as pd
 
@@ -98,7 +100,7 @@ def fit_family(x, per_seed):
     }
 
 
-def extrapolate(family, members, axes, runs, times, boltzmann):
+def extrapolate(family, members, axes, runs, times, boltzmann, homogeneous_until=math.inf):
     """Rows of extrapolation.csv for one family.
 
     ``members``: member names (the base first); ``axes``: {axis name: [value per member]} for the axes the
@@ -139,6 +141,7 @@ def extrapolate(family, members, axes, runs, times, boltzmann):
                 limit_minus_boltzmann_err=float(np.hypot(fit["params_err"][0], dsmc_err)),
                 chi2_dof=fit["chi2_dof"],
                 dof=fit["dof"],
+                homogeneous=bool(t < homogeneous_until),
             )
             rows.append(row)
     return pd.DataFrame(rows)

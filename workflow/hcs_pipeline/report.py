@@ -253,17 +253,24 @@ def extrapolation_section(extrapolation, figures):
         "phi, seed by seed; 'limit' is the intercept (hard spheres, phi &rarr; 0) with the standard error of "
         "the per-seed intercepts, 'share_*' the part of the base case's value that each axis accounts for, "
         "'limit_minus_boltzmann' the limit's difference from DSMC (the Boltzmann-Enskog solution). chi2_dof "
-        "uses the member standard errors, which ignore the seeds' correlation (common random numbers).</p>",
+        "uses the member standard errors, which ignore the seeds' correlation (common random numbers); "
+        "'homogeneous' is False from the first time a member left the homogeneous state.</p>",
     ]
     for family, rows in extrapolation.groupby("family", sort=False):
-        last = rows[(rows["quantity"] == "T_over_T0")].iloc[-1]
+        T = rows[rows["quantity"] == "T_over_T0"]
+        clean = T[T["homogeneous"]]
+        last = (clean if len(clean) else T).iloc[-1]
         z = last["limit_minus_boltzmann"] / last["limit_minus_boltzmann_err"]
+        caveat = "" if len(clean) == len(T) else (
+            " Later times (homogeneous = False) include a member that had left the homogeneous state."
+            if len(clean) else " Every time includes a member that had left the homogeneous state."
+        )  # fmt: skip
         parts.append(
             f"<p><b>{html.escape(str(family))}</b> at t = {last['t_over_tauc0']:g} tau_c(0): DEM base "
             f"T/T0 = {last['base']:.4f} &plusmn; {last['base_err']:.4f}, hard-sphere dilute limit "
             f"{last['limit']:.4f} &plusmn; {last['limit_err']:.4f}, DSMC {last['boltzmann']:.4f}: the limit "
             f"differs from the Boltzmann solution by {100 * last['limit_minus_boltzmann'] / last['boltzmann']:+.2f} % "
-            f"({z:+.1f} standard errors).</p>"
+            f"({z:+.1f} standard errors).{caveat}</p>"
         )
     parts.append(_table(extrapolation))
     for family, fig in figures.items():

@@ -7,7 +7,8 @@ import pandas as pd
 
 from hcs_pipeline.config import case_setup
 from hcs_pipeline.extrapolation import EXTRAPOLATION_TIMES, extrapolate, member_table
-from hcs_pipeline.moments import read_timeseries
+from hcs_pipeline.homogeneity import homogeneous_until
+from hcs_pipeline.moments import ensemble, read_timeseries
 from hcs_pipeline.plots import plot_extrapolation
 
 sys.stderr = open(snakemake.log[0], "w")
@@ -24,6 +25,7 @@ values = {
 axes = {name: v for name, v in values.items() if len(set(v)) > 1}  # the axes this family varies
 t_max = min(float(r[0]["t_over_tauc0"].iloc[-1]) for r in runs.values())
 times = sorted({t for t in EXTRAPOLATION_TIMES if t < t_max} | {t_max})
-table = extrapolate(snakemake.wildcards.family, members, axes, runs, times, pd.read_csv(snakemake.input.dsmc))
+until = min(homogeneous_until(ensemble(runs[m]), setups[m].dimension) for m in members)
+table = extrapolate(snakemake.wildcards.family, members, axes, runs, times, pd.read_csv(snakemake.input.dsmc), until)
 table.to_csv(snakemake.output.table, index=False)
 plot_extrapolation(table, member_table(members, values, runs, times), list(axes), snakemake.output.plot)
