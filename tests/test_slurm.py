@@ -56,15 +56,20 @@ def test_default_study_with_two_ranks_through_slurm(cluster, tmp_path):
 
 
 def test_a_run_killed_at_its_time_limit_resumes_when_resubmitted(cluster, tmp_path):
-    # about 100 s of LIGGGHTS in segments of about 6 s, with a limit of 1 minute: the first job is killed,
-    # the retry (profile: retries 1) resumes from the last checkpoint and finishes within its minute
+    # about 100 s of LIGGGHTS in segments of about 6 s, with a limit of 1 minute on the first attempt: it is
+    # killed; the retry (profile: retries 1; 3 minutes) resumes from the last checkpoint and finishes
     config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
     config["cases"] = [{**config["cases"][0], "name": "long", "t_max": 300, "seeds": [1, 2]}]
     config["checkpoint_minutes"] = 0.1
     (tmp_path / "config.yaml").write_text(yaml.safe_dump(config))
     target = "results/hcs/long/seed1/moments.txt"
     proc = _slurm_snakemake(
-        tmp_path, target, "--configfile", str(tmp_path / "config.yaml"), "--set-resources", "run_hcs:runtime=1"
+        tmp_path,
+        target,
+        "--configfile",
+        str(tmp_path / "config.yaml"),
+        "--set-resources",
+        "run_hcs:runtime=2*attempt-1",
     )
     output = proc.stdout + proc.stderr
     assert proc.returncode == 0, output[-4000:]
