@@ -49,9 +49,9 @@ def main(argv):
     sizes = []
     commit = checkpoint.CheckpointFolder.commit
 
-    def measured_commit(self, step, restart, rows, log_text):
+    def measured_commit(self, sample, restart, rows, log_text):
         sizes.append(Path(restart).stat().st_size)
-        return commit(self, step, restart, rows, log_text)
+        return commit(self, sample, restart, rows, log_text)
 
     checkpoint.CheckpointFolder.commit = measured_commit
     start = time.perf_counter()
@@ -66,7 +66,7 @@ def main(argv):
     )
     wall = time.perf_counter() - start
     print(
-        f"N = {s.particles}, {s.steps} steps in {stats['segments']} segments: {wall:.2f} s "
+        f"N = {s.particles}, {stats['steps']} steps in {stats['segments']} segments: {wall:.2f} s "
         f"(LIGGGHTS loop {stats['wall_s']:.2f} s), restart file {sizes[-1] / 1e6:.2f} MB"
     )
 

@@ -13,7 +13,7 @@ import pytest
 
 from hcs_pipeline.checkpoint import KEEP, CheckpointFolder
 from hcs_pipeline.config import case_setup
-from hcs_pipeline.cooling import make_initial_state, run_hcs, segment_steps
+from hcs_pipeline.cooling import make_initial_state, run_hcs, segment_samples
 from hcs_pipeline.interrupts import _stat, descendants
 from hcs_pipeline.moments import MOMENT_COLUMNS, read_moments, timeseries
 
@@ -28,18 +28,18 @@ def _folder(path, key="k", log=None):
     return CheckpointFolder(path, key, HEADER, log or io.StringIO())
 
 
-def _commit(folder, step, payload=b"state"):
+def _commit(folder, sample, payload=b"state"):
     restart = folder.folder / "segment.restart"
     restart.write_bytes(payload * 100)
-    folder.commit(step, restart, f"{step} 0 0 0 1 1 1 0\n", f"log {step}\n")
+    folder.commit(sample, restart, f"{sample} 0 0 0 1 1 1 0\n", f"log {sample}\n")
 
 
 def test_commit_and_resume_keep_the_last_checkpoints(tmp_path):
     folder = _folder(tmp_path / "ck")
     with folder.owned():
         assert folder.resume() is None
-        for step in (10, 20, 30):
-            _commit(folder, step)
+        for sample in (10, 20, 30):
+            _commit(folder, sample)
         assert sorted(p.name for p in folder.folder.glob("restart.*")) == ["restart.20", "restart.30"][-KEEP:]
         # a segment killed after appending its rows: the bytes beyond the manifest are cut off
         with open(folder.moments, "a") as fh:
@@ -48,7 +48,7 @@ def test_commit_and_resume_keep_the_last_checkpoints(tmp_path):
     again = _folder(tmp_path / "ck", log=log)
     with again.owned():
         c = again.resume()
-    assert c.step == 30 and "resuming at step 30" in log.getvalue()
+    assert c.sample == 30 and "resuming after sample 30" in log.getvalue()
     assert again.moments.read_text().splitlines() == [
         HEADER,
         "10 0 0 0 1 1 1 0",
@@ -75,8 +75,8 @@ def test_a_damaged_checkpoint_falls_back_to_the_one_before(tmp_path, damage, mes
     log = io.StringIO()
     again = _folder(tmp_path / "ck", log=log)
     with again.owned():
-        assert again.resume().step == 10
-    assert f"checkpoint at step 20 skipped: {tmp_path / 'ck/restart.20'} {message}" in log.getvalue()
+        assert again.resume().sample == 10
+    assert f"checkpoint at sample 20 skipped: {tmp_path / 'ck/restart.20'} {message}" in log.getvalue()
     assert again.moments.read_text().splitlines()[-1] == "10 0 0 0 1 1 1 0"
     # both damaged: back to t = 0, with an empty moments file
     damage(tmp_path / "ck/restart.10") if (tmp_path / "ck/restart.10").exists() else None
@@ -120,9 +120,9 @@ def test_an_orphaned_owner_is_stopped_before_the_folder_is_taken(tmp_path):
 
 def _minutes_for(setup, segments, tasks):
     """checkpoint_minutes that cut the run into ``segments`` segments."""
-    per = setup.steps // segments
-    minutes = per * setup.particles / (60 * 4.5e7 * tasks)
-    assert -(-setup.steps // segment_steps(setup, minutes, tasks)) == segments
+    per = setup.samples // segments
+    minutes = per * setup.sample_every * setup.particles / (60 * 4.5e7 * tasks)
+    assert -(-setup.samples // segment_samples(setup, minutes, tasks)) == segments
     return minutes
 
 
@@ -217,22 +217,22 @@ def test_a_run_killed_with_sigkill_resumes_and_matches_an_uninterrupted_run(tmp_
     if victim == "liggghts":
         assert "killed by signal SIGKILL (9)" in job.stderr.read()
     checkpoints = _checkpoints(tmp_path)
-    killed_at = checkpoints[-1]["step"]
-    assert 0 < killed_at < setup.steps and not (tmp_path / "run/moments.txt").exists()
+    killed_at = checkpoints[-1]["sample"]
+    assert 0 < killed_at < setup.samples and not (tmp_path / "run/moments.txt").exists()
     if corrupt:
         os.truncate(tmp_path / "run/checkpoint" / checkpoints[-1]["restart"], 1000)
-        killed_at = checkpoints[-2]["step"]
+        killed_at = checkpoints[-2]["sample"]
 
     log = io.StringIO()
     run = (tmp_path / "run/moments.txt", tmp_path / "run/log.liggghts")
     stats = run_hcs(IN_HCS, setup, tmp_path / "initial.data", initial, *run, "mpirun", tasks, log=log,
                     checkpoint_minutes=minutes)  # fmt: skip
-    assert stats["resumed_at_step"] == killed_at and f"resuming at step {killed_at}" in log.getvalue()
+    assert stats["resumed_at_sample"] == killed_at and f"resuming after sample {killed_at}" in log.getvalue()
     assert ("has 1000 bytes" in log.getvalue()) == corrupt
-    assert stats["steps"] == setup.steps  # the log of the killed segments is kept, the killed one dropped
     resumed = (tmp_path / "run/moments.txt").read_bytes()
     assert resumed == reference  # bit-identical: the same segments from the same restart files
     moments = read_moments(tmp_path / "run/moments.txt", setup, initial)  # one time axis, no gap, no duplicate
+    assert stats["steps"] == moments["step"].iloc[-1]  # the log of the kept segments, the killed one dropped
     T = timeseries(moments, initial, setup)["T_over_T0"].to_numpy()
     assert (abs(T[1:] / T[:-1] - 1) < 0.05).all()  # continuous across the resume point
     assert not (tmp_path / "run/checkpoint").exists()

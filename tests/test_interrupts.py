@@ -59,7 +59,7 @@ def _rerun_resumes(workdir):
     output = proc.communicate(timeout=300)[0]
     assert proc.returncode == 0, output[-3000:]
     log = (workdir / "logs/run_hcs/tiny_seed1.log").read_text()
-    assert "checkpoint: resuming at step" in log, log[-2000:]
+    assert "checkpoint: resuming after sample" in log, log[-2000:]
     assert not (workdir / "results/hcs/tiny/seed1/checkpoint").exists()
     assert not list((workdir / "results/hcs/tiny/seed1").glob("run_*"))
 

@@ -36,7 +36,7 @@ def _sums(v, setup):
 def _moments_frame(v_list, setup):
     rows = []
     for i, v in enumerate(v_list, start=1):
-        rows.append({"step": i * setup.sample_every, **_sums(v, setup), "n_contact": 3})
+        rows.append({"sample": i, "step": i * setup.sample_every, **_sums(v, setup), "n_contact": 3})
     return pd.DataFrame(rows)
 
 

@@ -13,24 +13,19 @@ from test_config import valid_config
 
 def test_progress_lines_are_rate_limited_and_say_what_is_left():
     config = valid_config()
-    setup = dataclasses.replace(case_setup(config, config["cases"][0]), steps=1000)
+    setup = case_setup(config, config["cases"][0])
+    setup = dataclasses.replace(setup, steps=10 * setup.sample_every)
     now = [0.0]
     log = io.StringIO()
     progress = Progress(setup, log, interval=30.0, clock=lambda: now[0])
     ke0 = setup.particles * 3 / 2 * setup.T0  # T = T0
-    for step, t, ke in [
-        (0, 0.0, ke0),
-        (100, 10.0, ke0),
-        (300, 31.0, ke0 / 2),
-        (400, 40.0, ke0 / 2),
-        (1000, 90.0, ke0 / 4),
-    ]:
+    for sample, t, ke in [(0, 0.0, ke0), (1, 10.0, ke0), (3, 31.0, ke0 / 2), (4, 40.0, ke0 / 2), (10, 90.0, ke0 / 4)]:
         now[0] = t
-        progress(f"{step:>8} {setup.particles:>6} {ke:.6e}\n")
+        progress(f"{100 * sample:>8} {setup.particles:>6} {ke:.6e} {sample} 1e-17 57.5 4.2\n")
     progress("Loop time of 90 on 1 procs for 1000 steps with 300 atoms\n")  # not a thermo line
     lines = log.getvalue().splitlines()
-    assert len(lines) == 2  # at 31 s (the first after 30 s) and at the last step
-    assert lines[0].startswith("progress: 30.0 % (step 300 of 1000)") and "T/T0 = 0.5," in lines[0]
+    assert len(lines) == 2  # at 31 s (the first after 30 s) and at the last sample
+    assert lines[0].startswith("progress: 30.0 % (sample 3 of 10, step 300)") and "T/T0 = 0.5," in lines[0]
     assert f"{300 * setup.particles / 31:.2g} particle-steps/s" in lines[0] and "about 1 min 12 s left" in lines[0]
     assert lines[1].startswith("progress: 100.0 %") and "T/T0 = 0.25," in lines[1] and "about 0 s left" in lines[1]
 

@@ -27,7 +27,8 @@ def test_run_statistics(tmp_path):
                 "case": "c",
                 "seed": 1,
                 "atoms": 100,
-                "steps": 1000,
+                "steps": 800,
+                "steps_fixed_dt": 1000,
                 "procs": 1,
                 "wall_s": 2.0,
                 "particle_steps_per_s": 5e4,
@@ -37,6 +38,7 @@ def test_run_statistics(tmp_path):
     bench.write_text("s\th:m:s\n2.5\t0:00:02\n")
     row = run_statistics([stats], [bench]).iloc[0]
     assert row["overhead_s"] == pytest.approx(0.5) and row["particle_steps_per_s"] == 5e4
+    assert row["steps_saved"] == pytest.approx(0.2)
 
 
 def test_liggghts_version_from_log_header():

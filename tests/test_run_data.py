@@ -21,6 +21,7 @@ from hcs_pipeline.moments import (
     read_ensemble,
     read_moments,
     read_timeseries,
+    steps_per_sample,
     timeseries,
 )
 
@@ -39,10 +40,14 @@ def run(tmp_path):
     v -= v.mean(axis=0)
     positions = rng.uniform(0, setup.box, size=v.shape)
     initial = state_sums(positions, v, setup.box)
-    lines = [" ".join(MOMENT_COLUMNS)]
+    lines, before, step = [" ".join(MOMENT_COLUMNS)], initial, 0
     for k in range(1, 5):
-        s = {**state_sums(positions, v * 0.95**k, setup.box), "n_contact": 2, "step": k * setup.sample_every}
+        s = state_sums(positions, v * 0.8**k, setup.box)  # cooling, so that the adaptive step grows
+        steps = int(steps_per_sample(setup, before["speed_max"], initial["speed_max"]))
+        step += steps
+        s.update(sample=k, step=step, dt=setup.sample_time / steps, n_contact=2)
         lines.append(" ".join(repr(s[c]) for c in MOMENT_COLUMNS))
+        before = s
     moments = tmp_path / "moments.txt"
     moments.write_text("\n".join(lines) + "\n")
     ts = timeseries(read_moments(moments, setup, initial), initial, setup)
@@ -63,6 +68,19 @@ def _set_field(lines, row, column, value):
     return lines
 
 
+def _scale_field(lines, row, column, factor):
+    return _set_field(lines, row, column, repr(float(lines[row].split()[MOMENT_COLUMNS.index(column)]) * factor))
+
+
+def _fewer_steps(lines):
+    """Sample 3 in one step fewer, each step longer: the time grid holds, the time-step rule does not."""
+    for row in (3, 4):
+        step = int(float(lines[row].split()[MOMENT_COLUMNS.index("step")]))
+        lines = _set_field(lines, row, "step", str(step - 1))
+    steps = int(float(lines[3].split()[1])) - int(float(lines[2].split()[1]))
+    return _set_field(lines, 3, "dt", repr(float(lines[3].split()[2]) * (steps + 1) / steps))
+
+
 MOMENT_CORRUPTIONS = {
     "last two lines deleted": (lambda ls: ls[:-2], "line 3: number of samples: 2 rows, expected 4"),
     "a line duplicated": (lambda ls: ls + ls[-1:], "number of samples: 5 rows"),
@@ -73,9 +91,12 @@ MOMENT_CORRUPTIONS = {
     "inf value": (lambda ls: _set_field(ls, 3, "sum_v2", "inf"), "line 4: finite values"),
     "text in a number": (lambda ls: _set_field(ls, 1, "sum_vx", "1.2.3"), "line 2: numbers"),
     "truncated line": (lambda ls: [*ls[:-1], " ".join(ls[-1].split()[:5])], "line 5: columns: 5 fields"),
-    "extra column": (lambda ls: [*ls[:-1], ls[-1] + " 7"], "line 5: columns: 11 fields, expected 10"),
-    "lines swapped": (lambda ls: [ls[0], ls[2], ls[1], *ls[3:]], "line 2: steps"),
-    "a step skipped": (lambda ls: _set_field(ls, 4, "step", "999999"), "line 5: steps"),
+    "extra column": (lambda ls: [*ls[:-1], ls[-1] + " 7"], "line 5: columns: 14 fields, expected 13"),
+    "lines swapped": (lambda ls: [ls[0], ls[2], ls[1], *ls[3:]], "line 2: samples"),
+    "a sample skipped": (lambda ls: _set_field(ls, 4, "sample", "7"), "line 5: samples"),
+    "steps missing": (lambda ls: _set_field(ls, 4, "step", "1"), "line 5: steps"),
+    "a step longer than the rule": (_fewer_steps, "line 4: steps"),
+    "time step off the grid": (lambda ls: _scale_field(ls, 2, "dt", 1.001), "line 3: time grid"),
     "momentum drift": (lambda ls: _set_field(ls, 2, "sum_vy", "1.0"), "line 3: momentum"),
     "temperature rise": (lambda ls: _set_field(ls, 1, "sum_v2", "1e9"), "line 2: cooling"),
 }
@@ -164,5 +185,7 @@ def test_full_disk_during_a_liggghts_run_is_detected(tmp_path, monkeypatch):
 
 
 def test_in_hcs_prints_the_column_contract():
-    title = re.search(r'title "([^"]+)"', IN_HCS.read_text()).group(1)
-    assert tuple(title.split()) == MOMENT_COLUMNS
+    text = IN_HCS.read_text()
+    title = re.search(r'print +"([^"]+)" file moments.txt', text).group(1)
+    row = re.search(r'print +"([^"]+)" append moments.txt', text).group(1)
+    assert tuple(title.split()) == MOMENT_COLUMNS and len(row.split()) == len(MOMENT_COLUMNS)

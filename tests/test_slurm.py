@@ -76,8 +76,8 @@ def test_a_run_killed_at_its_time_limit_resumes_when_resubmitted(cluster, tmp_pa
     first = sorted((tmp_path / ".snakemake/slurm_logs/rule_run_hcs").rglob("*.log"))
     assert first and "DUE TO TIME LIMIT" in first[0].read_text(), output[-4000:]
     log = (tmp_path / "logs/run_hcs/long_seed1.log").read_text()
-    resumed = int(re.search(r"checkpoint: resuming at step (\d+)", log).group(1))
+    resumed = int(re.search(r"checkpoint: resuming after sample (\d+)", log).group(1))
     lines = (tmp_path / target).read_text().splitlines()
-    steps = [int(line.split()[0]) for line in lines[1:]]
-    assert 0 < resumed < steps[-1] and steps == list(range(steps[0], steps[-1] + 1, steps[0]))
+    samples = [int(line.split()[0]) for line in lines[1:]]
+    assert 0 < resumed < samples[-1] and samples == list(range(1, len(samples) + 1))
     assert not (tmp_path / "results/hcs/long/seed1/checkpoint").exists()

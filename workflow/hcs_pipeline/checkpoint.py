@@ -1,12 +1,12 @@
 """Checkpoints of a cooling run, so that a killed run continues where it stopped.
 
-A run is a sequence of LIGGGHTS segments of a fixed number of steps; each ends with a restart file.
+A run is a sequence of LIGGGHTS segments of a fixed number of samples; each ends with a restart file.
 The checkpoint folder (``results/hcs/<case>/seed<N>/checkpoint/``, not a declared output, so
 Snakemake's clean-up of incomplete outputs leaves it) holds:
 
 - ``moments.txt`` and ``log.liggghts``: the verified rows and the logs of the finished segments;
-- ``restart.<step>``: the LIGGGHTS state after a segment (the last :data:`KEEP` are kept);
-- ``manifest.json``: the settings' fingerprint and, per checkpoint, its step, the restart file's size
+- ``restart.<sample>``: the LIGGGHTS state after a segment (the last :data:`KEEP` are kept);
+- ``manifest.json``: the settings' fingerprint and, per checkpoint, its last sample, the restart file's size
   and SHA-256, and how many bytes of ``moments.txt`` and ``log.liggghts`` belong to it.
 
 The manifest is replaced atomically after the files it names are complete, so a kill at any moment
@@ -56,7 +56,7 @@ def fingerprint(*parts):
 
 @dataclass(frozen=True)
 class Checkpoint:
-    step: int
+    sample: int  # the last sample done
     restart: str  # file name in the folder
     size: int
     sha256: str
@@ -105,7 +105,7 @@ class CheckpointFolder:
             return f"{path} does not match its SHA-256"
         for file, length in ((self.moments, c.moments_bytes), (self.log_file, c.log_bytes)):
             if not file.is_file() or file.stat().st_size < length:
-                return f"{file} is shorter than the {length} bytes written up to step {c.step}"
+                return f"{file} is shorter than the {length} bytes written up to sample {c.sample}"
         return None
 
     def resume(self):
@@ -118,9 +118,9 @@ class CheckpointFolder:
                 for file, length in ((self.moments, c.moments_bytes), (self.log_file, c.log_bytes)):
                     os.truncate(file, length)
                 self._write_manifest(entries[: entries.index(c) + 1])
-                self._say(f"resuming at step {c.step} from {self.folder / c.restart}")
+                self._say(f"resuming after sample {c.sample} from {self.folder / c.restart}")
                 return c
-            self._say(f"checkpoint at step {c.step} skipped: {problem}")
+            self._say(f"checkpoint at sample {c.sample} skipped: {problem}")
         self.clear()
         self.folder.mkdir(parents=True, exist_ok=True)
         _fsync_write(self.moments, self.header + "\n")
@@ -132,7 +132,7 @@ class CheckpointFolder:
         _fsync_write(tmp, json.dumps({"fingerprint": self.fingerprint, "checkpoints": [asdict(c) for c in entries]}))
         os.replace(tmp, self.folder / MANIFEST)
 
-    def commit(self, step, restart, rows, log_text):
+    def commit(self, sample, restart, rows, log_text):
         """Record a finished segment: its restart file (moved in), its verified moment rows and its log."""
         entries = self._entries() or []
         for file, text in ((self.moments, rows), (self.log_file, log_text)):
@@ -140,10 +140,10 @@ class CheckpointFolder:
                 fh.write(text)
                 fh.flush()
                 os.fsync(fh.fileno())
-        name = f"restart.{step}"
+        name = f"restart.{sample}"
         os.replace(restart, self.folder / name)
         c = Checkpoint(
-            step,
+            sample,
             name,
             (self.folder / name).stat().st_size,
             _sha256(self.folder / name),

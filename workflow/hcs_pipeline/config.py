@@ -40,6 +40,7 @@ CASE_KEYS = (
     "g_max_over_thermal_speed",
     "steps_per_collision",
     "sampling_interval",
+    "adaptive_time_step",
 )
 
 
@@ -71,14 +72,24 @@ class CaseSetup:
     packing_fraction: float
     g2: float  # contact value: Carnahan-Starling (3D), Henderson (2D)
     tauc0: float  # initial mean collision time [s]
-    dt: float  # [s]
-    steps: int
-    sample_every: int  # steps
+    dt: float  # time step at t = 0 [s]
+    steps: int  # steps of the run at dt; the adaptive step takes fewer once the gas has cooled
+    sample_every: int  # steps per sample at dt
     box: float  # edge of the periodic cube (square in 2D) [m]
     particles: int
     a2_initial: float
     dimension: int = 3  # 2: spheres confined to a plane (quasi-2D)
     epsilon: float | None = None  # constant restitution (the control gas); None: viscoelastic
+    adaptive: bool = True  # dt follows the cooling (in.hcs); False: dt throughout
+
+    @property
+    def samples(self):
+        return self.steps // self.sample_every
+
+    @property
+    def sample_time(self):
+        """Simulated time between two samples [s]: the run's exact time grid."""
+        return self.sample_every * self.dt
 
     @property
     def collision_to_free_time(self):
@@ -127,6 +138,7 @@ def case_setup(config, case):
         case.get("a2_initial", 0.0),
         dim,
         case.get("epsilon"),
+        config["adaptive_time_step"],
     )
 
 

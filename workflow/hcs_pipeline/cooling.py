@@ -14,19 +14,20 @@ from .contact import contact_variables, liggghts_density
 from .homogeneity import mode_sums
 from .initial_state import a2_standard_error, random_positions, sample_sonine, velocities, write_data_file
 from .liggghts import INPUT_FILES, loop_timing, run_liggghts
-from .moments import MOMENT_COLUMNS, read_moments, read_segment
+from .moments import MOMENT_COLUMNS, SUM_COLUMNS, read_moments, read_segment
 from .progress import PROGRESS_INTERVAL, Progress
 from .validation import liggghts_seconds
 
-__all__ = ["make_initial_state", "run_hcs", "segment_steps", "state_sums", "velocity_sums"]
+__all__ = ["make_initial_state", "run_hcs", "segment_samples", "state_sums", "velocity_sums"]
 
 
 def velocity_sums(v):
-    """The sums in.hcs reduces inside LIGGGHTS (columns 2-7 of :data:`MOMENT_COLUMNS`), for velocities (N, d)."""
+    """What in.hcs reduces from the velocities (N, d) inside LIGGGHTS: the fastest particle's speed
+    and the sums of :data:`SUM_COLUMNS`."""
     v = np.pad(v, ((0, 0), (0, 3 - v.shape[1])))
     v2 = np.sum(v * v, axis=1)
     sums = [*v.sum(axis=0), v2.sum(), (v2**2).sum(), (v2**3).sum()]
-    return {name: float(value) for name, value in zip(MOMENT_COLUMNS[1:7], sums, strict=True)}
+    return {"speed_max": float(np.sqrt(v2.max())), **{k: float(x) for k, x in zip(SUM_COLUMNS, sums, strict=True)}}
 
 
 def state_sums(positions, velocities, box):
@@ -54,12 +55,12 @@ def make_initial_state(setup: CaseSetup, seed, data_path, summary_path):
     Path(summary_path).write_text(json.dumps(summary, indent=2))
 
 
-def segment_steps(setup: CaseSetup, minutes, tasks=1):
-    """Steps per run segment (one checkpoint each): about ``minutes`` of predicted run time, a whole
-    number of samples.  Predicted, not measured, so that a resumed run repeats the segments of an
-    uninterrupted one exactly."""
-    steps = minutes * 60 / liggghts_seconds(setup, tasks) * setup.steps
-    return setup.sample_every * max(1, min(setup.steps // setup.sample_every, round(steps / setup.sample_every)))
+def segment_samples(setup: CaseSetup, minutes, tasks=1):
+    """Samples per run segment (one checkpoint each): about ``minutes`` of run time predicted at the
+    fixed step (an upper bound with the adaptive one).  Predicted, not measured, so that a resumed run
+    repeats the segments of an uninterrupted one exactly."""
+    samples = minutes * 60 / liggghts_seconds(setup, tasks) * setup.samples
+    return max(1, min(setup.samples, round(samples)))
 
 
 def run_hcs(
@@ -76,7 +77,7 @@ def run_hcs(
     progress_interval=PROGRESS_INTERVAL,
     checkpoint_minutes=5.0,
 ):
-    """Run the input ``script`` (in.hcs) in segments of :func:`segment_steps`, each ending with a
+    """Run the input ``script`` (in.hcs) in segments of :func:`segment_samples`, each ending with a
     checkpoint (:mod:`checkpoint`), continuing from the last intact checkpoint of a killed run.
 
     moments.txt and the log are moved into place only when the run finished and its moments.txt
@@ -89,37 +90,40 @@ def run_hcs(
         **contact_variables(setup.material, setup.dimension, setup.epsilon),
         "dt": setup.dt,
         "sample_every": setup.sample_every,
+        "adaptive": int(setup.adaptive),
+        "speed_max0": initial["speed_max"],
         "skin": 0.1 * setup.material.diameter,
         "vtk_every": int(vtk_every),
     }
-    per_segment = segment_steps(setup, checkpoint_minutes, tasks)
+    per_segment = segment_samples(setup, checkpoint_minutes, tasks)
     script = Path(script)
     inputs = [script.parent / name for name in INPUT_FILES[script.name]]
-    key = fingerprint(*inputs, Path(data_path), variables, setup.steps, per_segment, tasks)
+    key = fingerprint(*inputs, Path(data_path), variables, setup.samples, per_segment, tasks)
     folder = CheckpointFolder(moments_path.parent / "checkpoint", key, " ".join(MOMENT_COLUMNS), log)
     progress = Progress(setup, log, progress_interval)
     for stale in moments_path.parent.glob("run_*"):  # scratch folders of killed runs of earlier versions
         shutil.rmtree(stale, ignore_errors=True)
     with folder.owned():
         resumed = folder.resume()
-        step = resumed.step if resumed else 0
-        while step < setup.steps:
-            n = min(per_segment, setup.steps - step)
+        done = resumed.sample if resumed else 0
+        while done < setup.samples:
+            n = min(per_segment, setup.samples - done)
             work = folder.folder / "segment"
             shutil.rmtree(work, ignore_errors=True)
             work.mkdir()
-            if step:
-                shutil.copy(folder.folder / f"restart.{step}", work / "state.restart")
+            if done:
+                shutil.copy(folder.folder / f"restart.{done}", work / "state.restart")
             else:
                 shutil.copy(data_path, work / "initial.data")
-            run_liggghts(script, {**variables, "steps": n, "resume": int(step > 0)}, work, mpi, tasks, log, progress)
-            rows = read_segment(work / "moments.txt", step, n, setup.sample_every)
+            segment = {**variables, "first": done + 1, "last": done + n, "resume": int(done > 0)}
+            run_liggghts(script, segment, work, mpi, tasks, log, progress)
+            rows = read_segment(work / "moments.txt", done + 1, n)
             if vtk_every and (work / "post").exists():
                 (folder.folder / "vtk").mkdir(exist_ok=True)
                 for dump in (work / "post").iterdir():
                     os.replace(dump, folder.folder / "vtk" / dump.name)
-            folder.commit(step + n, work / "state.restart", rows, (work / "log.liggghts").read_text())
-            step += n
+            folder.commit(done + n, work / "state.restart", rows, (work / "log.liggghts").read_text())
+            done += n
         text = folder.log_file.read_text()
         wall, steps, atoms, procs = loop_timing(text)
         if atoms != setup.particles:
@@ -137,7 +141,8 @@ def run_hcs(
         "steps": steps,
         "atoms": atoms,
         "procs": procs,
-        "segments": -(-setup.steps // per_segment),
-        "resumed_at_step": resumed.step if resumed else 0,
+        "steps_fixed_dt": setup.steps,
+        "segments": -(-setup.samples // per_segment),
+        "resumed_at_sample": resumed.sample if resumed else 0,
         "particle_steps_per_s": atoms * steps / wall if wall > 0 else float("nan"),
     }

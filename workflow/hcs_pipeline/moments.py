@@ -16,6 +16,8 @@ from .homogeneity import signals
 __all__ = [
     "MomentError",
     "MOMENT_COLUMNS",
+    "SUM_COLUMNS",
+    "steps_per_sample",
     "read_moments",
     "read_segment",
     "timeseries",
@@ -35,7 +37,10 @@ TEMPERATURE_RISE_TOLERANCE = 1e-3
 #: The columns of moments.txt, as in.hcs prints them (its fix print title; tests/test_moments.py
 #: checks in.hcs against this tuple).
 MOMENT_COLUMNS = (
+    "sample",
     "step",
+    "dt",
+    "speed_max",
     "sum_vx",
     "sum_vy",
     "sum_vz",
@@ -46,7 +51,11 @@ MOMENT_COLUMNS = (
     "shear_modes",
     "density_modes",
 )
-_BYTES_PER_LINE = 250  # a moments.txt line is at most 10 numbers of 25 characters
+#: The columns of the sums over particles (cooling.velocity_sums computes them for a state).
+SUM_COLUMNS = MOMENT_COLUMNS[4:10]
+_BYTES_PER_LINE = 325  # a moments.txt line is at most 13 numbers of 25 characters
+#: Relative rounding allowed in the time-grid checks: LIGGGHTS prints 15 significant digits.
+_PRINTED = 1e-12
 
 
 class MomentError(RuntimeError):
@@ -57,27 +66,21 @@ def _fail(path, line, check, detail):
     raise MomentError(f"{path}, line {line}: {check}: {detail}")
 
 
-def _rows(path, start, steps, sample_every):
-    """The numbers of a moments file covering steps ``start`` (excluded) to ``start + steps``: size,
-    header, row count, columns, finite numbers and the step sequence checked."""
-    expected = steps // sample_every
+def _rows(path, first, samples):
+    """The numbers of a moments file holding samples ``first`` .. ``first + samples - 1``: size, header,
+    row count, columns, finite numbers and the sample numbers checked."""
     if not path.is_file():
         raise MomentError(f"{path}: not a regular file (check: moments.txt exists)")
-    if path.stat().st_size > (expected + 1) * _BYTES_PER_LINE:
+    if path.stat().st_size > (samples + 1) * _BYTES_PER_LINE:
         raise MomentError(
-            f"{path}: {path.stat().st_size} bytes, more than {expected + 1} lines can hold (check: file size)"
+            f"{path}: {path.stat().st_size} bytes, more than {samples + 1} lines can hold (check: file size)"
         )
     lines = path.read_text(errors="replace").splitlines()
     if not lines or lines[0].split() != list(MOMENT_COLUMNS):
         _fail(path, 1, "header", f"expected {' '.join(MOMENT_COLUMNS)!r}, got {(lines or [''])[0]!r}")
-    if len(lines) - 1 != expected:
-        _fail(
-            path,
-            len(lines),
-            "number of samples",
-            f"{len(lines) - 1} rows, expected {expected} "
-            f"({steps} steps sampled every {sample_every}); a killed run or a full disk",
-        )
+    if len(lines) - 1 != samples:
+        found = f"{len(lines) - 1} rows, expected {samples}; a killed run or a full disk"
+        _fail(path, len(lines), "number of samples", found)
     rows = []
     for number, line in enumerate(lines[1:], start=2):
         fields = line.split()
@@ -89,17 +92,43 @@ def _rows(path, start, steps, sample_every):
             _fail(path, number, "numbers", f"not a number in {line!r}")
         if not all(math.isfinite(v) for v in values):
             _fail(path, number, "finite values", line)
-        if values[0] != start + (number - 1) * sample_every:
-            _fail(path, number, "steps", f"step {values[0]:g}, expected {start + (number - 1) * sample_every}")
+        if values[0] != first + number - 2:
+            _fail(path, number, "samples", f"sample {values[0]:g}, expected {first + number - 2}")
         rows.append(values)
     return rows
 
 
-def read_segment(path, start, steps, sample_every):
-    """The data lines of the moments.txt of one run segment (steps ``start`` + 1 to ``start + steps``),
-    verified as :func:`read_moments` verifies a whole run's rows."""
-    _rows(Path(path), start, steps, sample_every)
+def read_segment(path, first, samples):
+    """The data lines of the moments.txt of one run segment (samples ``first`` .. ``first + samples - 1``),
+    verified as :func:`read_moments` verifies a whole run's rows (but for the time grid, which needs
+    the samples before)."""
+    _rows(Path(path), first, samples)
     return "".join(Path(path).read_text().splitlines(keepends=True)[1:])
+
+
+def steps_per_sample(setup, speed_max, speed_max0):
+    """The steps in.hcs takes for a sample that starts with the fastest particle at ``speed_max``
+    (``speed_max0`` at t = 0): the same rule as in.hcs, sample_every (v_max / v_max(0))^(1/5) rounded up."""
+    if not setup.adaptive:
+        return np.full(np.shape(speed_max), setup.sample_every)
+    return np.ceil(setup.sample_every * (np.asarray(speed_max) / speed_max0) ** 0.2 - 1e-6)
+
+
+def _check_time_grid(path, df, setup, initial):
+    """Every sample spans sample_time exactly, in the number of steps the rule gives (within the
+    printed digits: the rule is evaluated at both ends of the printed speed's rounding interval)."""
+    steps = np.diff(df["step"].to_numpy(), prepend=0)
+    before = np.concatenate([[initial["speed_max"]], df["speed_max"].to_numpy()[:-1]])
+    low = steps_per_sample(setup, before * (1 - _PRINTED), initial["speed_max"])
+    high = steps_per_sample(setup, before * (1 + _PRINTED), initial["speed_max"])
+    bad = (steps < low) | (steps > high) | (steps < 1)
+    if bad.any():
+        i = int(np.argmax(bad))
+        _fail(path, i + 2, "steps", f"{steps[i]:g} steps in sample {i + 1}, the time-step rule gives {high[i]:g}")
+    span = steps * df["dt"].to_numpy() / setup.sample_time - 1
+    if np.max(np.abs(span)) > _PRINTED * 1e3:
+        i = int(np.argmax(np.abs(span)))
+        _fail(path, i + 2, "time grid", f"sample {i + 1} spans {span[i]:+.3g} (relative) more than sample_every * dt")
 
 
 def read_moments(path, setup, initial):
@@ -107,14 +136,15 @@ def read_moments(path, setup, initial):
 
     Checks, each failure naming the file, the line and the check: a regular file of plausible size
     (a write to a full disk or to /dev/full leaves a short file or none); the header is the column
-    contract :data:`MOMENT_COLUMNS`; exactly ``setup.steps / setup.sample_every`` rows whose steps
-    run from ``sample_every`` to ``steps`` in steps of ``sample_every``; every value finite; the
-    total momentum within :data:`MOMENTUM_TOLERANCE`; T never above T0 by more than
-    :data:`TEMPERATURE_RISE_TOLERANCE`.  ``initial``: the t = 0 sums (initial.json).
+    contract :data:`MOMENT_COLUMNS`; exactly ``setup.samples`` rows numbered from 1; every value
+    finite; each sample made of the steps the time-step rule gives (:func:`steps_per_sample`, from
+    the fastest particle at the sample before) that add up to the sample time; the total momentum
+    within :data:`MOMENTUM_TOLERANCE`; T never above T0 by more than :data:`TEMPERATURE_RISE_TOLERANCE`.
+    ``initial``: the t = 0 sums (initial.json).
     """
     path = Path(path)
-    rows = _rows(path, 0, setup.steps, setup.sample_every)
-    df = pd.DataFrame(rows, columns=list(MOMENT_COLUMNS))
+    df = pd.DataFrame(_rows(path, 1, setup.samples), columns=list(MOMENT_COLUMNS))
+    _check_time_grid(path, df, setup, initial)
     N, m = setup.particles, setup.material.mass
     drift = np.linalg.norm(df[["sum_vx", "sum_vy", "sum_vz"]].to_numpy(), axis=1) / (N * math.sqrt(2 * setup.T0 / m))
     if np.max(drift) > MOMENTUM_TOLERANCE:
@@ -133,9 +163,9 @@ def timeseries(moments, initial, setup):
 
     ``moments``: DataFrame of :func:`read_moments` (verified); ``initial``: dict of the t = 0 sums.
     """
-    first = pd.DataFrame([{**{k: initial[k] for k in MOMENT_COLUMNS if k in initial}, "step": 0, "n_contact": 0}])
-    df = pd.concat([first, moments], ignore_index=True)
-    values = df[list(MOMENT_COLUMNS[1:7])].to_numpy(dtype=float)
+    first = {**{k: initial[k] for k in MOMENT_COLUMNS if k in initial}, "sample": 0, "step": 0, "n_contact": 0}
+    df = pd.concat([pd.DataFrame([first]), moments], ignore_index=True)
+    values = df[list(SUM_COLUMNS)].to_numpy(dtype=float)
     N, m, dim = setup.particles, setup.material.mass, setup.dimension
     mean_v2 = values[:, 3] / N
     v_T2 = 2 / dim * mean_v2  # v_T^2 = 2T/m with T = m <v^2> / d
@@ -144,8 +174,8 @@ def timeseries(moments, initial, setup):
     )
     return pd.DataFrame(
         {
-            "t": df["step"].to_numpy() * setup.dt,
-            "t_over_tauc0": df["step"].to_numpy() * setup.dt / setup.tauc0,
+            "t": df["sample"].to_numpy() * setup.sample_time,
+            "t_over_tauc0": df["sample"].to_numpy() * setup.sample_time / setup.tauc0,
             "T_over_T0": m * mean_v2 / dim / setup.T0,
             "a2": sonine_coefficient(2, x_moments, dim),
             "a3": sonine_coefficient(3, x_moments, dim),

@@ -55,7 +55,8 @@ def git_commit(folder):
 
 
 def run_statistics(stats_paths, benchmark_paths):
-    """One row per run: LIGGGHTS loop time, Snakemake job time, overhead, particle-steps per second."""
+    """One row per run: steps (and the share the adaptive step saved), LIGGGHTS loop time, Snakemake job
+    time, overhead, particle-steps per second."""
     rows = []
     for stats_path, bench_path in zip(stats_paths, benchmark_paths, strict=True):
         stats = json.loads(Path(stats_path).read_text())
@@ -66,6 +67,8 @@ def run_statistics(stats_paths, benchmark_paths):
                 "seed": stats["seed"],
                 "atoms": stats["atoms"],
                 "steps": stats["steps"],
+                "steps_fixed_dt": stats["steps_fixed_dt"],  # at the time step of t = 0
+                "steps_saved": 1 - stats["steps"] / stats["steps_fixed_dt"],  # by the adaptive time step
                 "ranks": stats["procs"],
                 "liggghts_s": stats["wall_s"],
                 "job_s": job_s,
@@ -92,8 +95,9 @@ def case_table(config, ensembles):
                 "N": setup.particles,
                 "seeds": len(case["seeds"]),
                 "t_max [tau_c(0)]": case["t_max"],
-                "dt [s]": setup.dt,
-                "steps": setup.steps,
+                "dt(0) [s]": setup.dt,
+                "steps at dt(0)": setup.steps,
+                "adaptive dt": setup.adaptive,
                 "eps(v_T(0))": setup.initial_restitution,
                 "collision / free time": setup.collision_to_free_time,
                 "contact fraction": ensemble["contact_fraction"].mean(),
@@ -391,12 +395,15 @@ def build_report(
         _table(errata_table()),
     ]
     totals = runs[["liggghts_s", "job_s"]].sum()
+    fixed = runs["steps_fixed_dt"].sum()
     parts += [
         "<h2>Provenance and performance</h2>",
         f"<p>{len(runs)} LIGGGHTS runs; LIGGGHTS loop time {totals['liggghts_s']:.1f} s in total, Snakemake job "
         f"time {totals['job_s']:.1f} s: the pipeline's own overhead in these jobs is "
         f"{totals['job_s'] - totals['liggghts_s']:.1f} s "
-        f"({100 * (totals['job_s'] / totals['liggghts_s'] - 1):.0f}% of the LIGGGHTS time).</p>",
+        f"({100 * (totals['job_s'] / totals['liggghts_s'] - 1):.0f}% of the LIGGGHTS time). The adaptive time "
+        f"step took {runs['steps'].sum():.4g} steps, {100 * (1 - runs['steps'].sum() / fixed):.1f}% fewer than "
+        f"the time step of t = 0 would have ({fixed:.4g}).</p>",
         _table(runs),
         "<h3>Configuration</h3>",
         f"<pre>{html.escape(yaml.safe_dump(config, sort_keys=False))}</pre></body></html>",

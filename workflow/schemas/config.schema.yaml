@@ -84,6 +84,10 @@ properties:
     maximum: 10000
     default: 50
     description: "n_dt: dt = t_col(g_max)/n_dt; the material's Rayleigh guard may need more (checked)"
+  adaptive_time_step:
+    type: boolean
+    default: true
+    description: "re-choose dt before each sample from the fastest particle (in.hcs); false: dt of t = 0 throughout"
   g_max_over_thermal_speed:
     type: number
     minimum: 1

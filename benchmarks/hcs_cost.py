@@ -1,0 +1,126 @@
+"""What a cooling run costs, and what the adaptive time step saves: one case, one seed, run three ways
+side by side, in rotating order, for several rounds.
+
+    python benchmarks/hcs_cost.py DIR [--case delta01] [--rounds 3] [--configfile config/config.yaml]
+
+- ``bare``: LIGGGHTS alone on in.hcs, with the -var arguments the rule passes, at the fixed time step
+  (``liggghts_command``; no Python around it);
+- ``fixed``: the pipeline's rule run_hcs through Snakemake (``--forcerun run_hcs``), with
+  ``adaptive_time_step: false``;
+- ``adaptive``: the same rule with the adaptive time step (the default).
+
+DIR becomes a Snakemake working directory holding the one case; the initial state is made by the
+pipeline once.  Printed: each run's wall time (the whole process), steps and particle-steps per second
+of LIGGGHTS's loop; then the ratios fixed/bare (the rule's overhead) and adaptive/fixed (time and
+steps), each the median over the rounds of the ratio within a round.
+"""
+
+import argparse
+import json
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path[:0] = [str(ROOT), str(ROOT / "workflow")]
+
+from hcs_pipeline.config import case_setup  # noqa: E402
+from hcs_pipeline.contact import contact_variables  # noqa: E402
+from hcs_pipeline.liggghts import liggghts_command, loop_timing  # noqa: E402
+from hcs_pipeline.validation import validate_config  # noqa: E402
+
+MODES = ("bare", "fixed", "adaptive")
+
+
+def _snakemake(folder, config, *args):
+    path = folder / f"config_{config['adaptive_time_step']}.yaml"
+    path.write_text(yaml.safe_dump(config))
+    cmd = [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "-d", str(folder)]
+    cmd += ["--configfile", str(path), "--cores", "1", "--quiet", *args]
+    subprocess.run(cmd, check=True, capture_output=True, text=True)
+
+
+def prepare(folder, configfile, name):
+    """The config of the one case, both ways, and its initial state (seed 1)."""
+    config = yaml.safe_load(Path(configfile).read_text())
+    config["cases"] = [{**next(c for c in config["cases"] if c["name"] == name), "seeds": [1]}]
+    folder.mkdir(parents=True, exist_ok=True)
+    configs = {}
+    for adaptive in (False, True):
+        configs[adaptive] = {**config, "adaptive_time_step": adaptive}
+    _snakemake(folder, configs[True], f"results/hcs/{name}/seed1/initial.json")
+    return configs
+
+
+def run_bare(folder, config, name):
+    """in.hcs by hand: the fixed time step, all samples in one segment."""
+    checked = json.loads(json.dumps(config))
+    validate_config(checked)
+    setup = case_setup(checked, checked["cases"][0])
+    seed = folder / f"results/hcs/{name}/seed1"
+    work = folder / "bare"
+    work.mkdir(exist_ok=True)
+    (work / "initial.data").write_bytes((seed / "initial.data").read_bytes())
+    initial = json.loads((seed / "initial.json").read_text())
+    variables = {
+        **contact_variables(setup.material, setup.dimension, setup.epsilon),
+        "dt": setup.dt,
+        "sample_every": setup.sample_every,
+        "adaptive": 0,
+        "speed_max0": initial["speed_max"],
+        "skin": 0.1 * setup.material.diameter,
+        "first": 1,
+        "last": setup.samples,
+    }
+    argv = liggghts_command(ROOT / "liggghts_inputs/in.hcs", {"inputs": ROOT / "liggghts_inputs", **variables})
+    subprocess.run(argv, cwd=work, check=True, capture_output=True)
+    wall, steps, atoms, _ = loop_timing((work / "log.liggghts").read_text())
+    return steps, atoms * steps / wall
+
+
+def run_rule(folder, config, name):
+    _snakemake(folder, config, "--forcerun", "run_hcs", f"results/hcs/{name}/seed1/moments.txt")
+    stats = json.loads((folder / f"results/hcs/{name}/seed1/run.json").read_text())
+    return stats["steps"], stats["particle_steps_per_s"]
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("folder", type=Path)
+    parser.add_argument("--case", default="delta01")
+    parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--configfile", default=str(ROOT / "config/config.yaml"))
+    args = parser.parse_args(argv)
+    configs = prepare(args.folder, args.configfile, args.case)
+    runners = {
+        "bare": lambda: run_bare(args.folder, configs[False], args.case),
+        "fixed": lambda: run_rule(args.folder, configs[False], args.case),
+        "adaptive": lambda: run_rule(args.folder, configs[True], args.case),
+    }
+    results = {mode: [] for mode in MODES}
+    for r in range(args.rounds):
+        for mode in MODES[r % 3 :] + MODES[: r % 3]:  # rotating order: no mode always runs first
+            start = time.perf_counter()
+            steps, rate = runners[mode]()
+            wall = time.perf_counter() - start
+            results[mode].append((wall, steps, rate))
+            print(f"round {r + 1} {mode:>8}: {wall:7.2f} s, {steps} steps, {rate:.3g} particle-steps/s", flush=True)
+
+    def median_ratio(a, b, i=0):
+        return statistics.median(x[i] / y[i] for x, y in zip(results[a], results[b], strict=True))
+
+    print(f"case {args.case}, {args.rounds} rounds; medians of the ratios within a round:")
+    print(f"  rule (fixed dt) / bare LIGGGHTS, wall time: {median_ratio('fixed', 'bare'):.3f}")
+    print(f"  adaptive / fixed dt, wall time:             {median_ratio('adaptive', 'fixed'):.3f}")
+    print(f"  adaptive / fixed dt, steps:                 {median_ratio('adaptive', 'fixed', 1):.3f}")
+    for mode in MODES:
+        wall, rate = (statistics.median(x[i] for x in results[mode]) for i in (0, 2))
+        print(f"  {mode:>8}: median {wall:.2f} s, {rate:.3g} particle-steps/s")
+
+
+if __name__ == "__main__":
+    main()
