@@ -40,7 +40,7 @@ def _snakemake(folder, config, *args):
     path = folder / f"config_{config['adaptive_time_step']}.yaml"
     path.write_text(yaml.safe_dump(config))
     cmd = [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "-d", str(folder)]
-    cmd += ["--configfile", str(path), "--cores", "1", "--quiet", *args]
+    cmd += ["--configfile", str(path), "--cores", "1", *args, "--quiet", "all"]
     subprocess.run(cmd, check=True, capture_output=True, text=True)
 
 
@@ -53,6 +53,7 @@ def prepare(folder, configfile, name):
     for adaptive in (False, True):
         configs[adaptive] = {**config, "adaptive_time_step": adaptive}
     _snakemake(folder, configs[True], f"results/hcs/{name}/seed1/initial.json")
+    _snakemake(folder, configs[True], f"results/hcs/{name}/seed1/moments.txt")  # a warm-up
     return configs
 
 
@@ -83,7 +84,7 @@ def run_bare(folder, config, name):
 
 
 def run_rule(folder, config, name):
-    _snakemake(folder, config, "--forcerun", "run_hcs", f"results/hcs/{name}/seed1/moments.txt")
+    _snakemake(folder, config, f"results/hcs/{name}/seed1/moments.txt", "--forcerun", "run_hcs")  # targets first
     stats = json.loads((folder / f"results/hcs/{name}/seed1/run.json").read_text())
     return stats["steps"], stats["particle_steps_per_s"]
 

@@ -41,7 +41,9 @@ def main(argv=None):
     validate_config(config)  # the family members too
     targets = [f"results/hcs/{c['name']}/seed{c['seeds'][0]}/timeseries.csv" for c in config["cases"]]
     cmd = [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "-d", str(args.folder)]
-    subprocess.run([*cmd, "--configfile", str(path), "--cores", str(args.cores), "--quiet", *targets], check=True)
+    subprocess.run(
+        [*cmd, "--configfile", str(path), "--cores", str(args.cores), *targets, "--quiet", "all"], check=True
+    )
     rows = []
     for case, target in zip(config["cases"], targets, strict=True):
         run = yaml.safe_load((args.folder / target).with_name("run.json").read_text())

@@ -1,12 +1,14 @@
 """Configuration: schema (types, ranges, defaults) and the cross-field checks, each bad input named."""
 
 import copy
+import dataclasses
 
 import pytest
 import yaml
 from snakemake.utils import validate
 
-from hcs_pipeline.config import CASE_KEYS, ConfigError, case_settings, case_setup
+from hcs_pipeline.config import CASE_KEYS, RUN_KEYS, ConfigError, case_settings, case_setup, run_settings
+from hcs_pipeline.moments import steps_per_sample
 from hcs_pipeline.validation import SCHEMA, check_config
 
 from paths import ROOT
@@ -120,8 +122,17 @@ def test_case_setup_reads_only_the_case_keys():
             self.read.add(key)
             return super().__getitem__(key)
 
+        def get(self, key, default=None):
+            self.read.add(key)
+            return super().get(key, default)
+
     config = valid_config()
     recorder = Recorder(config)
     full = case_setup(recorder, config["cases"][0])
-    assert recorder.read <= set(CASE_KEYS)
-    assert case_setup(case_settings(config, config["cases"][0]), config["cases"][0]) == full
+    assert recorder.read == set(CASE_KEYS) | set(RUN_KEYS)
+    assert case_setup(run_settings(config, config["cases"][0]), config["cases"][0]) == full
+    # without the run keys (rules that neither run nor verify LIGGGHTS) the time-step rule is unknown
+    partial = case_setup(case_settings(config, config["cases"][0]), config["cases"][0])
+    assert partial == dataclasses.replace(full, adaptive=None)
+    with pytest.raises(ValueError, match="adaptive_time_step not given"):
+        steps_per_sample(partial, 1.0, 1.0)

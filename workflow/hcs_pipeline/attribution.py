@@ -18,12 +18,17 @@ fractions of the paper's T/T0 (so "14 % off" and "12 points" read directly); for
 differences.  Standard errors: DEM and DSMC errors over independent seeds, combined in quadrature
 (theory curves have none); the DSMC runs of the two laws share seeds, so the residual's error is
 conservative.
+
+A case that is the base of a family (extrapolation.py) has (iv) split further, from the family's fit
+y = y0 + b_x x + b_phi phi at the same times: the soft contact's share b_x x and the density's share
+b_phi phi at the case's settings, what is left in the hard-sphere dilute limit (y0 - DSMC_exact), and
+the base's own departure from the fitted plane; the four add up to (iv).
 """
 
 import numpy as np
 import pandas as pd
 
-__all__ = ["attribution", "attribution_times", "PARTS", "summary_sentence"]
+__all__ = ["attribution", "attribution_times", "PARTS", "FAMILY_PARTS", "summary_sentence"]
 
 #: Column stem and meaning of each part, in the order (i)-(iv).
 PARTS = {
@@ -33,6 +38,14 @@ PARTS = {
     "beyond_boltzmann": "effects beyond the Boltzmann-Enskog equation (finite collision time, density, "
     "correlations, finite N)",
 }
+#: The parts of (iv) a family measures: column stem and meaning (from extrapolation.csv).
+FAMILY_PARTS = {
+    "beyond_stiffness": "the soft contact (collision time / free time)",
+    "beyond_density": "the density beyond Enskog",
+    "beyond_limit": "what remains in the hard-sphere, dilute limit",
+    "beyond_off_fit": "the base's departure from the family's fit",
+}
+_SHARES = {"beyond_stiffness": "collision_to_free_time", "beyond_density": "packing_fraction"}
 _FIXED_TIMES = (5.0, 10.0, 20.0)
 
 
@@ -45,8 +58,30 @@ def _at(df, column, times):
     return np.interp(times, df["t_over_tauc0"].to_numpy(), df[column].to_numpy())
 
 
-def attribution(case, ensemble, theory, dsmc_exact, dsmc_series, times=None):
-    """One row per time: every source's T/T0 and a2, the parts (i)-(iv) with errors, the residual."""
+def _family_parts(family, q, times, beyond):
+    """The parts of (iv) = ``beyond`` at ``times`` from a family's extrapolation rows: {stem: (value, error)};
+    an axis the family does not vary has no share (0 +- 0)."""
+    rows = family[family["quantity"] == q].sort_values("t_over_tauc0")
+
+    def at(column):
+        return np.interp(times, rows["t_over_tauc0"], rows[column])
+
+    parts = {}
+    for stem, axis in _SHARES.items():
+        if f"share_{axis}" in rows and rows[f"share_{axis}"].notna().all():
+            slope, slope_err, share = at(f"slope_{axis}"), at(f"slope_{axis}_err"), at(f"share_{axis}")
+            parts[stem] = (share, np.abs(share / np.where(slope == 0, 1, slope)) * slope_err)
+        else:
+            parts[stem] = (np.zeros_like(times), np.zeros_like(times))
+    parts["beyond_limit"] = (at("limit_minus_boltzmann"), at("limit_minus_boltzmann_err"))
+    off = beyond - sum(v for v, _ in parts.values())
+    parts["beyond_off_fit"] = (off, np.zeros_like(times))  # the fit's residual at the base: no error of its own
+    return parts
+
+
+def attribution(case, ensemble, theory, dsmc_exact, dsmc_series, times=None, family=None):
+    """One row per time: every source's T/T0 and a2, the parts (i)-(iv) with errors, the residual; with
+    ``family`` (the case's rows of extrapolation.csv) also the parts of (iv), :data:`FAMILY_PARTS`."""
     if times is None:
         times = attribution_times(min(ensemble["t_over_tauc0"].iloc[-1], dsmc_exact["t_over_tauc0"].iloc[-1]))
     times = np.asarray(times, dtype=float)
@@ -81,6 +116,10 @@ def attribution(case, ensemble, theory, dsmc_exact, dsmc_series, times=None):
         for name, (v, err) in parts.items():
             out[f"{q}_{name}"], out[f"{q}_{name}_err"] = v / scale, err / scale
         out[f"{q}_residual"], out[f"{q}_residual_err"] = residual / scale, np.hypot(de_err, ds_err) / scale
+        split = _family_parts(family, q, times, dem - de) if family is not None else {}
+        for name in FAMILY_PARTS:
+            v, err = split.get(name, (np.full_like(dem, np.nan), np.full_like(dem, np.nan)))
+            out[f"{q}_{name}"], out[f"{q}_{name}_err"] = v / scale, err / scale
     return pd.DataFrame(out)
 
 
@@ -107,6 +146,15 @@ def summary_sentence(row, delta):
         + ", ".join(f"{row[f'a2_{p}']:+.3f} from {p.replace('_', ' ')}" for p in PARTS)
         + "."
     )
+    if np.isfinite(row["T_over_T0_beyond_limit"]):
+        text += (
+            f" Of the {_pct(row['T_over_T0_beyond_boltzmann'])} points beyond Boltzmann, the case's family gives "
+            + "; ".join(
+                f"{_pct(row[f'T_over_T0_{p}'])} (+- {100 * row[f'T_over_T0_{p}_err']:.2g}) to {FAMILY_PARTS[p]}"
+                for p in FAMILY_PARTS
+            )
+            + "."
+        )
     contributions = [row[f"T_over_T0_{p}"] for p in PARTS]
     largest = max(abs(c) for c in contributions)
     if largest > 0 and abs(row["T_over_T0_total"]) < 0.5 * largest and min(contributions) < 0 < max(contributions):

@@ -31,6 +31,8 @@ __all__ = [
     "initial_temperature",
     "CASE_KEYS",
     "case_settings",
+    "run_settings",
+    "RUN_KEYS",
 ]
 
 #: The global settings a case depends on: :func:`case_setup` reads these (and the case) and nothing else.
@@ -40,8 +42,9 @@ CASE_KEYS = (
     "g_max_over_thermal_speed",
     "steps_per_collision",
     "sampling_interval",
-    "adaptive_time_step",
 )
+#: The settings only the LIGGGHTS runs and their verification depend on as well (run_settings).
+RUN_KEYS = ("adaptive_time_step",)
 
 
 class ConfigError(ValueError):
@@ -80,7 +83,7 @@ class CaseSetup:
     a2_initial: float
     dimension: int = 3  # 2: spheres confined to a plane (quasi-2D)
     epsilon: float | None = None  # constant restitution (the control gas); None: viscoelastic
-    adaptive: bool = True  # dt follows the cooling (in.hcs); False: dt throughout
+    adaptive: bool | None = None  # dt follows the cooling (in.hcs); False: dt throughout; None: not given
 
     @property
     def samples(self):
@@ -138,7 +141,7 @@ def case_setup(config, case):
         case.get("a2_initial", 0.0),
         dim,
         case.get("epsilon"),
-        config["adaptive_time_step"],
+        config.get("adaptive_time_step"),  # only in the configs of rules that run LIGGGHTS (run_settings)
     )
 
 
@@ -146,6 +149,11 @@ def case_settings(config, case):
     """What one case depends on: :data:`CASE_KEYS` and the case itself (a rule's params, so that changing
     any of it reruns the case; :func:`case_setup` accepts it in place of the whole config)."""
     return {**{key: config[key] for key in CASE_KEYS}, "case": case}
+
+
+def run_settings(config, case):
+    """What one LIGGGHTS run of ``case`` depends on: :func:`case_settings` and :data:`RUN_KEYS`."""
+    return {**case_settings(config, case), **{key: config[key] for key in RUN_KEYS}}
 
 
 def case_ensemble(path, config, case):

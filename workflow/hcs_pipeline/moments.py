@@ -109,6 +109,8 @@ def read_segment(path, first, samples):
 def steps_per_sample(setup, speed_max, speed_max0):
     """The steps in.hcs takes for a sample that starts with the fastest particle at ``speed_max``
     (``speed_max0`` at t = 0): the same rule as in.hcs, sample_every (v_max / v_max(0))^(1/5) rounded up."""
+    if setup.adaptive is None:
+        raise ValueError(f"case {setup.name}: adaptive_time_step not given (config.run_settings has it)")
     if not setup.adaptive:
         return np.full(np.shape(speed_max), setup.sample_every)
     return np.ceil(setup.sample_every * (np.asarray(speed_max) / speed_max0) ** 0.2 - 1e-6)

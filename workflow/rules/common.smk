@@ -16,6 +16,7 @@ from snakemake.exceptions import WorkflowError
 from hcs_pipeline.boltzmann import DSMC_LAWS
 from hcs_pipeline.config import ConfigError, base_material, binary_material, binary_speeds, case_setup
 from hcs_pipeline.config import case_settings as settings_of_case
+from hcs_pipeline.config import run_settings as settings_of_run
 from hcs_pipeline.interrupts import forward_interrupt_to_jobs
 from hcs_pipeline.liggghts import INPUT_FILES
 from hcs_pipeline.validation import duplicate_keys, liggghts_bytes, preflight, runtime_minutes, validate_config
@@ -105,6 +106,11 @@ def seeds_of(case):
 def case_settings(wildcards):
     """Params entry: the configuration one case depends on (hcs_pipeline.config.case_settings)."""
     return settings_of_case(config, CASES[wildcards.case])
+
+
+def run_settings(wildcards):
+    """Params entry of the rules that run LIGGGHTS or verify its output (hcs_pipeline.config.run_settings)."""
+    return settings_of_run(config, CASES[wildcards.case])
 
 
 def runs_of(pattern):

@@ -22,7 +22,7 @@ rule run_hcs:
         log="results/hcs/{case}/seed{seed}/log.liggghts",
         stats="results/hcs/{case}/seed{seed}/run.json",
     params:
-        settings=case_settings,
+        settings=run_settings,
         vtk_every=config["vtk_every"],
         checkpoint_minutes=config["checkpoint_minutes"],
     threads: config["mpi_ranks"]
@@ -48,7 +48,7 @@ rule extract_moments:
     output:
         "results/hcs/{case}/seed{seed}/timeseries.csv",
     params:
-        settings=case_settings,
+        settings=run_settings,
     conda:
         "../envs/pipeline.yaml"
     log:
