@@ -10,19 +10,24 @@ side by side, in rotating order, for several rounds.
 - ``adaptive``: the same rule with the adaptive time step (the default).
 
 DIR becomes a Snakemake working directory holding the one case; the initial state is made by the
-pipeline once.  Printed: each run's wall time (the whole process), steps and particle-steps per second
-of LIGGGHTS's loop; then the ratios fixed/bare (the rule's overhead) and adaptive/fixed (time and
-steps), each the median over the rounds of the ratio within a round.
+pipeline once.  Printed per run: the wall time of the whole command (for a rule, the snakemake
+process: start-up, DAG, the job), of the rule's job (Snakemake's benchmark of run_hcs) and of
+LIGGGHTS's loop; the steps and the particle-steps per second of the loop.  Then, each the median over
+the rounds of the ratio within a round: the rule's job over bare LIGGGHTS (the rule's overhead per
+run), the whole snakemake command over bare LIGGGHTS (with the once-per-command start-up), the job
+over its own loop, and adaptive over fixed (time and steps).
 """
 
 import argparse
 import json
+import math
 import statistics
 import subprocess
 import sys
 import time
 from pathlib import Path
 
+import pandas as pd
 import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -79,14 +84,15 @@ def run_bare(folder, config, name):
     }
     argv = liggghts_command(ROOT / "liggghts_inputs/in.hcs", {"inputs": ROOT / "liggghts_inputs", **variables})
     subprocess.run(argv, cwd=work, check=True, capture_output=True)
-    wall, steps, atoms, _ = loop_timing((work / "log.liggghts").read_text())
-    return steps, atoms * steps / wall
+    loop, steps, atoms, _ = loop_timing((work / "log.liggghts").read_text())
+    return steps, atoms * steps / loop, math.nan, loop
 
 
 def run_rule(folder, config, name):
     _snakemake(folder, config, f"results/hcs/{name}/seed1/moments.txt", "--forcerun", "run_hcs")  # targets first
     stats = json.loads((folder / f"results/hcs/{name}/seed1/run.json").read_text())
-    return stats["steps"], stats["particle_steps_per_s"]
+    job = pd.read_csv(folder / f"results/benchmarks/run_hcs/{name}_seed1.tsv", sep="\t")["s"].iloc[0]
+    return stats["steps"], stats["particle_steps_per_s"], float(job), stats["wall_s"]
 
 
 def main(argv=None):
@@ -106,17 +112,26 @@ def main(argv=None):
     for r in range(args.rounds):
         for mode in MODES[r % 3 :] + MODES[: r % 3]:  # rotating order: no mode always runs first
             start = time.perf_counter()
-            steps, rate = runners[mode]()
+            steps, rate, job, loop = runners[mode]()
             wall = time.perf_counter() - start
-            results[mode].append((wall, steps, rate))
-            print(f"round {r + 1} {mode:>8}: {wall:7.2f} s, {steps} steps, {rate:.3g} particle-steps/s", flush=True)
+            results[mode].append((wall, steps, rate, job, loop))
+            print(
+                f"round {r + 1} {mode:>8}: {wall:6.2f} s the command, {job:6.2f} s the job, {loop:6.2f} s LIGGGHTS's "
+                f"loop; {steps} steps, {rate:.3g} particle-steps/s",
+                flush=True,
+            )
 
-    def median_ratio(a, b, i=0):
-        return statistics.median(x[i] / y[i] for x, y in zip(results[a], results[b], strict=True))
+    def median_ratio(a, b, i=0, j=None):
+        """Median over the rounds of field i of mode a over field j (default i) of mode b."""
+        j = i if j is None else j
+        return statistics.median(x[i] / y[j] for x, y in zip(results[a], results[b], strict=True))
 
     print(f"case {args.case}, {args.rounds} rounds; medians of the ratios within a round:")
-    print(f"  rule (fixed dt) / bare LIGGGHTS, wall time: {median_ratio('fixed', 'bare'):.3f}")
-    print(f"  adaptive / fixed dt, wall time:             {median_ratio('adaptive', 'fixed'):.3f}")
+    print(f"  rule's job (fixed dt) / bare LIGGGHTS:      {median_ratio('fixed', 'bare', 3, 0):.3f}")
+    print(f"  snakemake command (fixed dt) / bare:        {median_ratio('fixed', 'bare'):.3f}")
+    print(f"  rule's job / its LIGGGHTS loop (fixed dt):  {median_ratio('fixed', 'fixed', 3, 4):.3f}")
+    print(f"  adaptive / fixed dt, the job:               {median_ratio('adaptive', 'fixed', 3):.3f}")
+    print(f"  adaptive / fixed dt, LIGGGHTS's loop:       {median_ratio('adaptive', 'fixed', 4):.3f}")
     print(f"  adaptive / fixed dt, steps:                 {median_ratio('adaptive', 'fixed', 1):.3f}")
     for mode in MODES:
         wall, rate = (statistics.median(x[i] for x in results[mode]) for i in (0, 2))

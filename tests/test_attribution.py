@@ -4,7 +4,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from hcs_pipeline.attribution import PARTS, attribution, attribution_times, summary_sentence
+from hcs_pipeline.attribution import FAMILY_PARTS, PARTS, attribution, attribution_times, summary_sentence
 from hcs_pipeline.compare import compare, with_dsmc
 
 S = np.linspace(0.0, 30.0, 121)
@@ -83,3 +83,42 @@ def test_dsmc_rows_in_the_comparison_use_the_combined_error():
     late = rows[(rows.variant == "dsmc_exact") & (rows.window == "late")].iloc[0]
     numerical = rows[(rows.variant == "numerical") & (rows.window == "late")].iloc[0]
     assert late["T_max_z"] == pytest.approx(numerical["T_max_z"] / np.sqrt(2), rel=1e-9)
+
+
+def _family(times, quantity_rows):
+    """extrapolation.csv rows of a family varying the stiffness only: {quantity: (limit - DSMC, share, slope)}."""
+    rows = []
+    for q, (limit_minus, share, slope) in quantity_rows.items():
+        for t in times:
+            rows.append(
+                {
+                    "t_over_tauc0": t,
+                    "quantity": q,
+                    "limit_minus_boltzmann": limit_minus,
+                    "limit_minus_boltzmann_err": 0.001,
+                    "share_collision_to_free_time": share,
+                    "slope_collision_to_free_time": slope,
+                    "slope_collision_to_free_time_err": abs(slope) / 4,
+                }  # fmt: skip
+            )
+    return pd.DataFrame(rows)
+
+
+def test_a_family_splits_the_part_beyond_boltzmann():
+    theory = _theory(paper=(1.00, 0.10), series=(0.90, 0.00), exact=(0.88, -0.01))
+    dsmc_series, dsmc_exact = _curve(0.91, 0.005, 0.001), _curve(0.89, -0.005, 0.001)
+    dem = _curve(0.87, -0.006, 0.002, n_seeds=4)
+    times = [5.0, 10.0, 20.0, 30.0]
+    family = _family(times, {"T_over_T0": (0.004, -0.006, -0.6), "a2": (0.002, -0.001, -0.1)})
+    table = attribution("c", dem, theory, dsmc_exact, dsmc_series, family=family)
+    row = table[table.t_over_tauc0 == 20].iloc[0]
+    paper_T = 1.0 / (1 + 2) ** 2
+    assert row["T_over_T0_beyond_stiffness"] == pytest.approx(-0.006 / paper_T)
+    assert row["T_over_T0_beyond_stiffness_err"] == pytest.approx(0.006 / 4 / paper_T)
+    assert row["T_over_T0_beyond_density"] == 0  # the family does not vary the density
+    assert row["T_over_T0_beyond_limit"] == pytest.approx(0.004 / paper_T)
+    parts = sum(row[f"a2_{p}"] for p in FAMILY_PARTS)
+    assert parts == pytest.approx(row["a2_beyond_boltzmann"]) and row["a2_beyond_off_fit"] == pytest.approx(-0.002)
+    assert "the case's family gives" in summary_sentence(row, 0.1)
+    plain = attribution("c", dem, theory, dsmc_exact, dsmc_series).iloc[0]
+    assert np.isnan(plain["T_over_T0_beyond_limit"]) and "family" not in summary_sentence(plain, 0.1)

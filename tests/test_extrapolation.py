@@ -5,6 +5,7 @@ import pandas as pd
 import pytest
 import yaml
 
+from hcs_pipeline.attribution import FAMILY_PARTS
 from hcs_pipeline.config import case_setup
 from hcs_pipeline.extrapolation import expand_families, extrapolate, fit_family, values_at
 from hcs_pipeline.validation import ConfigError, validate_config
@@ -100,8 +101,14 @@ def test_a_family_runs_end_to_end_and_its_limit_is_the_refit_intercept(tmp_path)
     assert T["limit"] == pytest.approx(intercepts.mean(), rel=1e-9)
     assert T["limit_err"] == pytest.approx(intercepts.std(ddof=1) / np.sqrt(2), rel=1e-6)
     assert table["homogeneous"].all()  # 200 particles, 3 tau_c(0): no mode grows
+    # the attribution of the family's base splits DEM - DSMC into the family's parts
+    split = pd.read_csv(tmp_path / "results/hcs/attribution.csv").set_index("case").loc["tiny"]
+    parts = sum(split[f"T_over_T0_{p}"] for p in FAMILY_PARTS)
+    assert parts == pytest.approx(split["T_over_T0_beyond_boltzmann"], rel=1e-9)
+    assert split["T_over_T0_beyond_limit"] * split["T_over_T0_paper"] == pytest.approx(T["limit_minus_boltzmann"])
     report = (tmp_path / "results/report/index.html").read_text()
     assert "DEM in the hard-sphere, dilute limit" in report and 'alt="extrapolation.png"' in report
+    assert "The part beyond Boltzmann, split by the families" in report
 
 
 def test_the_report_quotes_the_last_time_at_which_every_member_was_homogeneous():

@@ -18,7 +18,10 @@ from .moments import MOMENT_COLUMNS, SUM_COLUMNS, read_moments, read_segment
 from .progress import PROGRESS_INTERVAL, Progress
 from .validation import liggghts_seconds
 
-__all__ = ["make_initial_state", "run_hcs", "segment_samples", "state_sums", "velocity_sums"]
+__all__ = ["make_initial_state", "run_hcs", "segment_samples", "state_sums", "velocity_sums", "SUMMARY_FORMAT"]
+
+#: Version of initial.json's keys: raise it when make_initial_state writes other keys (2: speed_max).
+SUMMARY_FORMAT = 2
 
 
 def velocity_sums(v):

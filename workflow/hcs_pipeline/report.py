@@ -15,7 +15,7 @@ import theory
 from theory.coefficients import label, table
 from theory.printed import compare_with_print
 
-from .attribution import PARTS, summary_sentence
+from .attribution import FAMILY_PARTS, PARTS, summary_sentence
 from .binary import RESTITUTION_TOLERANCE
 from .compare import A2_Z_LIMIT, T_Z_LIMIT
 from .config import case_setup
@@ -206,6 +206,22 @@ def attribution_section(attribution, deltas, figures):
         "<p>The whole table is <code>results/hcs/attribution.csv</code>; here the main columns:</p>",
         _table(shown, "{:.3g}"),
     ]
+    split = attribution[attribution["T_over_T0_beyond_limit"].notna()]
+    if len(split):
+        stems = ["beyond_boltzmann", *FAMILY_PARTS]
+        parts += [
+            "<h3>The part beyond Boltzmann, split by the families</h3>",
+            "<p>For the base case of each family: (iv) = the soft contact's share + the density's share + what "
+            "remains in the hard-sphere, dilute limit (the extrapolated DEM minus DSMC) + the base's departure "
+            "from the family's fit. Same units as above.</p>",
+            _table(
+                split[
+                    ["case", "t_over_tauc0"]
+                    + [f"{q}_{s}{e}" for q in ("T_over_T0", "a2") for s in stems for e in ("", "_err")]
+                ],
+                "{:.3g}",
+            ),  # fmt: skip
+        ]
     for case, fig in figures.items():
         parts += [f"<h3>{html.escape(case)}: DEM, DSMC and every theory</h3>", _img(fig)]
     return parts

@@ -4,6 +4,7 @@ rule make_initial_state:
         summary="results/hcs/{case}/seed{seed}/initial.json",
     params:
         settings=case_settings,
+        summary_format=SUMMARY_FORMAT,  # a new format remakes the summaries of older checkouts
     conda:
         "../envs/pipeline.yaml"
     log:
@@ -149,11 +150,13 @@ rule attribute_differences:
         theories=expand("results/hcs/{case}/theory.csv", case=VISCOELASTIC_CASES),
         dsmc_exact=expand("results/hcs/{case}/dsmc_exact.csv", case=VISCOELASTIC_CASES),
         dsmc_series=expand("results/hcs/{case}/dsmc_series.csv", case=VISCOELASTIC_CASES),
+        families=expand("results/hcs/{family}/extrapolation.csv", family=FAMILIES),
     output:
         report("results/hcs/attribution.csv", caption="../report/attribution.rst", category="Comparison"),
     params:
         config=config,
         cases=VISCOELASTIC_CASES,
+        families=list(FAMILIES),
     conda:
         "../envs/pipeline.yaml"
     log:
