@@ -417,9 +417,14 @@ def build_report(
         f"<p>{len(runs)} LIGGGHTS runs; LIGGGHTS loop time {totals['liggghts_s']:.1f} s in total, Snakemake job "
         f"time {totals['job_s']:.1f} s: the pipeline's own overhead in these jobs is "
         f"{totals['job_s'] - totals['liggghts_s']:.1f} s "
-        f"({100 * (totals['job_s'] / totals['liggghts_s'] - 1):.0f}% of the LIGGGHTS time). The adaptive time "
-        f"step took {runs['steps'].sum():.4g} steps, {100 * (1 - runs['steps'].sum() / fixed):.1f}% fewer than "
-        f"the time step of t = 0 would have ({fixed:.4g}).</p>",
+        f"({100 * (totals['job_s'] / totals['liggghts_s'] - 1):.0f}% of the LIGGGHTS time). "
+        + (
+            f"The adaptive time step took {runs['steps'].sum():.4g} steps, "
+            f"{100 * (1 - runs['steps'].sum() / fixed):.1f}% fewer than the time step of t = 0 would have "
+            f"({fixed:.4g}).</p>"
+            if config["adaptive_time_step"]
+            else f"The time step was fixed (adaptive_time_step: false): {fixed:.4g} steps.</p>"
+        ),
         _table(runs),
         "<h3>Configuration</h3>",
         f"<pre>{html.escape(yaml.safe_dump(config, sort_keys=False))}</pre></body></html>",
