@@ -10,6 +10,7 @@ followed the thermal speed exactly.
 """
 
 import argparse
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -46,7 +47,7 @@ def main(argv=None):
     )
     rows = []
     for case, target in zip(config["cases"], targets, strict=True):
-        run = yaml.safe_load((args.folder / target).with_name("run.json").read_text())
+        run = json.loads((args.folder / target).with_name("run.json").read_text())
         T = pd.read_csv(args.folder / target)["T_over_T0"].to_numpy()[1:]
         rows.append(
             {
