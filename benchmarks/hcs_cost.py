@@ -34,7 +34,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT), str(ROOT / "workflow")]
 
 from hcs_pipeline.config import case_setup  # noqa: E402
-from hcs_pipeline.contact import contact_variables  # noqa: E402
+from hcs_pipeline.cooling import run_variables  # noqa: E402
 from hcs_pipeline.liggghts import liggghts_command, loop_timing  # noqa: E402
 from hcs_pipeline.validation import validate_config  # noqa: E402
 
@@ -72,16 +72,7 @@ def run_bare(folder, config, name):
     work.mkdir(exist_ok=True)
     (work / "initial.data").write_bytes((seed / "initial.data").read_bytes())
     initial = json.loads((seed / "initial.json").read_text())
-    variables = {
-        **contact_variables(setup.material, setup.dimension, setup.epsilon),
-        "dt": setup.dt,
-        "sample_every": setup.sample_every,
-        "adaptive": 0,
-        "speed_max0": initial["speed_max"],
-        "skin": 0.1 * setup.material.diameter,
-        "first": 1,
-        "last": setup.samples,
-    }
+    variables = {**run_variables(setup, initial), "adaptive": 0, "first": 1, "last": setup.samples}
     argv = liggghts_command(ROOT / "liggghts_inputs/in.hcs", {"inputs": ROOT / "liggghts_inputs", **variables})
     subprocess.run(argv, cwd=work, check=True, capture_output=True)
     loop, steps, atoms, _ = loop_timing((work / "log.liggghts").read_text())

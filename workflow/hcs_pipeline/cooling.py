@@ -18,7 +18,15 @@ from .moments import MOMENT_COLUMNS, SUM_COLUMNS, read_moments, read_segment
 from .progress import PROGRESS_INTERVAL, Progress
 from .validation import liggghts_seconds
 
-__all__ = ["make_initial_state", "run_hcs", "segment_samples", "state_sums", "velocity_sums", "SUMMARY_FORMAT"]
+__all__ = [
+    "make_initial_state",
+    "run_hcs",
+    "run_variables",
+    "segment_samples",
+    "state_sums",
+    "velocity_sums",
+    "SUMMARY_FORMAT",
+]
 
 #: Version of initial.json's keys: raise it when make_initial_state writes other keys (2: speed_max).
 SUMMARY_FORMAT = 2
@@ -66,6 +74,20 @@ def segment_samples(setup: CaseSetup, minutes, tasks=1):
     return max(1, min(setup.samples, round(samples)))
 
 
+def run_variables(setup: CaseSetup, initial, vtk_every=0):
+    """The -var values of in.hcs for a run of ``setup`` from the state ``initial`` (initial.json) sums,
+    but for the segment's own (first, last, resume)."""
+    return {
+        **contact_variables(setup.material, setup.dimension, setup.epsilon),
+        "dt": setup.dt,
+        "sample_every": setup.sample_every,
+        "adaptive": int(setup.adaptive),
+        "speed_max0": initial["speed_max"],
+        "skin": 0.1 * setup.material.diameter,
+        "vtk_every": int(vtk_every),
+    }
+
+
 def run_hcs(
     script,
     setup: CaseSetup,
@@ -89,15 +111,7 @@ def run_hcs(
     """
     moments_path, log_path = Path(moments_path), Path(log_path)
     log = log if log is not None else io.StringIO()
-    variables = {
-        **contact_variables(setup.material, setup.dimension, setup.epsilon),
-        "dt": setup.dt,
-        "sample_every": setup.sample_every,
-        "adaptive": int(setup.adaptive),
-        "speed_max0": initial["speed_max"],
-        "skin": 0.1 * setup.material.diameter,
-        "vtk_every": int(vtk_every),
-    }
+    variables = run_variables(setup, initial, vtk_every)
     per_segment = segment_samples(setup, checkpoint_minutes, tasks)
     script = Path(script)
     inputs = [script.parent / name for name in INPUT_FILES[script.name]]
