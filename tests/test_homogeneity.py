@@ -48,6 +48,8 @@ def test_the_comparison_leaves_out_what_follows_an_instability():
                 "a2": k + 0 * t,
                 "a3": 0 * t,
                 "contact_fraction": 0 * t,
+                "contact_energy_fraction": 0 * t,
+                "T_total_over_T0": 1 / (1 + 0.1 * t) + k / 10,
                 "shear_signal": np.where(t > 6.5, 20.0, 1.0) + k,
                 "density_signal": 1 + 0 * t,
             }

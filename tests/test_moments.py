@@ -36,7 +36,8 @@ def _sums(v, setup):
 def _moments_frame(v_list, setup):
     rows = []
     for i, v in enumerate(v_list, start=1):
-        rows.append({"sample": i, "step": i * setup.sample_every, **_sums(v, setup), "n_contact": 3})
+        contacts = {"n_contact": 3, "contact_pairs": 2, "overlap_moment": 1e-13 * i, "overlaps_beyond": 0}
+        rows.append({"sample": i, "step": i * setup.sample_every, **_sums(v, setup), **contacts})
     return pd.DataFrame(rows)
 
 
@@ -56,6 +57,11 @@ def test_timeseries_temperature_and_a2():
     assert ts["a2"].iloc[1] == pytest.approx(ts["a2"].iloc[0], rel=1e-10)
     assert ts["t_over_tauc0"].iloc[1] == pytest.approx(setup.sample_every * setup.dt / setup.tauc0)
     assert ts["contact_fraction"].iloc[1] == pytest.approx(3 / setup.particles)
+    # the elastic energy (2/5) rho_H sum xi^{5/2} over the kinetic energy, none at t = 0
+    kinetic = setup.material.mass * np.sum(v1 * v1) / 2
+    share = 0.4 * setup.material.rho_hertz * 1e-13 / kinetic
+    assert ts["contact_energy_fraction"].tolist()[:2] == [0, pytest.approx(share, rel=1e-12)]
+    assert ts["T_total_over_T0"].iloc[1] == pytest.approx(ts["T_over_T0"].iloc[1] * (1 + share), rel=1e-12)
 
 
 def test_ensemble_mean_and_standard_error():
@@ -69,6 +75,8 @@ def test_ensemble_mean_and_standard_error():
                 "a2": k * grid,
                 "a3": 0 * grid,
                 "contact_fraction": 0 * grid,
+                "contact_energy_fraction": 0 * grid,
+                "T_total_over_T0": 1 - k * grid,
                 "shear_signal": 1 + k * grid,
                 "density_signal": 1 - k * grid,
             }

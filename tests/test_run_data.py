@@ -46,6 +46,7 @@ def run(tmp_path):
         steps = int(steps_per_sample(setup, before["speed_max"], initial["speed_max"]))
         step += steps
         s.update(sample=k, step=step, dt=setup.sample_time / steps, n_contact=2)
+        s.update(contact_pairs=1, overlap_moment=1e-14, overlaps_beyond=0)
         lines.append(" ".join(repr(s[c]) for c in MOMENT_COLUMNS))
         before = s
     moments = tmp_path / "moments.txt"
@@ -91,7 +92,7 @@ MOMENT_CORRUPTIONS = {
     "inf value": (lambda ls: _set_field(ls, 3, "sum_v2", "inf"), "line 4: finite values"),
     "text in a number": (lambda ls: _set_field(ls, 1, "sum_vx", "1.2.3"), "line 2: numbers"),
     "truncated line": (lambda ls: [*ls[:-1], " ".join(ls[-1].split()[:5])], "line 5: columns: 5 fields"),
-    "extra column": (lambda ls: [*ls[:-1], ls[-1] + " 7"], "line 5: columns: 14 fields, expected 13"),
+    "extra column": (lambda ls: [*ls[:-1], ls[-1] + " 7"], "line 5: columns: 17 fields, expected 16"),
     "lines swapped": (lambda ls: [ls[0], ls[2], ls[1], *ls[3:]], "line 2: samples"),
     "a sample skipped": (lambda ls: _set_field(ls, 4, "sample", "7"), "line 5: samples"),
     "steps missing": (lambda ls: _set_field(ls, 4, "step", "1"), "line 5: steps"),
@@ -99,6 +100,9 @@ MOMENT_CORRUPTIONS = {
     "time step off the grid": (lambda ls: _scale_field(ls, 2, "dt", 1.001), "line 3: time grid"),
     "momentum drift": (lambda ls: _set_field(ls, 2, "sum_vy", "1.0"), "line 3: momentum"),
     "temperature rise": (lambda ls: _set_field(ls, 1, "sum_v2", "1e9"), "line 2: cooling"),
+    "an overlap beyond the histogram": (lambda ls: _set_field(ls, 3, "overlaps_beyond", "1"), "line 4: overlaps"),
+    "contacts without pairs": (lambda ls: _set_field(ls, 2, "contact_pairs", "0"), "line 3: contacts"),
+    "negative overlap moment": (lambda ls: _set_field(ls, 4, "overlap_moment", "-1e-14"), "line 5: contacts"),
 }
 
 

@@ -5,6 +5,7 @@ import json
 import subprocess
 import sys
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -30,6 +31,10 @@ def test_tiny_workflow_outputs(tiny_run):
     assert ts["T_over_T0"].iloc[0] == pytest.approx(1.0) and ts["T_over_T0"].iloc[-1] < 0.95
     ens = pd.read_csv(results / "hcs/tiny/ensemble.csv")
     assert {"T_over_T0_err", "a2_err", "n_seeds"} <= set(ens.columns) and (ens["n_seeds"] == 2).all()
+    # a contact holds at most about its pair's kinetic energy: the elastic share stays below the contact fraction
+    share = ens["contact_energy_fraction"].iloc[1:].mean()
+    assert 0 < share < ens["contact_fraction"].iloc[1:].mean()
+    assert (ens["T_total_over_T0"] >= ens["T_over_T0"]).all()
     theory = pd.read_csv(results / "hcs/tiny/theory.csv")
     assert len(theory) == len(ens)
     comparison = pd.read_csv(results / "hcs/comparison.csv")
@@ -53,6 +58,8 @@ def test_tiny_workflow_outputs(tiny_run):
     assert "<script src=" not in html and "<link " not in html and 'src="http' not in html
     assert "particle_steps_per_s" in html and "LIGGGHTS-PUBLIC 3.8.0" in html
     assert "Why theory and simulation differ" in html and "points from the delta&#x27; expansion" in html
+    at_end = 100 * np.interp(3.0, ens["t_over_tauc0"], ens["contact_energy_fraction"])  # its only time: t_max
+    assert "Energy in contacts" in html and f"between {at_end:.3g} % and {at_end:.3g} %" in html
     stats = json.loads((results / "hcs/tiny/seed1/run.json").read_text())
     assert stats["particle_steps_per_s"] > 0
 

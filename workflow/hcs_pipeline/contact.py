@@ -18,6 +18,8 @@ __all__ = [
     "liggghts_density",
     "dimension_variables",
     "contact_variables",
+    "elastic_energy",
+    "head_on_overlap",
     "MIN_STEPS_PER_COLLISION",
     "RAYLEIGH_FRACTION",
     "HERTZ_FRACTION",
@@ -63,6 +65,22 @@ def time_step(material: Material, g_max, steps_per_collision=50):
             f"steps_per_collision (n_dt) must be a number >= {MIN_STEPS_PER_COLLISION}, got {steps_per_collision!r}"
         )
     return hertz_contact_time(g_max, material) / steps_per_collision
+
+
+def head_on_overlap(material: Material, g):
+    """Largest overlap of an elastic head-on impact at speed ``g`` [m]: (5 M* g^2 / (4 rho_H))^(2/5),
+    where the impact's kinetic energy M* g^2 / 2 is all in :func:`elastic_energy`."""
+    return (1.25 * material.effective_mass * g**2 / material.rho_hertz) ** 0.4
+
+
+def elastic_energy(material: Material, overlap_moment):
+    """Elastic energy of contacts whose overlaps xi give ``overlap_moment`` = sum xi^{5/2} [J].
+
+    Both contact models have the elastic force rho_H xi^{3/2} (hertz/stiffness: kn sqrt(R*) xi^{3/2};
+    model hertz: (4/3) Y* sqrt(R*) xi^{3/2}, the same for equal spheres), whose potential is
+    (2/5) rho_H xi^{5/2}.
+    """
+    return 0.4 * material.rho_hertz * overlap_moment
 
 
 def rayleigh_time(material: Material):

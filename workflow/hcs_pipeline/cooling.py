@@ -10,7 +10,7 @@ import numpy as np
 
 from .checkpoint import CheckpointFolder, fingerprint
 from .config import CaseSetup
-from .contact import contact_variables, liggghts_density
+from .contact import contact_variables, head_on_overlap, liggghts_density
 from .homogeneity import mode_sums
 from .initial_state import a2_standard_error, random_positions, sample_sonine, velocities, write_data_file
 from .liggghts import INPUT_FILES, loop_timing, run_liggghts
@@ -28,6 +28,10 @@ __all__ = [
     "SUMMARY_FORMAT",
 ]
 
+#: in.hcs histograms the overlaps of a sample up to the head-on overlap at this multiple of the fastest
+#: speed at the sample's start, v_max.  An impact in the sample is at most 2 v_max, or (1 + sqrt 2) v_max
+#: after a collision sped one particle up (to at most sqrt 2 v_max); 4 v_max needs several such speed-ups.
+OVERLAP_RANGE_SPEEDS = 4.0
 #: Version of initial.json's keys: raise it when make_initial_state writes other keys (2: speed_max).
 SUMMARY_FORMAT = 2
 
@@ -83,6 +87,7 @@ def run_variables(setup: CaseSetup, initial, vtk_every=0):
         "sample_every": setup.sample_every,
         "adaptive": int(setup.adaptive),
         "speed_max0": initial["speed_max"],
+        "overlap_max0": head_on_overlap(setup.material, OVERLAP_RANGE_SPEEDS * initial["speed_max"]),
         "skin": 0.1 * setup.material.diameter,
         "vtk_every": int(vtk_every),
     }

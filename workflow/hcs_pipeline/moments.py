@@ -11,6 +11,7 @@ import pandas as pd
 
 from theory.sonine import sonine_coefficient
 
+from .contact import elastic_energy
 from .homogeneity import signals
 
 __all__ = [
@@ -50,10 +51,13 @@ MOMENT_COLUMNS = (
     "n_contact",
     "shear_modes",
     "density_modes",
+    "contact_pairs",
+    "overlap_moment",
+    "overlaps_beyond",
 )
 #: The columns of the sums over particles (cooling.velocity_sums computes them for a state).
 SUM_COLUMNS = MOMENT_COLUMNS[4:10]
-_BYTES_PER_LINE = 325  # a moments.txt line is at most 13 numbers of 25 characters
+_BYTES_PER_LINE = 400  # a moments.txt line is at most 16 numbers of 25 characters
 #: Relative rounding allowed in the time-grid checks: LIGGGHTS prints 15 significant digits.
 _PRINTED = 1e-12
 
@@ -141,7 +145,9 @@ def read_moments(path, setup, initial):
     contract :data:`MOMENT_COLUMNS`; exactly ``setup.samples`` rows numbered from 1; every value
     finite; each sample made of the steps the time-step rule gives (:func:`steps_per_sample`, from
     the fastest particle at the sample before) that add up to the sample time; the total momentum
-    within :data:`MOMENTUM_TOLERANCE`; T never above T0 by more than :data:`TEMPERATURE_RISE_TOLERANCE`.
+    within :data:`MOMENTUM_TOLERANCE`; T never above T0 by more than :data:`TEMPERATURE_RISE_TOLERANCE`;
+    every overlap inside the histogram's range, and as many contact pairs in the histogram as the
+    particles in contact need (two independent reductions of the same sample's contacts).
     ``initial``: the t = 0 sums (initial.json).
     """
     path = Path(path)
@@ -156,21 +162,34 @@ def read_moments(path, setup, initial):
     if np.max(rise) > TEMPERATURE_RISE_TOLERANCE:
         i = int(np.argmax(rise))
         _fail(path, i + 2, "cooling", f"T rose {rise[i]:.3g} above T0 (> {TEMPERATURE_RISE_TOLERANCE})")
+    beyond = df["overlaps_beyond"].to_numpy() > 0
+    if beyond.any():
+        i = int(np.argmax(beyond))
+        _fail(path, i + 2, "overlaps", f"{df['overlaps_beyond'].iloc[i]:g} beyond the histogram's range")
+    unpaired = (2 * df["contact_pairs"] < df["n_contact"]).to_numpy() | (df["overlap_moment"] < 0).to_numpy()
+    if unpaired.any():
+        i = int(np.argmax(unpaired))
+        row = df.iloc[i]
+        detail = f"{row['n_contact']:g} particles in contact, {row['contact_pairs']:g} pairs in the histogram"
+        _fail(path, i + 2, "contacts", f"{detail}, overlap moment {row['overlap_moment']:g}")
     return df
 
 
 def timeseries(moments, initial, setup):
-    """Per-run table: t, t_over_tauc0, T_over_T0, a2, a3, contact_fraction, shear_signal, density_signal
-    (homogeneity.signals).
+    """Per-run table: t, t_over_tauc0, T_over_T0, a2, a3, contact_fraction, contact_energy_fraction
+    (elastic energy in contacts / kinetic energy), T_total_over_T0 (T of the kinetic plus elastic
+    energy), shear_signal, density_signal (homogeneity.signals).
 
     ``moments``: DataFrame of :func:`read_moments` (verified); ``initial``: dict of the t = 0 sums.
     """
-    first = {**{k: initial[k] for k in MOMENT_COLUMNS if k in initial}, "sample": 0, "step": 0, "n_contact": 0}
+    no_contacts = {"n_contact": 0, "contact_pairs": 0, "overlap_moment": 0}  # initial states do not overlap
+    first = {**{k: initial[k] for k in MOMENT_COLUMNS if k in initial}, "sample": 0, "step": 0, **no_contacts}
     df = pd.concat([pd.DataFrame([first]), moments], ignore_index=True)
     values = df[list(SUM_COLUMNS)].to_numpy(dtype=float)
     N, m, dim = setup.particles, setup.material.mass, setup.dimension
     mean_v2 = values[:, 3] / N
     v_T2 = 2 / dim * mean_v2  # v_T^2 = 2T/m with T = m <v^2> / d
+    contact_energy = elastic_energy(setup.material, df["overlap_moment"].to_numpy()) / (m * values[:, 3] / 2)
     x_moments = np.stack(
         [np.ones(len(df)), mean_v2 / v_T2, values[:, 4] / N / v_T2**2, values[:, 5] / N / v_T2**3], axis=1
     )
@@ -182,6 +201,8 @@ def timeseries(moments, initial, setup):
             "a2": sonine_coefficient(2, x_moments, dim),
             "a3": sonine_coefficient(3, x_moments, dim),
             "contact_fraction": df["n_contact"].to_numpy() / N,
+            "contact_energy_fraction": contact_energy,
+            "T_total_over_T0": m * mean_v2 / dim / setup.T0 * (1 + contact_energy),
             **dict(
                 zip(
                     ("shear_signal", "density_signal"),
@@ -194,8 +215,9 @@ def timeseries(moments, initial, setup):
 
 
 _SIGNALS = ("shear_signal", "density_signal")
-_TIMESERIES_COLUMNS = ("t", "t_over_tauc0", "T_over_T0", "a2", "a3", "contact_fraction", *_SIGNALS)
-_QUANTITIES = ("T_over_T0", "a2", "a3", "contact_fraction")
+_CONTACT_COLUMNS = ("contact_fraction", "contact_energy_fraction", "T_total_over_T0")
+_TIMESERIES_COLUMNS = ("t", "t_over_tauc0", "T_over_T0", "a2", "a3", *_CONTACT_COLUMNS, *_SIGNALS)
+_QUANTITIES = ("T_over_T0", "a2", "a3", *_CONTACT_COLUMNS)
 _ENSEMBLE_COLUMNS = (
     "t",
     "t_over_tauc0",
@@ -252,7 +274,8 @@ def read_ensemble(path, setup, n_seeds):
 def ensemble(runs):
     """Average per-seed timeseries (same time grid) with standard errors of the mean.
 
-    Columns: t, t_over_tauc0, then X and X_err for T_over_T0, a2, a3, contact_fraction; the largest
+    Columns: t, t_over_tauc0, then X and X_err for T_over_T0, a2, a3, contact_fraction,
+    contact_energy_fraction, T_total_over_T0; the largest
     shear_signal and density_signal over the seeds (X_max); n_seeds.  With one seed the errors are NaN.
     """
     grid = runs[0]["t_over_tauc0"].to_numpy()

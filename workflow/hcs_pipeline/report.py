@@ -15,7 +15,7 @@ import theory
 from theory.coefficients import label, table
 from theory.printed import compare_with_print
 
-from .attribution import FAMILY_PARTS, PARTS, summary_sentence
+from .attribution import FAMILY_PARTS, PARTS, attribution_times, summary_sentence
 from .binary import RESTITUTION_TOLERANCE
 from .compare import A2_Z_LIMIT, T_Z_LIMIT
 from .config import case_setup
@@ -26,6 +26,8 @@ __all__ = [
     "git_commit",
     "run_statistics",
     "case_table",
+    "contact_energy_table",
+    "contact_energy_section",
     "theory_table",
     "errata_table",
     "attribution_section",
@@ -110,6 +112,48 @@ def case_table(config, ensembles):
             }
         )
     return pd.DataFrame(rows)
+
+
+def contact_energy_table(config, ensembles):
+    """Per case, at the attribution times: T/T0 of the kinetic energy and of the kinetic plus the elastic
+    energy in contacts, and the elastic over the kinetic energy (seed means, standard errors)."""
+    rows = []
+    for case, ensemble in zip(config["cases"], ensembles, strict=True):
+        setup = case_setup(config, case)
+        grid = ensemble["t_over_tauc0"].to_numpy()
+        for t in attribution_times(case["t_max"]):
+            at = {c: float(np.interp(t, grid, ensemble[c].to_numpy())) for c in ensemble.columns}
+            rows.append(
+                {
+                    "case": setup.name,
+                    "t [tau_c(0)]": t,
+                    "collision / free time": setup.collision_to_free_time,
+                    "T/T0 kinetic": at["T_over_T0"],
+                    "T/T0 kinetic err": at["T_over_T0_err"],
+                    "T/T0 with contacts": at["T_total_over_T0"],
+                    "contact energy / kinetic [%]": 100 * at["contact_energy_fraction"],
+                    "contact energy / kinetic err [%]": 100 * at["contact_energy_fraction_err"],
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def contact_energy_section(table):
+    """'Energy in contacts': :func:`contact_energy_table` and the range of its shares."""
+    share = table["contact energy / kinetic [%]"]
+    top = table.loc[share.idxmax()]
+    return [
+        "<h2>Energy in contacts</h2>",
+        "<p>The measured T is kinetic. During a collision part of the energy sits in the elastic deformation, "
+        "(2/5) rho_H xi^{5/2} per contact of overlap xi; in.hcs reduces it inside LIGGGHTS from a 100-bin "
+        "histogram of the overlaps at the end of every sample. The hard-sphere theory has no such energy, so "
+        "the kinetic T/T0 is low by this share against the total. Here the share lies between "
+        f"{share.min():.3g} % and {share.max():.3g} % at the times below, largest in {html.escape(top['case'])} "
+        f"at t = {top['t [tau_c(0)]']:g} tau_c(0) ({top['contact energy / kinetic [%]']:.3g} &plusmn; "
+        f"{top['contact energy / kinetic err [%]']:.2g} %; collision / free time "
+        f"{top['collision / free time']:.3g}). 'T/T0 with contacts' counts it as thermal.</p>",
+        _table(table),
+    ]
 
 
 def homogeneity_warnings(cases):
@@ -328,6 +372,7 @@ def build_report(
     claims=None,
     extrapolation=None,
     extrapolation_figures=None,
+    contact_energy=None,
     tolerance=RESTITUTION_TOLERANCE,
 ):
     """HTML text of the report.  ``cases``: DataFrame with one row per case (set-up and measured
@@ -380,6 +425,8 @@ def build_report(
         parts += extrapolation_section(extrapolation, extrapolation_figures or {})
     if claims is not None:
         parts += claims_section(claims)
+    if contact_energy is not None:
+        parts += contact_energy_section(contact_energy)
     parts.append("<h2>T/T0 and a2 against time</h2>")
     for case, fig in figures.items():
         parts += [f"<h3>{html.escape(case)}</h3>", _img(fig)]

@@ -6,7 +6,14 @@ from pathlib import Path
 import pandas as pd
 
 from hcs_pipeline.config import case_ensemble
-from hcs_pipeline.report import build_report, case_table, git_commit, liggghts_version, run_statistics
+from hcs_pipeline.report import (
+    build_report,
+    case_table,
+    contact_energy_table,
+    git_commit,
+    liggghts_version,
+    run_statistics,
+)
 
 sys.stderr = open(snakemake.log[0], "w")
 config = snakemake.params.config
@@ -17,6 +24,7 @@ html_text = build_report(
     config=config,
     warnings=snakemake.params.warnings,
     cases=case_table(config, ensembles),
+    contact_energy=contact_energy_table(config, ensembles),
     comparison=pd.read_csv(inp.comparison),
     figures=dict(zip(names, inp.figures, strict=True)),
     restitution=pd.read_csv(inp.restitution),

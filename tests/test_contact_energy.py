@@ -1,0 +1,64 @@
+"""Energy in contacts: the overlap histogram that in.hcs reduces inside LIGGGHTS against the overlaps
+themselves, dumped from the same run at the end of every sample."""
+
+import io
+import json
+
+import numpy as np
+import pytest
+
+from hcs_pipeline.config import case_setup
+from hcs_pipeline.contact import elastic_energy, head_on_overlap
+from hcs_pipeline.cooling import OVERLAP_RANGE_SPEEDS, make_initial_state, run_variables
+from hcs_pipeline.liggghts import run_liggghts
+from hcs_pipeline.moments import read_moments, timeseries
+
+from paths import IN_HCS
+from test_config import valid_config
+
+BINS = 100  # in.hcs
+
+
+def test_head_on_overlap_stores_the_impact_energy():
+    material = case_setup(valid_config(), valid_config()["cases"][0]).material
+    g = 2.0
+    xi = head_on_overlap(material, g)
+    assert elastic_energy(material, xi**2.5) == pytest.approx(material.effective_mass * g**2 / 2, rel=1e-12)
+    assert head_on_overlap(material, 2 * g) == pytest.approx(xi * 2**0.8, rel=1e-12)
+
+
+def _dumped_overlaps(path):
+    lines = path.read_text().splitlines()
+    n = int(lines[lines.index("ITEM: NUMBER OF ENTRIES") + 1])
+    return np.array([float(x) for x in lines[len(lines) - n :]]) if n else np.zeros(0)
+
+
+@pytest.mark.liggghts
+def test_the_overlap_histogram_gives_the_elastic_energy_of_the_dumped_overlaps(tmp_path):
+    config = valid_config()
+    case = {**config["cases"][0], "particles": 500, "packing_fraction": 0.2, "t_max": 3}
+    setup = case_setup(config, case)
+    make_initial_state(setup, 5, tmp_path / "initial.data", tmp_path / "initial.json")
+    initial = json.loads((tmp_path / "initial.json").read_text())
+    variables = {**run_variables(setup, initial), "first": 1, "last": setup.samples, "resume": 0}
+    run_liggghts(IN_HCS, {**variables, "overlap_dumps": 1}, tmp_path, log=io.StringIO())
+    moments = read_moments(tmp_path / "moments.txt", setup, initial)
+
+    start_speed = np.concatenate([[initial["speed_max"]], moments["speed_max"].to_numpy()[:-1]])
+    exact, bound, pairs = [], [], []
+    for (_, row), v_max in zip(moments.iterrows(), start_speed, strict=True):
+        xi = _dumped_overlaps(tmp_path / f"overlaps_{int(row['step'])}.txt")
+        width = head_on_overlap(setup.material, OVERLAP_RANGE_SPEEDS * v_max) / BINS
+        assert row["contact_pairs"] == len(xi) and np.all(xi < BINS * width)
+        exact.append(np.sum(xi**2.5))
+        # each overlap is counted at its bin's centre, at most half a bin away
+        bound.append(np.sum(2.5 * width / 2 * (xi + width / 2) ** 1.5))
+        pairs.append(len(xi))
+    exact, bound = np.array(exact), np.array(bound)
+    assert sum(pairs) > 100  # the test has contacts to check
+    assert np.all(np.abs(moments["overlap_moment"] - exact) <= bound)
+    # over the run the bin errors average out: the energy in contacts is resolved to a percent
+    assert moments["overlap_moment"].sum() == pytest.approx(exact.sum(), rel=1e-2)
+    share = timeseries(moments, initial, setup)["contact_energy_fraction"].to_numpy()[1:]
+    exact_share = elastic_energy(setup.material, exact) / (setup.material.mass * moments["sum_v2"] / 2)
+    assert share.mean() == pytest.approx(exact_share.mean(), rel=1e-2)
