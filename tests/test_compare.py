@@ -4,7 +4,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from hcs_pipeline.compare import compare, predict
+from hcs_pipeline.compare import LIMIT_WINDOW, compare, compare_limit, predict
 from theory.hcs import VARIANTS
 
 
@@ -49,3 +49,20 @@ def test_windows_and_single_seed():
     early = df[df.window == "early"]
     assert (early["n_points"] == 20).all()  # 0 < t <= 5 on a grid of 0.25
     assert (early["verdict"] == "no error bars (one seed)").all()
+
+
+def test_the_extrapolated_limit_is_compared_at_the_fit_times_where_the_gas_was_homogeneous():
+    grid = np.linspace(0, 30, 61)
+    theory = pd.DataFrame({"t_over_tauc0": grid, "T_over_T0_haff": 1 / (1 + 0.1 * grid), "a2_haff": 0 * grid})
+    times = [5.0, 10.0, 20.0, 30.0]
+    rows = [
+        {"quantity": q, "t_over_tauc0": t, "limit": value, "limit_err": err, "homogeneous": t < 25}
+        for t in times
+        for q, value, err in (("T_over_T0", 1.02 / (1 + 0.1 * t), 0.002), ("a2", 0.01, 0.005))
+    ]
+    row = compare_limit("c", pd.DataFrame(rows), theory, 4).iloc[0]
+    assert row["window"] == LIMIT_WINDOW and row["n_points"] == 3 and row["t_to"] == 20.0
+    assert row["homogeneous_until"] == 30.0  # the first fit time with a member out of the homogeneous state
+    assert row["T_max_rel_dev"] == pytest.approx(0.02)
+    assert row["T_max_z"] == pytest.approx(0.02 / (1 + 0.1 * 5) / 0.002)  # largest at the earliest time
+    assert row["a2_rms_z"] == pytest.approx(2.0) and row["verdict"].startswith("deviates")

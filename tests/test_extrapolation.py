@@ -6,6 +6,7 @@ import pytest
 import yaml
 
 from hcs_pipeline.attribution import FAMILY_PARTS
+from hcs_pipeline.compare import LIMIT_WINDOW
 from hcs_pipeline.config import case_setup
 from hcs_pipeline.extrapolation import expand_families, extrapolate, fit_family, values_at
 from hcs_pipeline.validation import ConfigError, validate_config
@@ -15,10 +16,11 @@ from tiny_run import TINY, snakemake_run
 
 
 def test_a_family_expands_into_a_star_of_members_around_its_case():
-    case = {"name": "d", "delta": 0.1, "family": {"youngs_modulus": [4e9, 1.6e10], "packing_fraction": [0.1]}}
-    cases, families = expand_families([case, {"name": "other"}], 1e9)
-    assert families == {"d": ["d", "d-Y1", "d-Y2", "d-phi1"]}
-    assert [c["name"] for c in cases] == ["d", "d-Y1", "d-Y2", "d-phi1", "other"]
+    family = {"youngs_modulus": [4e9, 1.6e10], "packing_fraction": [0.1], "steps_per_collision": [100]}
+    cases, families = expand_families([{"name": "d", "delta": 0.1, "family": family}, {"name": "other"}], 1e9)
+    assert families == {"d": ["d", "d-Y1", "d-Y2", "d-phi1", "d-ndt1"]}
+    assert [c["name"] for c in cases] == ["d", "d-Y1", "d-Y2", "d-phi1", "d-ndt1", "other"]
+    assert cases[4] == {**cases[0], "name": "d-ndt1", "steps_per_collision": 100}
     assert cases[0]["youngs_modulus"] == 1e9 and "family" not in cases[0]
     assert cases[2]["youngs_modulus"] == 1.6e10 and cases[3] == {**cases[0], "name": "d-phi1", "packing_fraction": 0.1}
 
@@ -39,9 +41,8 @@ def test_a_member_too_stiff_for_the_time_step_guard_is_refused():
     # the Rayleigh guard's n_dt minimum grows as Y^(1/10): 13.54 at 1 GPa, 17.86 at 16 GPa
     config = {**valid_config(), "steps_per_collision": 14}
     config["cases"][0]["family"] = {"youngs_modulus": [1.6e10]}
-    with pytest.raises(
-        ConfigError, match=r"cases\[1\] \(a-Y1\): youngs_modulus = 16000000000.0 needs steps_per_collision >= 17.86"
-    ):
+    message = r"cases\[1\] \(a-Y1\): youngs_modulus = 16000000000.0: steps_per_collision = 14 is below the 17.86"
+    with pytest.raises(ConfigError, match=message):
         validate_config(config)
 
 
@@ -78,11 +79,20 @@ def test_extrapolation_rows_and_shares():
     assert T["base"] == pytest.approx(T["limit"] + T["share_collision_to_free_time"], rel=1e-9)
     assert T["limit_minus_boltzmann"] == pytest.approx(1e-3, abs=3e-4)  # the seeds' mean offset, and curvature
     assert values_at(runs["b"], [2.5])["a2"].shape == (3, 1)
+    # a member at another n_dt: its paired difference from the base, seed by seed
+    finer = [r.assign(T_over_T0=r["T_over_T0"] + 2e-4 + 1e-5 * s) for s, r in enumerate(runs["b"])]
+    table = extrapolate("b", ["b", "b-Y1"], {"collision_to_free_time": [0.01, 0.004]}, runs, [5.0], dsmc,
+                        timestep=(100, finer))  # fmt: skip
+    T = table.iloc[0]
+    assert T["timestep_member_n_dt"] == 100 and T["timestep_effect"] == pytest.approx(2.1e-4, rel=1e-9)
+    assert T["timestep_effect_err"] == pytest.approx(1e-5 / np.sqrt(3), rel=1e-6)
+    assert table.iloc[1]["timestep_effect"] == pytest.approx(0, abs=1e-15)  # a2 unchanged
 
 
 @pytest.mark.liggghts
 def test_a_family_runs_end_to_end_and_its_limit_is_the_refit_intercept(tmp_path):
-    family = {**TINY["cases"][0], "family": {"youngs_modulus": [4.0e9], "packing_fraction": [0.1]}}
+    members = {"youngs_modulus": [4.0e9], "packing_fraction": [0.1], "steps_per_collision": [100]}
+    family = {**TINY["cases"][0], "family": members}
     proc = snakemake_run(tmp_path, {**TINY, "cases": [family]})
     assert proc.returncode == 0, proc.stderr[-3000:]
     table = pd.read_csv(tmp_path / "results/hcs/extrapolation.csv")
@@ -91,16 +101,27 @@ def test_a_family_runs_end_to_end_and_its_limit_is_the_refit_intercept(tmp_path)
     config = yaml.safe_load((tmp_path / "config.yaml").read_text())
     validate_config(config)
     T = table[table["quantity"] == "T_over_T0"].iloc[0]
-    x, y = [], []
+    x, y = [], {}
     for case in config["cases"]:
         setup = case_setup(config, case)
-        x.append([1, setup.collision_to_free_time, setup.packing_fraction])
         runs = [pd.read_csv(tmp_path / f"results/hcs/{case['name']}/seed{s}/timeseries.csv") for s in case["seeds"]]
-        y.append([np.interp(T["t_over_tauc0"], r["t_over_tauc0"], r["T_over_T0"]) for r in runs])
-    intercepts = np.linalg.solve(np.array(x), np.array(y))[0]  # three members, three parameters
+        y[case["name"]] = np.array([np.interp(T["t_over_tauc0"], r["t_over_tauc0"], r["T_over_T0"]) for r in runs])
+        x.append([1, setup.collision_to_free_time, setup.packing_fraction])
+    fit = ["tiny", "tiny-Y1", "tiny-phi1"]  # the n_dt member is not in the fit
+    intercepts = np.linalg.solve(np.array(x[:3]), np.array([y[m] for m in fit]))[0]  # three parameters
     assert T["limit"] == pytest.approx(intercepts.mean(), rel=1e-9)
     assert T["limit_err"] == pytest.approx(intercepts.std(ddof=1) / np.sqrt(2), rel=1e-6)
     assert table["homogeneous"].all()  # 200 particles, 3 tau_c(0): no mode grows
+    # the n_dt = 100 member against the base, seed by seed from the same states
+    difference = y["tiny-ndt1"] - y["tiny"]
+    assert T["timestep_member_n_dt"] == 100 and T["timestep_effect"] == pytest.approx(difference.mean(), rel=1e-9)
+    assert T["timestep_effect_err"] == pytest.approx(difference.std(ddof=1) / np.sqrt(2), rel=1e-6)
+    # the comparison's limit window: the extrapolated T/T0 against DSMC in the combined standard error
+    comparison = pd.read_csv(tmp_path / "results/hcs/comparison.csv")
+    limit = comparison[(comparison["window"] == LIMIT_WINDOW) & (comparison["variant"] == "dsmc_exact")].iloc[0]
+    z = abs(T["limit_minus_boltzmann"]) / T["limit_minus_boltzmann_err"]
+    assert limit["case"] == "tiny" and limit["n_points"] == 1 and limit["T_max_z"] == pytest.approx(z, rel=1e-6)
+    assert set(comparison[comparison["window"] == LIMIT_WINDOW]["case"]) == {"tiny"}  # not the members
     # the attribution of the family's base splits DEM - DSMC into the family's parts
     split = pd.read_csv(tmp_path / "results/hcs/attribution.csv").set_index("case").loc["tiny"]
     parts = sum(split[f"T_over_T0_{p}"] for p in FAMILY_PARTS)
@@ -109,6 +130,7 @@ def test_a_family_runs_end_to_end_and_its_limit_is_the_refit_intercept(tmp_path)
     report = (tmp_path / "results/report/index.html").read_text()
     assert "DEM in the hard-sphere, dilute limit" in report and 'alt="extrapolation.png"' in report
     assert "The part beyond Boltzmann, split by the families" in report
+    assert "the member at n_dt = 100, from the same states, differs from the base" in report
 
 
 def test_the_report_quotes_the_last_time_at_which_every_member_was_homogeneous():

@@ -7,12 +7,14 @@ import pandas as pd
 
 from theory.hcs import CONSTANT_VARIANTS, VARIANTS, hcs_variants
 
-__all__ = ["predict", "with_dsmc", "compare", "T_Z_LIMIT", "A2_Z_LIMIT"]
+__all__ = ["predict", "with_dsmc", "compare", "compare_limit", "LIMIT_WINDOW", "T_Z_LIMIT", "A2_Z_LIMIT"]
 
 #: A theory "agrees" when its T/T0 stays within this many standard errors of the seed average ...
 T_Z_LIMIT = 3.0
 #: ... and the root-mean-square deviation of a2, in units of its standard error, stays below this.
 A2_Z_LIMIT = 2.0
+#: The window of the rows that compare a family's DEM extrapolated to the hard-sphere, dilute limit.
+LIMIT_WINDOW = "hard-sphere dilute limit"
 
 
 def predict(delta, t_over_tauc0, a2_0, dim=3):
@@ -50,10 +52,35 @@ def _verdict(t_rel, t_z, a2_z, n_seeds):
     return f"{head}: {t_text}; {a2_text}"
 
 
+def _statistics(row, variant, sim, theory, sel):
+    """``row`` with the deviation statistics and the verdict of ``variant`` at the points ``sel``.
+
+    ``sim``: t_over_tauc0, T_over_T0, a2 and their _err on the grid of ``theory``.  A variant with
+    standard errors of its own (DSMC) is compared in the combined error.
+    """
+    T_sim, T_th = sim["T_over_T0"].to_numpy()[sel], theory[f"T_over_T0_{variant}"].to_numpy()[sel]
+    a_sim, a_th = sim["a2"].to_numpy()[sel], theory[f"a2_{variant}"].to_numpy()[sel]
+    T_err, a_err = sim["T_over_T0_err"].to_numpy()[sel], sim["a2_err"].to_numpy()[sel]
+    if f"a2_err_{variant}" in theory:
+        T_err = np.hypot(T_err, theory[f"T_over_T0_err_{variant}"].to_numpy()[sel])
+        a_err = np.hypot(a_err, theory[f"a2_err_{variant}"].to_numpy()[sel])
+    t_rel = float(np.max(np.abs(T_sim / T_th - 1)))
+    t_z = float(np.max(np.abs(T_sim - T_th) / T_err))
+    a2_z = float(np.sqrt(np.mean(((a_sim - a_th) / a_err) ** 2)))
+    return {
+        **row,
+        "T_max_rel_dev": t_rel,
+        "T_max_z": t_z,
+        "a2_mean_dev": float(np.mean(a_sim - a_th)),
+        "a2_rms_z": a2_z,
+        "verdict": _verdict(t_rel, t_z, a2_z, row["n_seeds"]),
+    }
+
+
 def compare(case, ensemble, theory, early_window, late_window_start, homogeneous_until=math.inf):
     """One row per theory variant and window ('early': [0, early_window], 'late': [late_start, end]).
 
-    A variant with standard errors of its own (DSMC) is compared in the combined error.  Samples from
+    Samples from
     ``homogeneous_until`` on (homogeneity.homogeneous_until: the gas has left the homogeneous state the
     theory describes) are left out.
     """
@@ -80,23 +107,38 @@ def compare(case, ensemble, theory, early_window, late_window_start, homogeneous
                 )
                 rows.append({**row, "verdict": f"window empty ({reason})"})
                 continue
-            T_sim, T_th = ensemble["T_over_T0"].to_numpy()[sel], theory[f"T_over_T0_{variant}"].to_numpy()[sel]
-            a_sim, a_th = ensemble["a2"].to_numpy()[sel], theory[f"a2_{variant}"].to_numpy()[sel]
-            T_err, a_err = ensemble["T_over_T0_err"].to_numpy()[sel], ensemble["a2_err"].to_numpy()[sel]
-            if f"a2_err_{variant}" in theory:
-                T_err = np.hypot(T_err, theory[f"T_over_T0_err_{variant}"].to_numpy()[sel])
-                a_err = np.hypot(a_err, theory[f"a2_err_{variant}"].to_numpy()[sel])
-            t_rel = float(np.max(np.abs(T_sim / T_th - 1)))
-            t_z = float(np.max(np.abs(T_sim - T_th) / T_err))
-            a2_z = float(np.sqrt(np.mean(((a_sim - a_th) / a_err) ** 2)))
-            rows.append(
-                {
-                    **row,
-                    "T_max_rel_dev": t_rel,
-                    "T_max_z": t_z,
-                    "a2_mean_dev": float(np.mean(a_sim - a_th)),
-                    "a2_rms_z": a2_z,
-                    "verdict": _verdict(t_rel, t_z, a2_z, row["n_seeds"]),
-                }
-            )
+            rows.append(_statistics(row, variant, ensemble, theory, sel))
+    return pd.DataFrame(rows)
+
+
+def compare_limit(case, extrapolation, theory, n_seeds):
+    """One row per theory variant for a family's base ``case``: its DEM extrapolated to the hard-sphere,
+    dilute limit (the family's rows of extrapolation.csv: the limit with its standard error at the fit
+    times) against each theory at those times, as :func:`compare` does a window.  Times at which a member
+    had left the homogeneous state are left out."""
+    by_quantity = {q: rows.set_index("t_over_tauc0") for q, rows in extrapolation.groupby("quantity")}
+    times = by_quantity["T_over_T0"].index.to_numpy()
+    sim = pd.DataFrame({"t_over_tauc0": times})
+    for q in ("T_over_T0", "a2"):
+        sim[q] = by_quantity[q].loc[times, "limit"].to_numpy()
+        sim[f"{q}_err"] = by_quantity[q].loc[times, "limit_err"].to_numpy()
+    grid = theory["t_over_tauc0"].to_numpy()
+    at = pd.DataFrame({c: np.interp(times, grid, theory[c].to_numpy()) for c in theory.columns if c != "t_over_tauc0"})
+    sel = by_quantity["T_over_T0"].loc[times, "homogeneous"].to_numpy(dtype=bool)
+    rows = []
+    for variant in _variants(theory):
+        row = {
+            "case": case,
+            "variant": variant,
+            "window": LIMIT_WINDOW,
+            "t_from": float(times[0]),
+            "t_to": float(times[sel][-1]) if sel.any() else float(times[-1]),
+            "n_points": int(sel.sum()),
+            "n_seeds": n_seeds,
+            "homogeneous_until": math.inf if sel.all() else float(times[~sel][0]),
+        }
+        if not sel.any():
+            rows.append({**row, "verdict": "window empty (the gas left the homogeneous state)"})
+            continue
+        rows.append(_statistics(row, variant, sim, at, sel))
     return pd.DataFrame(rows)

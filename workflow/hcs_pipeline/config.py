@@ -31,6 +31,7 @@ __all__ = [
     "initial_temperature",
     "CASE_KEYS",
     "case_settings",
+    "steps_per_collision",
     "run_settings",
     "RUN_KEYS",
 ]
@@ -49,6 +50,11 @@ RUN_KEYS = ("adaptive_time_step",)
 
 class ConfigError(ValueError):
     """A configuration value that would give a meaningless or impossible run."""
+
+
+def steps_per_collision(config, case):
+    """n_dt of ``case``: its own (a member of a family) or the configured one."""
+    return case.get("steps_per_collision", config["steps_per_collision"])
 
 
 def base_material(config, case=None):
@@ -121,7 +127,7 @@ def case_setup(config, case):
     g2 = float(contact_value(n, material.diameter, dim))
     tauc0 = float(mean_free_time(n, material.diameter, material.mass, T0, g2, dim))
     g_max = config["g_max_over_thermal_speed"] * config["initial_thermal_speed"]
-    dt = time_step(material, g_max, config["steps_per_collision"])
+    dt = time_step(material, g_max, steps_per_collision(config, case))
     sample_every = max(1, round(config["sampling_interval"] * tauc0 / dt))
     steps = sample_every * max(1, round(case["t_max"] * tauc0 / (sample_every * dt)))
     return CaseSetup(

@@ -14,6 +14,10 @@ and y0 is the DEM value of the hard-sphere, dilute limit.  The seeds are common 
 members start from the same states), so the fit is made seed by seed and y0's standard error is that of
 the per-seed intercepts; the fit's quality is chi^2 per degree of freedom of the fit to the member means
 with their standard errors.
+
+A family can also have one member at another n_dt (time steps per collision).  It is not a fit axis:
+from the same initial states as the base, its paired difference from the base shows whether the time
+step is converged (``timestep_effect``), so that the extrapolation needs only stiffness and density.
 """
 
 import math
@@ -28,12 +32,13 @@ __all__ = [
     "member_name",
     "values_at",
     "fit_family",
+    "timestep_effect",
     "extrapolate",
     "member_table",
 ]
 
 #: The members' settings a family can vary: the case key and the short tag of a member's name.
-FAMILY_AXES = {"youngs_modulus": "Y", "packing_fraction": "phi"}
+FAMILY_AXES = {"youngs_modulus": "Y", "packing_fraction": "phi", "steps_per_collision": "ndt"}
 #: Fixed times of the extrapolation [tau_c(0)] (and t_max).
 EXTRAPOLATION_TIMES = (5.0, 10.0, 20.0)
 QUANTITIES = ("T_over_T0", "a2")
@@ -100,7 +105,19 @@ def fit_family(x, per_seed):
     }
 
 
-def extrapolate(family, members, axes, runs, times, boltzmann, homogeneous_until=math.inf):
+def timestep_effect(base_runs, member_runs, times):
+    """{quantity: (mean, standard error) arrays over ``times``} of member - base, seed by seed: the two
+    start from the same states, so the difference is the time step's effect with the seed noise paired out."""
+    base, member = values_at(base_runs, times), values_at(member_runs, times)
+    out = {}
+    for q in QUANTITIES:
+        diff = member[q] - base[q]
+        err = diff.std(axis=0, ddof=1) / math.sqrt(len(diff)) if len(diff) > 1 else np.full(len(times), np.nan)
+        out[q] = (diff.mean(axis=0), err)
+    return out
+
+
+def extrapolate(family, members, axes, runs, times, boltzmann, homogeneous_until=math.inf, timestep=None):
     """Rows of extrapolation.csv for one family.
 
     ``members``: member names (the base first); ``axes``: {axis name: [value per member]} for the axes the
@@ -109,10 +126,13 @@ def extrapolate(family, members, axes, runs, times, boltzmann, homogeneous_until
     Each row: time, quantity, the base member's DEM value, the hard-sphere dilute value with its error,
     each axis's slope and its share (slope times the base member's setting) of the base's difference from
     the limit, the Boltzmann value and the limit's difference from it, chi^2/dof and dof.
+    ``timestep``: (n_dt, per-seed time series) of the member at another n_dt, if the family has one:
+    then each row also has its n_dt and :func:`timestep_effect`.
     """
     names = list(axes)
     x = np.column_stack([axes[name] for name in names])
     values = {m: values_at(runs[m], times) for m in members}
+    effect = timestep_effect(runs[members[0]], timestep[1], times) if timestep else None
     rows = []
     for q in QUANTITIES:
         for k, t in enumerate(times):
@@ -143,6 +163,12 @@ def extrapolate(family, members, axes, runs, times, boltzmann, homogeneous_until
                 dof=fit["dof"],
                 homogeneous=bool(t < homogeneous_until),
             )
+            if effect:
+                row.update(
+                    timestep_member_n_dt=timestep[0],
+                    timestep_effect=effect[q][0][k],
+                    timestep_effect_err=effect[q][1][k],
+                )
             rows.append(row)
     return pd.DataFrame(rows)
 

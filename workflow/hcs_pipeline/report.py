@@ -17,7 +17,7 @@ from theory.printed import compare_with_print
 
 from .attribution import FAMILY_PARTS, PARTS, attribution_times, summary_sentence
 from .binary import RESTITUTION_TOLERANCE
-from .compare import A2_Z_LIMIT, T_Z_LIMIT
+from .compare import A2_Z_LIMIT, LIMIT_WINDOW, T_Z_LIMIT
 from .config import case_setup
 from .homogeneity import FALSE_ALARM, homogeneous_until, limits
 
@@ -334,12 +334,27 @@ def extrapolation_section(extrapolation, figures):
             f"T/T0 = {last['base']:.4f} &plusmn; {last['base_err']:.4f}, hard-sphere dilute limit "
             f"{last['limit']:.4f} &plusmn; {last['limit_err']:.4f}, DSMC {last['boltzmann']:.4f}: the limit "
             f"differs from the Boltzmann solution by {100 * last['limit_minus_boltzmann'] / last['boltzmann']:+.2f} % "
-            f"({z:+.1f} standard errors).{caveat}</p>"
+            f"({z:+.1f} standard errors).{caveat}{_timestep_sentence(T)}</p>"
         )
     parts.append(_table(extrapolation))
     for family, fig in figures.items():
         parts += [f"<h3>{html.escape(family)}</h3>", _img(fig)]
     return parts
+
+
+def _timestep_sentence(T):
+    """The family's member at another n_dt against the base, if it has one (extrapolation.timestep_effect)."""
+    if "timestep_effect" not in T or T["timestep_effect"].isna().all():
+        return ""
+    effects = ", ".join(
+        f"{100 * r['timestep_effect'] / r['base']:+.3f} &plusmn; {100 * r['timestep_effect_err'] / r['base']:.3f} % "
+        f"at {r['t_over_tauc0']:g}"
+        for _, r in T.iterrows()
+    )
+    return (
+        f" The time step: the member at n_dt = {T['timestep_member_n_dt'].iloc[0]:g}, from the same states, "
+        f"differs from the base in T/T0 by {effects} tau_c(0) (paired over the seeds; not in the fit)."
+    )
 
 
 def claims_section(claims):
@@ -415,7 +430,9 @@ def build_report(
         "|T_sim/T_theory - 1|, T_max_z the largest |T_sim - T_theory| in standard errors of the seed mean, "
         f"a2_rms_z the rms deviation of a2 in standard errors. A theory agrees when T_max_z &le; {T_Z_LIMIT:g} and "
         f"a2_rms_z &le; {A2_Z_LIMIT:g}. Points within a window are correlated in time, so z values are a measure of "
-        "distance, not a significance test.</p>",
+        "distance, not a significance test. For the base case of a family, the window "
+        f"'{LIMIT_WINDOW}' compares the DEM extrapolated to the hard-sphere, dilute limit (below) at the fit "
+        "times, in the standard errors of the extrapolation.</p>",
         _table(comparison),
     ]
     deltas = dict(zip(cases["case"], cases["delta"], strict=True))

@@ -25,7 +25,7 @@ from theory import delta as delta_of
 from theory import hertz_contact_time
 from theory.moments import mu2_expansion_ratio
 
-from .config import ConfigError, base_material, case_setup, initial_temperature
+from .config import ConfigError, base_material, case_setup, initial_temperature, steps_per_collision
 from .contact import RAYLEIGH_FRACTION, rayleigh_time
 from .extrapolation import expand_families
 from .homogeneity import critical_size
@@ -211,10 +211,14 @@ def check_config(config):
     for i, case in enumerate(config["cases"]):
         where = f"cases[{i}] ({case['name']})"
         _check_case_delta(config, case, where)
-        if config["steps_per_collision"] < min_steps_per_collision(config, case):
+        n_dt = steps_per_collision(config, case)
+        if n_dt < min_steps_per_collision(config, case):
+            field = next((k for k in ("steps_per_collision", "youngs_modulus") if k in case), None)
+            setting = f"{field} = {case[field]!r}: " if field else ""
             raise ConfigError(
-                f"{where}: youngs_modulus = {case['youngs_modulus']!r} needs steps_per_collision >= "
-                f"{math.ceil(min_steps_per_collision(config, case) * 100) / 100:g} (LIGGGHTS's Rayleigh guard)"
+                f"{where}: {setting}steps_per_collision = {n_dt!r} is below the "
+                f"{math.ceil(min_steps_per_collision(config, case) * 100) / 100:g} this case needs "
+                "(LIGGGHTS's Rayleigh guard)"
             )
         try:
             setup = case_setup(config, case)

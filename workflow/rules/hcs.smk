@@ -112,10 +112,12 @@ rule compare_theory:
         ensembles=expand("results/hcs/{case}/ensemble.csv", case=CASES),
         theories=expand("results/hcs/{case}/theory.csv", case=CASES),
         dsmc=[path for case in CASES for path in dsmc_files(case)],
+        families=expand("results/hcs/{family}/extrapolation.csv", family=FAMILIES),
     output:
         report("results/hcs/comparison.csv", caption="../report/comparison.rst", category="Comparison"),
     params:
         config=config,
+        families=list(FAMILIES),
         dsmc={case: dict(zip(dsmc_laws(case), dsmc_files(case))) for case in CASES},
         comparison=config["comparison"],
     conda:

@@ -51,11 +51,12 @@ properties:
           description: "constant: the control gas, LIGGGHTS model hertz with coefficientRestitution (needs epsilon)"
         epsilon: {type: number, minimum: 0.05, maximum: 1, description: "constant restitution coefficient"}
         youngs_modulus: {type: number, minimum: 1.0e+6, maximum: 2.0e+12, description: "this case's Young's modulus [Pa] (default: material's)"}
+        steps_per_collision: {type: number, minimum: 10, maximum: 10000, description: "this case's time steps per collision at g_max (default: steps_per_collision)"}
         family:
           type: object
           additionalProperties: false
-          minProperties: 1
           description: "run the case also at these settings, one at a time, and extrapolate DEM to the hard-sphere, dilute limit"
+          anyOf: [{required: [youngs_modulus]}, {required: [packing_fraction]}]
           properties:
             youngs_modulus:
               type: array
@@ -69,6 +70,12 @@ properties:
               maxItems: 6
               uniqueItems: true
               items: {type: number, exclusiveMinimum: 0, maximum: 0.3}
+            steps_per_collision:
+              type: array
+              minItems: 1
+              maxItems: 1
+              description: "one other n_dt: a member that shows the time step converged (not a fit axis)"
+              items: {type: number, minimum: 10, maximum: 10000}
       dependentRequired:
         epsilon: [restitution]
       if: {required: [restitution], properties: {restitution: {const: constant}}}

@@ -4,13 +4,14 @@ import sys
 
 import pandas as pd
 
-from hcs_pipeline.compare import compare, with_dsmc
+from hcs_pipeline.compare import compare, compare_limit, with_dsmc
 from hcs_pipeline.config import case_ensemble
 from hcs_pipeline.homogeneity import homogeneous_until
 
 sys.stderr = open(snakemake.log[0], "w")
 config = snakemake.params.config
 windows = config["comparison"]
+families = dict(zip(snakemake.params.families, snakemake.input.families, strict=True))
 tables = []
 for case, ensemble, theory in zip(config["cases"], snakemake.input.ensembles, snakemake.input.theories, strict=True):
     dsmc = {law: pd.read_csv(path) for law, path in snakemake.params.dsmc[case["name"]].items()}
@@ -18,4 +19,7 @@ for case, ensemble, theory in zip(config["cases"], snakemake.input.ensembles, sn
     ens = case_ensemble(ensemble, config, case)
     until = homogeneous_until(ens, case["dimension"])
     tables.append(compare(case["name"], ens, reference, windows["early_window"], windows["late_window_start"], until))
+    if case["name"] in families:  # the family's DEM extrapolated to the theory's limit
+        limit = pd.read_csv(families[case["name"]])
+        tables.append(compare_limit(case["name"], limit, reference, len(case["seeds"])))
 pd.concat(tables, ignore_index=True).to_csv(snakemake.output[0], index=False)

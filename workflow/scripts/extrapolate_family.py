@@ -5,19 +5,21 @@ import sys
 
 import pandas as pd
 
-from hcs_pipeline.config import case_setup
+from hcs_pipeline.config import case_setup, steps_per_collision
 from hcs_pipeline.extrapolation import EXTRAPOLATION_TIMES, extrapolate, member_table
 from hcs_pipeline.homogeneity import homogeneous_until
 from hcs_pipeline.moments import ensemble, read_timeseries
 from hcs_pipeline.plots import plot_extrapolation
 
 sys.stderr = open(snakemake.log[0], "w")
-settings = snakemake.params.settings  # {member: case_settings}
-members = list(settings)
+settings = snakemake.params.settings  # {member: case_settings}, the base first
 setups = {m: case_setup(s, s["case"]) for m, s in settings.items()}
 runs, paths = {}, iter(snakemake.input.runs)
-for m in members:
+for m in settings:
     runs[m] = [read_timeseries(next(paths), setups[m]) for _ in settings[m]["case"]["seeds"]]
+n_dt = {m: steps_per_collision(s, s["case"]) for m, s in settings.items()}
+members = [m for m in settings if n_dt[m] == n_dt[next(iter(settings))]]  # the fit's; the others: time step
+timestep = next(((n_dt[m], runs[m]) for m in settings if m not in members), None)
 values = {
     "collision_to_free_time": [setups[m].collision_to_free_time for m in members],
     "packing_fraction": [setups[m].packing_fraction for m in members],
@@ -25,7 +27,8 @@ values = {
 axes = {name: v for name, v in values.items() if len(set(v)) > 1}  # the axes this family varies
 t_max = min(float(r[0]["t_over_tauc0"].iloc[-1]) for r in runs.values())
 times = sorted({t for t in EXTRAPOLATION_TIMES if t < t_max} | {t_max})
-until = min(homogeneous_until(ensemble(runs[m]), setups[m].dimension) for m in members)
-table = extrapolate(snakemake.wildcards.family, members, axes, runs, times, pd.read_csv(snakemake.input.dsmc), until)
+until = min(homogeneous_until(ensemble(runs[m]), setups[m].dimension) for m in settings)
+boltzmann = pd.read_csv(snakemake.input.dsmc)
+table = extrapolate(snakemake.wildcards.family, members, axes, runs, times, boltzmann, until, timestep)
 table.to_csv(snakemake.output.table, index=False)
 plot_extrapolation(table, member_table(members, values, runs, times), list(axes), snakemake.output.plot)
