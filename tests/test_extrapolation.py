@@ -16,11 +16,17 @@ from tiny_run import TINY, snakemake_run
 
 
 def test_a_family_expands_into_a_star_of_members_around_its_case():
-    family = {"youngs_modulus": [4e9, 1.6e10], "packing_fraction": [0.1], "steps_per_collision": [100]}
+    family = {
+        "youngs_modulus": [4e9, 1.6e10],
+        "packing_fraction": [0.1],
+        "particles": [400],
+        "steps_per_collision": [100],
+    }
     cases, families = expand_families([{"name": "d", "delta": 0.1, "family": family}, {"name": "other"}], 1e9)
-    assert families == {"d": ["d", "d-Y1", "d-Y2", "d-phi1", "d-ndt1"]}
-    assert [c["name"] for c in cases] == ["d", "d-Y1", "d-Y2", "d-phi1", "d-ndt1", "other"]
-    assert cases[4] == {**cases[0], "name": "d-ndt1", "steps_per_collision": 100}
+    assert families == {"d": ["d", "d-Y1", "d-Y2", "d-phi1", "d-N1", "d-ndt1"]}
+    assert [c["name"] for c in cases] == ["d", "d-Y1", "d-Y2", "d-phi1", "d-N1", "d-ndt1", "other"]
+    assert cases[4] == {**cases[0], "name": "d-N1", "particles": 400}
+    assert cases[5] == {**cases[0], "name": "d-ndt1", "steps_per_collision": 100}
     assert cases[0]["youngs_modulus"] == 1e9 and "family" not in cases[0]
     assert cases[2]["youngs_modulus"] == 1.6e10 and cases[3] == {**cases[0], "name": "d-phi1", "packing_fraction": 0.1}
 
@@ -91,7 +97,7 @@ def test_extrapolation_rows_and_shares():
 
 @pytest.mark.liggghts
 def test_a_family_runs_end_to_end_and_its_limit_is_the_refit_intercept(tmp_path):
-    members = {"youngs_modulus": [4.0e9], "packing_fraction": [0.1], "steps_per_collision": [100]}
+    members = {"youngs_modulus": [4.0e9], "packing_fraction": [0.1], "particles": [400], "steps_per_collision": [100]}
     family = {**TINY["cases"][0], "family": members}
     proc = snakemake_run(tmp_path, {**TINY, "cases": [family]})
     assert proc.returncode == 0, proc.stderr[-3000:]
@@ -106,9 +112,9 @@ def test_a_family_runs_end_to_end_and_its_limit_is_the_refit_intercept(tmp_path)
         setup = case_setup(config, case)
         runs = [pd.read_csv(tmp_path / f"results/hcs/{case['name']}/seed{s}/timeseries.csv") for s in case["seeds"]]
         y[case["name"]] = np.array([np.interp(T["t_over_tauc0"], r["t_over_tauc0"], r["T_over_T0"]) for r in runs])
-        x.append([1, setup.collision_to_free_time, setup.packing_fraction])
-    fit = ["tiny", "tiny-Y1", "tiny-phi1"]  # the n_dt member is not in the fit
-    intercepts = np.linalg.solve(np.array(x[:3]), np.array([y[m] for m in fit]))[0]  # three parameters
+        x.append([1, setup.collision_to_free_time, setup.packing_fraction, 1 / setup.particles])
+    fit = ["tiny", "tiny-Y1", "tiny-phi1", "tiny-N1"]  # the n_dt member is not in the fit
+    intercepts = np.linalg.solve(np.array(x[:4]), np.array([y[m] for m in fit]))[0]  # four parameters
     assert T["limit"] == pytest.approx(intercepts.mean(), rel=1e-9)
     assert T["limit_err"] == pytest.approx(intercepts.std(ddof=1) / np.sqrt(2), rel=1e-6)
     assert table["homogeneous"].all()  # 200 particles, 3 tau_c(0): no mode grows

@@ -42,10 +42,15 @@ PARTS = {
 FAMILY_PARTS = {
     "beyond_stiffness": "the soft contact (collision time / free time)",
     "beyond_density": "the density beyond Enskog",
+    "beyond_size": "the finite number of particles",
     "beyond_limit": "what remains in the hard-sphere, dilute limit",
     "beyond_off_fit": "the base's departure from the family's fit",
 }
-_SHARES = {"beyond_stiffness": "collision_to_free_time", "beyond_density": "packing_fraction"}
+_SHARES = {
+    "beyond_stiffness": "collision_to_free_time",
+    "beyond_density": "packing_fraction",
+    "beyond_size": "inverse_particles",
+}
 _FIXED_TIMES = (5.0, 10.0, 20.0)
 
 

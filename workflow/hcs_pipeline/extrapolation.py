@@ -1,19 +1,22 @@
 """DEM extrapolated to the hard-sphere, dilute limit the kinetic theory describes.
 
-A family is one case run at several stiffnesses (Young's moduli) and packing fractions at the same delta,
-from the same seeds (:func:`expand_families`).  At the same delta and in units of tau_c(0), the theory
-(Enskog: the density enters only through g2 in tau_c) predicts the same T/T0 and a2 for every member,
-so what differs between members is the soft contact and the density beyond Enskog.  Both enter to first
-order linearly: the soft contact through the fraction of time a particle spends in contact,
-x = tau_col/tau_free at t = 0 (at the same delta its ratio at time t to its value at 0 is the same for all
-members), and the correlations beyond Enskog through phi.  So, at fixed times,
+A family is one case run at several stiffnesses (Young's moduli), packing fractions and numbers of
+particles at the same delta, from the same seeds (:func:`expand_families`).  At the same delta and in
+units of tau_c(0), the theory (Enskog: the density enters only through g2 in tau_c) predicts the same
+T/T0 and a2 for every member, so what differs between members is the soft contact, the density beyond
+Enskog and the finite system.  Each enters to first order linearly: the soft contact through the
+fraction of time a particle spends in contact, x = tau_col/tau_free at t = 0 (at the same delta its
+ratio at time t to its value at 0 is the same for all members), the correlations beyond Enskog through
+phi, and the finite system (fixed total momentum and energy, no waves longer than the box) through 1/N.
+So, at fixed times,
 
-    y(x, phi) = y0 + b_x x + b_phi phi,
+    y(x, phi, 1/N) = y0 + b_x x + b_phi phi + b_N / N,
 
-and y0 is the DEM value of the hard-sphere, dilute limit.  The seeds are common random numbers (stiffness
-members start from the same states), so the fit is made seed by seed and y0's standard error is that of
-the per-seed intercepts; the fit's quality is chi^2 per degree of freedom of the fit to the member means
-with their standard errors.
+and y0 is the DEM value of the hard-sphere, dilute limit of a large system.  The seeds are common random
+numbers (stiffness members start from the same states; members of another phi or N from other states of
+the same seed), so the fit is made seed by seed and y0's standard error is that of the per-seed
+intercepts; the fit's quality is chi^2 per degree of freedom of the fit to the member means with their
+standard errors.  An axis the family does not vary is left out of the fit.
 
 A family can also have one member at another n_dt (time steps per collision).  It is not a fit axis:
 from the same initial states as the base, its paired difference from the base shows whether the time
@@ -38,7 +41,7 @@ __all__ = [
 ]
 
 #: The members' settings a family can vary: the case key and the short tag of a member's name.
-FAMILY_AXES = {"youngs_modulus": "Y", "packing_fraction": "phi", "steps_per_collision": "ndt"}
+FAMILY_AXES = {"youngs_modulus": "Y", "packing_fraction": "phi", "particles": "N", "steps_per_collision": "ndt"}
 #: Fixed times of the extrapolation [tau_c(0)] (and t_max).
 EXTRAPOLATION_TIMES = (5.0, 10.0, 20.0)
 QUANTITIES = ("T_over_T0", "a2")

@@ -255,9 +255,10 @@ def attribution_section(attribution, deltas, figures):
         stems = ["beyond_boltzmann", *FAMILY_PARTS]
         parts += [
             "<h3>The part beyond Boltzmann, split by the families</h3>",
-            "<p>For the base case of each family: (iv) = the soft contact's share + the density's share + what "
-            "remains in the hard-sphere, dilute limit (the extrapolated DEM minus DSMC) + the base's departure "
-            "from the family's fit. Same units as above.</p>",
+            "<p>For the base case of each family: (iv) = the soft contact's share + the density's share + the "
+            "finite size's share (each 0 when the family does not vary that axis) + what remains in the "
+            "hard-sphere, dilute limit (the extrapolated DEM minus DSMC) + the base's departure from the "
+            "family's fit. Same units as above.</p>",
             _table(
                 split[
                     ["case", "t_over_tauc0"]
@@ -312,9 +313,10 @@ def extrapolation_section(extrapolation, figures):
         return []
     parts = [
         "<h2>DEM in the hard-sphere, dilute limit</h2>",
-        "<p>Each family runs one case at several stiffnesses and packing fractions (same delta, same seeds). "
-        "At fixed times T/T0 and a2 are fitted linearly against the collision/free-time ratio at t = 0 and "
-        "phi, seed by seed; 'limit' is the intercept (hard spheres, phi &rarr; 0) with the standard error of "
+        "<p>Each family runs one case at several stiffnesses, packing fractions or numbers of particles (same "
+        "delta, same seeds). At fixed times T/T0 and a2 are fitted linearly against the collision/free-time "
+        "ratio at t = 0, phi and 1/N (the axes the family varies), seed by seed; 'limit' is the intercept "
+        "(hard spheres, phi &rarr; 0, N &rarr; &infin;) with the standard error of "
         "the per-seed intercepts, 'share_*' the part of the base case's value that each axis accounts for, "
         "'limit_minus_boltzmann' the limit's difference from DSMC (the Boltzmann-Enskog solution). chi2_dof "
         "uses the member standard errors, which ignore the seeds' correlation (common random numbers); "

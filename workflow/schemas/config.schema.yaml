@@ -56,7 +56,7 @@ properties:
           type: object
           additionalProperties: false
           description: "run the case also at these settings, one at a time, and extrapolate DEM to the hard-sphere, dilute limit"
-          anyOf: [{required: [youngs_modulus]}, {required: [packing_fraction]}]
+          anyOf: [{required: [youngs_modulus]}, {required: [packing_fraction]}, {required: [particles]}]
           properties:
             youngs_modulus:
               type: array
@@ -70,6 +70,13 @@ properties:
               maxItems: 6
               uniqueItems: true
               items: {type: number, exclusiveMinimum: 0, maximum: 0.3}
+            particles:
+              type: array
+              minItems: 1
+              maxItems: 6
+              uniqueItems: true
+              description: "finite-size members: the fit is linear in 1/N"
+              items: {type: integer, minimum: 2, maximum: 10000000}
             steps_per_collision:
               type: array
               minItems: 1

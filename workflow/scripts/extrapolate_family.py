@@ -23,6 +23,7 @@ timestep = next(((n_dt[m], runs[m]) for m in settings if m not in members), None
 values = {
     "collision_to_free_time": [setups[m].collision_to_free_time for m in members],
     "packing_fraction": [setups[m].packing_fraction for m in members],
+    "inverse_particles": [1 / setups[m].particles for m in members],
 }
 axes = {name: v for name, v in values.items() if len(set(v)) > 1}  # the axes this family varies
 t_max = min(float(r[0]["t_over_tauc0"].iloc[-1]) for r in runs.values())
