@@ -34,7 +34,7 @@ def test_defaults_filled_in():
     assert check_config(config) == []
 
 
-@pytest.mark.parametrize("shipped", ["config.yaml", "medium.yaml", "full.yaml"])
+@pytest.mark.parametrize("shipped", ["config.yaml", "medium.yaml", "full.yaml", "limits.yaml"])
 def test_shipped_configs_are_valid(shipped):
     config = yaml.safe_load((ROOT / "config" / shipped).read_text())
     validate(config, SCHEMA)
