@@ -30,7 +30,6 @@ import pandas as pd
 
 __all__ = [
     "FAMILY_AXES",
-    "EXTRAPOLATION_TIMES",
     "expand_families",
     "member_name",
     "values_at",
@@ -42,8 +41,6 @@ __all__ = [
 
 #: The members' settings a family can vary: the case key and the short tag of a member's name.
 FAMILY_AXES = {"youngs_modulus": "Y", "packing_fraction": "phi", "particles": "N", "steps_per_collision": "ndt"}
-#: Fixed times of the extrapolation [tau_c(0)] (and t_max).
-EXTRAPOLATION_TIMES = (5.0, 10.0, 20.0)
 QUANTITIES = ("T_over_T0", "a2")
 
 

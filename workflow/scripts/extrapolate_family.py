@@ -5,8 +5,9 @@ import sys
 
 import pandas as pd
 
+from hcs_pipeline.attribution import attribution_times
 from hcs_pipeline.config import case_setup, steps_per_collision
-from hcs_pipeline.extrapolation import EXTRAPOLATION_TIMES, extrapolate, member_table
+from hcs_pipeline.extrapolation import extrapolate, member_table
 from hcs_pipeline.homogeneity import homogeneous_until
 from hcs_pipeline.moments import ensemble, read_timeseries
 from hcs_pipeline.plots import plot_extrapolation
@@ -27,7 +28,7 @@ values = {
 }
 axes = {name: v for name, v in values.items() if len(set(v)) > 1}  # the axes this family varies
 t_max = min(float(r[0]["t_over_tauc0"].iloc[-1]) for r in runs.values())
-times = sorted({t for t in EXTRAPOLATION_TIMES if t < t_max} | {t_max})
+times = attribution_times(t_max)  # the attribution splits (iv) at the same times
 until = min(homogeneous_until(ensemble(runs[m]), setups[m].dimension) for m in settings)
 boltzmann = pd.read_csv(snakemake.input.dsmc)
 table = extrapolate(snakemake.wildcards.family, members, axes, runs, times, boltzmann, until, timestep)
