@@ -72,7 +72,12 @@ def test_a_box_beyond_the_critical_size_is_warned_about_before_any_job():
     config["cases"] = [{"name": "u", "restitution": "constant", "epsilon": 0.5, "packing_fraction": 0.25,
                         "particles": 4000, "seeds": [1, 2], "t_max": 20, "dimension": 2}]  # fmt: skip
     warnings = [w for w in validate_config(config) if "critical size" in w]
-    assert len(warnings) == 1 and "the box (112 diameters) is larger than" in warnings[0]
+    assert len(warnings) == 1 and "the box (112 diameters) is 1105% of" in warnings[0]
+    # near the estimate, where measured boxes went unstable, too: delta = 0.1, N = 8000, 44 of 49 diameters
+    config = valid_config()
+    config["cases"][0].update(particles=8000, packing_fraction=0.05, t_max=60)
+    (warning,) = [w for w in validate_config(config) if "critical size" in w]
+    assert "the box (44 diameters) is 90% of the linear-stability estimate of the critical size (49" in warning
 
 
 @pytest.mark.liggghts

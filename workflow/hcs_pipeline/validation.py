@@ -68,6 +68,12 @@ EPSILON_WARNING = 0.6
 #: paper's truncated expansion is not converged: the dropped O(delta'^3) term is then ~ its square,
 #: several per cent of mu2 (theory.moments.mu2_expansion_ratio; 0.15 at delta = 0.1, 0.31 at 0.2).
 EXPANSION_WARNING = 0.25
+#: A box above this fraction of the linear-stability estimate of the critical size is warned about: the
+#: estimate is not conservative.  Measured with config/limits.yaml: at 0.90 of it (delta = 0.1, N = 8000)
+#: the shear signal grew past its threshold in 2 of 4 seeds (from 22.5 tau_c(0)); at 0.86 (delta = 0.3,
+#: N = 2000) it crossed just above the threshold at 37.5 tau_c(0) in the fixed-step run, not in the
+#: adaptive-step one (largest 3.3).
+CRITICAL_SIZE_MARGIN = 0.75
 #: A collision at the thermal speed longer than this fraction of the mean free time is not instantaneous.
 COLLISION_TIME_WARNING = 0.02
 #: Memory per particle, measured: LIGGGHTS 0.79 kB (N = 2e4 and 2e5 runs), the Python initial state 0.66 kB.
@@ -275,12 +281,13 @@ def check_config(config):
                 "delta' is not converged (see the attribution table)"
             )
         critical = critical_size(setup)
-        if setup.box > critical:
+        if setup.box > CRITICAL_SIZE_MARGIN * critical:
             warnings.append(
-                f"{where}: the box ({setup.box / setup.material.diameter:.0f} diameters) is larger than the "
-                f"linear-stability estimate of the critical size ({critical / setup.material.diameter:.0f}): "
-                "the shear mode may grow and the gas leave the homogeneous state (the homogeneity guard then "
-                "cuts the comparison)"
+                f"{where}: the box ({setup.box / setup.material.diameter:.0f} diameters) is "
+                f"{100 * setup.box / critical:.0f}% of the linear-stability estimate of the critical size "
+                f"({critical / setup.material.diameter:.0f}; warned above {100 * CRITICAL_SIZE_MARGIN:.0f}%, "
+                "boxes at 86-90% of it went unstable): the shear mode may grow and the gas leave the homogeneous "
+                "state (the homogeneity guard then cuts the comparison)"
             )
         ratio = setup.collision_to_free_time
         if ratio > COLLISION_TIME_WARNING:
