@@ -2,10 +2,10 @@
 # three packing fractions at delta = 0.1 for the dilute limit, and two non-Maxwellian starts
 # (the paper's Fig. 3). N = 10^4 and 8 seeds give a standard error of a2 of about 0.0026 per
 # sample. Two cases are families, so that DEM is extrapolated to the hard-sphere, dilute limit the
-# theory describes: one stiffer member (4 GPa) and lower and higher packing fractions at delta = 0.1,
-# a lower one at delta = 0.3 (a denser box would exceed the critical size of the shear mode).
-# Estimated, with the measured speed and the measured saving of the adaptive step: about 6 h on
-# 2 cores (README, "Performance").
+# theory describes: one stiffer member (4 GPa), lower and higher packing fractions and N = 5000 at
+# delta = 0.1, a lower packing fraction at delta = 0.3 (denser or larger boxes would come near the
+# critical size of the shear mode). Estimated, with the measured speed and the measured saving of the
+# adaptive step: about 6.7 h on 2 cores (README, "Performance").
 material:
   youngs_modulus: 1.0e+9  # Pa
   poisson_ratio: 0.3
@@ -15,7 +15,7 @@ initial_thermal_speed: 1.0
 cases:
   - {name: d005_phi03, delta: 0.05, packing_fraction: 0.03, particles: 10000, seeds: [1, 2, 3, 4, 5, 6, 7, 8], t_max: 200}
   - {name: d01_phi03, delta: 0.1, packing_fraction: 0.03, particles: 10000, seeds: [1, 2, 3, 4, 5, 6, 7, 8], t_max: 200,
-     family: {youngs_modulus: [4.0e+9], packing_fraction: [0.015, 0.05]}}
+     family: {youngs_modulus: [4.0e+9], packing_fraction: [0.015, 0.035], particles: [5000]}}
   - {name: d02_phi03, delta: 0.2, packing_fraction: 0.03, particles: 10000, seeds: [1, 2, 3, 4, 5, 6, 7, 8], t_max: 100}
   - {name: d03_phi03, delta: 0.3, packing_fraction: 0.03, particles: 10000, seeds: [1, 2, 3, 4, 5, 6, 7, 8], t_max: 100,
      family: {youngs_modulus: [4.0e+9], packing_fraction: [0.015]}}
