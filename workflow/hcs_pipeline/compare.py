@@ -80,9 +80,8 @@ def _statistics(row, variant, sim, theory, sel):
 def compare(case, ensemble, theory, early_window, late_window_start, homogeneous_until=math.inf):
     """One row per theory variant and window ('early': [0, early_window], 'late': [late_start, end]).
 
-    Samples from
-    ``homogeneous_until`` on (homogeneity.homogeneous_until: the gas has left the homogeneous state the
-    theory describes) are left out.
+    Samples from ``homogeneous_until`` on (homogeneity.homogeneous_until: the gas has left the homogeneous
+    state the theory describes) are left out.
     """
     s = ensemble["t_over_tauc0"].to_numpy()
     end = min(float(s[-1]), homogeneous_until)
