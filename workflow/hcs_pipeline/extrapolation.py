@@ -20,7 +20,7 @@ standard errors.  An axis the family does not vary is left out of the fit.
 
 A family can also have one member at another n_dt (time steps per collision).  It is not a fit axis:
 from the same initial states as the base, its paired difference from the base shows whether the time
-step is converged (``timestep_effect``), so that the extrapolation needs only stiffness and density.
+step is converged (``timestep_effect``), so that the extrapolation needs no time-step axis.
 """
 
 import math
