@@ -56,10 +56,11 @@ def test_default_study_with_two_ranks_through_slurm(cluster, tmp_path):
 
 
 def test_a_run_killed_at_its_time_limit_resumes_when_resubmitted(cluster, tmp_path):
-    # about 100 s of LIGGGHTS in segments of about 6 s, with a limit of 1 minute on the first attempt: it is
-    # killed; the retry (profile: retries 1; 3 minutes) resumes from the last checkpoint and finishes
+    # 2.5 to 5 minutes of LIGGGHTS (this machine's speed varies) in segments of about 6 s, with a limit of
+    # 1 minute on the first attempt: it is killed (SLURM enforces a limit up to about a minute late: a run
+    # of 80 s once finished); the retry (profile: retries 1; 5 minutes) resumes from the last checkpoint
     config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
-    config["cases"] = [{**config["cases"][0], "name": "long", "t_max": 300, "seeds": [1, 2]}]
+    config["cases"] = [{**config["cases"][0], "name": "long", "t_max": 600, "seeds": [1, 2]}]
     config["checkpoint_minutes"] = 0.1
     (tmp_path / "config.yaml").write_text(yaml.safe_dump(config))
     target = "results/hcs/long/seed1/moments.txt"
@@ -69,7 +70,7 @@ def test_a_run_killed_at_its_time_limit_resumes_when_resubmitted(cluster, tmp_pa
         "--configfile",
         str(tmp_path / "config.yaml"),
         "--set-resources",
-        "run_hcs:runtime=2*attempt-1",
+        "run_hcs:runtime=4*attempt-3",
     )
     output = proc.stdout + proc.stderr
     assert proc.returncode == 0, output[-4000:]
