@@ -56,9 +56,10 @@ def test_default_study_with_two_ranks_through_slurm(cluster, tmp_path):
 
 
 def test_a_run_killed_at_its_time_limit_resumes_when_resubmitted(cluster, tmp_path):
-    # 2.5 to 5 minutes of LIGGGHTS (this machine's speed varies) in segments of about 6 s, with a limit of
-    # 1 minute on the first attempt: it is killed (SLURM enforces a limit up to about a minute late: a run
-    # of 80 s once finished); the retry (profile: retries 1; 5 minutes) resumes from the last checkpoint
+    # about 2.5 minutes of LIGGGHTS (measured; this machine's speed varies up to 2x) in segments of about
+    # 6 s, with a limit of 1 minute on the first attempt: it is killed (SLURM enforces a limit up to about a
+    # minute late: a run of 80 s once finished); the retry (profile: retries 1; 5 minutes) resumes from the
+    # last checkpoint
     config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
     config["cases"] = [{**config["cases"][0], "name": "long", "t_max": 600, "seeds": [1, 2]}]
     config["checkpoint_minutes"] = 0.1
