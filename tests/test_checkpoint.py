@@ -16,7 +16,7 @@ from hcs_pipeline.config import case_setup
 from hcs_pipeline.cooling import make_initial_state, run_hcs, segment_samples
 from hcs_pipeline.cost_model import PARTICLE_STEPS_PER_CORE_SECOND
 from hcs_pipeline.interrupts import _stat, descendants
-from hcs_pipeline.run_data import MOMENT_COLUMNS, read_moments, timeseries
+from hcs_pipeline.run_data import MOMENT_COLUMNS, MomentError, read_moments, timeseries
 
 from paths import IN_HCS, ROOT
 from test_config import valid_config
@@ -84,6 +84,37 @@ def test_a_damaged_checkpoint_falls_back_to_the_one_before(tmp_path, damage, mes
     with _folder(tmp_path / "ck", log=log).owned() as third:
         assert third.resume() is None
     assert third.moments.read_text() == HEADER + "\n" and not list(third.folder.glob("restart.*"))
+
+
+def test_changed_rows_under_a_checkpoint_make_it_fall_back(tmp_path):
+    # a value changed in place (the same length) in the verified rows, as an edit or a bit flip would
+    folder = _folder(tmp_path / "ck")
+    with folder.owned():
+        folder.resume()
+        _commit(folder, 10)
+        _commit(folder, 20)
+    text = folder.moments.read_text()
+    folder.moments.write_text(text.replace("20 0 0 0 1 1 1 0", "20 0 0 0 1 2 1 0"))
+    log = io.StringIO()
+    with _folder(tmp_path / "ck", log=log).owned() as again:
+        assert again.resume().sample == 10
+    skipped = "checkpoint at sample 20 skipped: the rows, logs or contacts written up to sample 20 do not match"
+    assert skipped in log.getvalue()
+    assert again.moments.read_text().splitlines()[-1] == "10 0 0 0 1 1 1 0"
+
+
+def test_a_manifest_without_the_hashes_starts_from_zero(tmp_path):
+    # a manifest of an earlier version, without appended_sha256, cannot vouch for its rows
+    with _folder(tmp_path / "ck").owned() as folder:
+        folder.resume()
+        _commit(folder, 10)
+    manifest = json.loads((folder.folder / "manifest.json").read_text())
+    del manifest["checkpoints"][0]["appended_sha256"]
+    (folder.folder / "manifest.json").write_text(json.dumps(manifest))
+    log = io.StringIO()
+    with _folder(tmp_path / "ck", log=log).owned() as again:
+        assert again.resume() is None
+    assert "lacks a checkpoint's fields" in log.getvalue()
 
 
 def test_checkpoints_of_other_settings_are_discarded(tmp_path):
@@ -237,3 +268,32 @@ def test_a_run_killed_with_sigkill_resumes_and_matches_an_uninterrupted_run(tmp_
     T = timeseries(moments, initial, setup)["T_over_T0"].to_numpy()
     assert (abs(T[1:] / T[:-1] - 1) < 0.05).all()  # continuous across the resume point
     assert not (tmp_path / "run/checkpoint").exists()
+
+
+@pytest.mark.liggghts
+def test_a_finished_run_that_fails_its_check_loses_its_checkpoints(tmp_path, monkeypatch):
+    # kept, a finished run's checkpoint that fails the final check would be resumed into the same failure
+    # on every attempt ("resuming after sample 12", then the error): it is removed, with a message
+    import hcs_pipeline.cooling as cooling
+
+    config = valid_config()
+    case = {**config["cases"][0], "particles": 200, "t_max": 3}
+    setup = case_setup(config, case)
+    make_initial_state(setup, 3, tmp_path / "initial.data", tmp_path / "initial.json")
+    initial = json.loads((tmp_path / "initial.json").read_text())
+    outputs = (tmp_path / "run/moments.txt", tmp_path / "run/log.liggghts")
+    run = (IN_HCS, setup, tmp_path / "initial.data", initial, *outputs)
+
+    def failing(*args):
+        raise MomentError("moments.txt, line 5: a check: failed")
+
+    monkeypatch.setattr(cooling, "read_moments", failing)
+    removed = r"line 5: a check: failed\n\(the finished run in .* checkpoints are removed"
+    with pytest.raises(RuntimeError, match=removed):
+        run_hcs(*run, checkpoint_minutes=1e-3)
+    assert not (tmp_path / "run/checkpoint").exists() and not (tmp_path / "run/moments.txt").exists()
+    monkeypatch.undo()
+    log = io.StringIO()
+    stats = run_hcs(*run, log=log, checkpoint_minutes=1e-3)
+    assert stats["resumed_at_sample"] == 0 and "resuming" not in log.getvalue()
+    assert len(read_moments(tmp_path / "run/moments.txt", setup, initial)) == setup.samples

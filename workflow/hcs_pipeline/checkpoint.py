@@ -8,24 +8,25 @@ Snakemake's clean-up of incomplete outputs leaves it) holds:
   (collisions.py) and the logs of the finished segments;
 - ``restart.<sample>``: the LIGGGHTS state after a segment (the last :data:`KEEP` are kept);
 - ``manifest.json``: the settings' fingerprint and, per checkpoint, its last sample, the restart file's size
-  and SHA-256, and how many bytes of each appended file belong to it.
+  and SHA-256, how many bytes of each appended file belong to it and the SHA-256 of those bytes.
 
 The manifest is replaced atomically after the files it names are complete, so a kill at any moment
 leaves the last manifest true; bytes beyond it (a segment killed after appending) are cut off on
-resume.  A checkpoint whose restart file is missing or does not match its size and hash is skipped
-with a log message, and the run falls back to the one before, or to t = 0.  A checkpoint made with
-other settings (a different fingerprint) is discarded.
+resume.  A checkpoint whose restart file or appended bytes are missing or do not match their size and
+hash is skipped with a log message, and the run falls back to the one before, or to t = 0.  A checkpoint
+made with other settings (a different fingerprint) is discarded.
 """
 
 import contextlib
 import errno
 import fcntl
+import hashlib
 import json
 import os
 import shutil
 import signal
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
 from .provenance import sha256
@@ -48,7 +49,8 @@ class Checkpoint:
     sha256: str
     moments_bytes: int
     log_bytes: int
-    sightings_bytes: int = 0
+    sightings_bytes: int
+    appended_sha256: str  # of the appended files' first bytes, as many as above
 
 
 def _fsync_write(path, text):
@@ -86,7 +88,11 @@ class CheckpointFolder:
         if manifest.get("fingerprint") != self.fingerprint:
             self._say(f"{self.folder} was made with other settings; discarded, starting from t = 0")
             return None
-        return [Checkpoint(**entry) for entry in manifest["checkpoints"]]
+        try:
+            return [Checkpoint(**entry) for entry in manifest["checkpoints"]]
+        except (KeyError, TypeError) as err:
+            self._say(f"{self.folder / MANIFEST} lacks a checkpoint's fields ({err}); starting from t = 0")
+            return None
 
     def _valid(self, c):
         path = self.folder / c.restart
@@ -99,7 +105,16 @@ class CheckpointFolder:
         for file, length in self._appended(c):
             if not file.is_file() or file.stat().st_size < length:
                 return f"{file} is shorter than the {length} bytes written up to sample {c.sample}"
+        if self._appended_digest(c) != c.appended_sha256:
+            return f"the rows, logs or contacts written up to sample {c.sample} do not match their SHA-256"
         return None
+
+    def _appended_digest(self, c):
+        digest = hashlib.sha256()
+        for file, length in self._appended(c):
+            with open(file, "rb") as fh:
+                digest.update(fh.read(length))
+        return digest.hexdigest()
 
     def resume(self):
         """The newest intact checkpoint, with the files cut back to it; or None (the folder is then
@@ -136,15 +151,9 @@ class CheckpointFolder:
                 os.fsync(fh.fileno())
         name = f"restart.{sample}"
         os.replace(restart, self.folder / name)
-        c = Checkpoint(
-            sample,
-            name,
-            (self.folder / name).stat().st_size,
-            sha256(self.folder / name),
-            self.moments.stat().st_size,
-            self.log_file.stat().st_size,
-            self.sightings.stat().st_size,
-        )
+        lengths = [file.stat().st_size for file, _ in self._appended()]
+        c = Checkpoint(sample, name, (self.folder / name).stat().st_size, sha256(self.folder / name), *lengths, "")
+        c = replace(c, appended_sha256=self._appended_digest(c))
         kept = [*entries, c][-KEEP:]
         self._write_manifest(kept)
         for old in entries:

@@ -175,14 +175,20 @@ def run_hcs(
             log_text = (work / "log.liggghts").read_text()
             latest = folder.commit(done + n, work / "state.restart", rows, log_text, write_sightings(seen))
             done += n
-        text = folder.log_file.read_text()
-        wall, steps, atoms, procs = loop_timing(text)
-        if atoms != setup.particles:
-            raise RuntimeError(f"LIGGGHTS ran with {atoms} atoms, expected {setup.particles}")
-        moments = read_moments(folder.moments, setup, initial)
-        table = collisions(
-            read_sightings(folder.sightings), step_times(moments), force, setup.material, variables["contact_stride"]
-        )
+        try:
+            wall, steps, atoms, procs = loop_timing(folder.log_file.read_text())
+            if atoms != setup.particles:
+                raise RuntimeError(f"LIGGGHTS ran with {atoms} atoms, expected {setup.particles}")
+            moments = read_moments(folder.moments, setup, initial)
+            sightings = read_sightings(folder.sightings)
+            table = collisions(sightings, step_times(moments), force, setup.material, variables["contact_stride"])
+        except (RuntimeError, ValueError) as err:
+            # kept, it would be resumed into the same failure on every attempt
+            folder.remove()
+            raise RuntimeError(
+                f"{err}\n(the finished run in {folder.folder} fails this check: its checkpoints are removed, "
+                "so the next attempt runs it again from t = 0)"
+            ) from err
         moments_path.parent.mkdir(parents=True, exist_ok=True)
         write_collisions(table, collisions_path)
         if vtk_every and (folder.folder / "vtk").exists():
