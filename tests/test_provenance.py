@@ -1,6 +1,6 @@
 """Run data that proves where it came from (hcs_pipeline.provenance): a run's seal in run.json, the stamps
 of later files, and what each refuses: a changed value, a file or a record copied from another case or seed,
-an edited run.json, and two seeds with identical runs."""
+an edited run.json, and two seeds with identical runs; and the version of a rule's code."""
 
 import json
 import shutil
@@ -8,7 +8,16 @@ import shutil
 import pytest
 
 from hcs_pipeline.config import case_origin, case_settings
-from hcs_pipeline.provenance import RUN_FILES, ProvenanceError, refuse_identical, seal_run, stamp, verify, verify_run
+from hcs_pipeline.provenance import (
+    RUN_FILES,
+    ProvenanceError,
+    code_version,
+    refuse_identical,
+    seal_run,
+    stamp,
+    verify,
+    verify_run,
+)
 
 from test_config import valid_config
 
@@ -91,3 +100,34 @@ def test_two_seeds_with_identical_runs_are_refused():
     refuse_identical({1: "a", 2: "b", 3: "c"})
     with pytest.raises(ProvenanceError, match="seeds 1 and 3"):
         refuse_identical({1: "a", 2: "b", 3: "a"})
+
+
+def test_a_rules_code_version_follows_the_modules_its_script_imports(tmp_path):
+    files = {
+        "workflow/scripts/run.py": "from hcs_pipeline.study import run\nrun()\n",
+        "workflow/hcs_pipeline/__init__.py": "",
+        "workflow/hcs_pipeline/study.py": "from theory.kernel import step\n\ndef run():\n    return step(1)\n",
+        "theory/__init__.py": "",
+        "theory/kernel.py": "from ._helpers import twice\n\ndef step(x):\n    return twice(x)\n",
+        "theory/_helpers.py": "def twice(x):\n    return 2 * x\n",
+        "theory/unused.py": "X = 1\n",
+    }
+    for name, text in files.items():
+        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / name).write_text(text)
+    script = tmp_path / "workflow/scripts/run.py"
+    version = code_version(script, tmp_path)
+
+    def edited(name, text):
+        (tmp_path / name).write_text(text)
+        new = code_version(script, tmp_path)
+        (tmp_path / name).write_text(files[name])
+        return new
+
+    # a comment or a layout change is not a new version, nor is a module the script does not import
+    assert edited("theory/_helpers.py", "# doubles\ndef twice(x):\n\n    return 2*x  # why\n") == version
+    assert edited("theory/unused.py", "X = 2\n") == version
+    # a change in code it imports two levels down (through a relative import), or in a package's __init__, is
+    assert edited("theory/_helpers.py", "def twice(x):\n    return 3 * x\n") != version
+    assert edited("theory/__init__.py", "from .kernel import step\n") != version
+    assert code_version(script, tmp_path) == version

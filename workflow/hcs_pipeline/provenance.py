@@ -6,8 +6,12 @@ settings and its seed) and the SHA-256 of ``moments.txt`` and ``collisions.csv.g
 stamp beside it, ``<file>.origin.json``, with its origin and its SHA-256.  A rule checks both before it
 reads a file: a changed value, a file copied from another case or seed, or a seed folder linked to another
 seed's is refused with the file named (:class:`ProvenanceError`).
+
+A rule's own code is named by :func:`code_version`, so that Snakemake reruns it when the modules its
+script imports change (its code trigger sees the script alone).
 """
 
+import ast
 import hashlib
 import json
 from pathlib import Path
@@ -24,10 +28,13 @@ __all__ = [
     "stamp_path",
     "refuse_identical",
     "RUN_FILES",
+    "code_version",
 ]
 
 #: The files of a run that its run.json seals (by their names in the run's folder).
 RUN_FILES = ("moments.txt", "collisions.csv.gz")
+#: The project's packages and where they live, relative to the checkout
+_PACKAGES = {"theory": Path("theory"), "hcs_pipeline": Path("workflow/hcs_pipeline")}
 
 
 class ProvenanceError(RuntimeError):
@@ -124,3 +131,41 @@ def verify(path, file_origin):
     if found != record.get("sha256"):
         _differs(path, "its SHA-256", found, record.get("sha256"))
     return found
+
+
+def _local_imports(path, tree, root):
+    """The project's module files that the module at ``path`` imports."""
+    package = next((name for name, folder in _PACKAGES.items() if path.parent == root / folder), None)
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom):
+            if node.level:  # relative: within the module's own package
+                names = [f"{package}.{node.module}"] if node.module else [f"{package}.{a.name}" for a in node.names]
+            else:
+                names = [node.module, *(f"{node.module}.{a.name}" for a in node.names)]
+        elif isinstance(node, ast.Import):
+            names = [a.name for a in node.names]
+        else:
+            continue
+        for name in names:
+            top, _, rest = name.partition(".")
+            if top in _PACKAGES:  # the package's __init__ runs too
+                folder = root / _PACKAGES[top]
+                for candidate in (folder / "__init__.py", folder / f"{rest.replace('.', '/')}.py"):
+                    if candidate.is_file():
+                        yield candidate
+
+
+def code_version(script, root):
+    """SHA-256 of the code a rule's ``script`` runs: its syntax tree and those of the project's modules it
+    imports, directly or not.  Comments and layout do not change it; docstrings do."""
+    root = Path(root)
+    todo, seen, digest = [Path(script)], set(), hashlib.sha256()
+    while todo:
+        path = todo.pop()
+        if path in seen:
+            continue
+        seen.add(path)
+        tree = ast.parse(path.read_text(), filename=str(path))
+        digest.update(str(path.relative_to(root)).encode() + ast.dump(tree).encode())
+        todo.extend(sorted(set(_local_imports(path, tree, root)) - seen, reverse=True))
+    return digest.hexdigest()

@@ -24,6 +24,7 @@ from hcs_pipeline.liggghts import INPUT_FILES
 from hcs_pipeline.cost_model import liggghts_bytes, runtime_minutes
 from hcs_pipeline.duplicate_keys import duplicate_keys
 from hcs_pipeline.preflight import preflight
+from hcs_pipeline.provenance import code_version
 from hcs_pipeline.validation import validate_config
 
 for _path in workflow.configfiles:
@@ -106,6 +107,12 @@ def liggghts_input(script):
     """The checkout's LIGGGHTS input script and its include files (the script first): rule inputs, so
     that editing any of them reruns what depends on it."""
     return [str(ROOT / "liggghts_inputs" / name) for name in INPUT_FILES[script]]
+
+
+def code_of(script):
+    """The version of the code a rule's script runs (provenance.code_version): a param, so that a DSMC's
+    results are remade when theory/ changes, not only when the script does."""
+    return code_version(ROOT / "workflow/scripts" / script, ROOT)
 
 
 def seeds_of(case):

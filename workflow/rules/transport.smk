@@ -22,6 +22,7 @@ rule run_transport_dsmc:
     params:
         settings=TRANSPORT_RUN_SETTINGS,
         delta=lambda wc: TRANSPORT_DELTA[wc.gas],
+        code=code_of("run_transport_dsmc.py"),
     log:
         "logs/run_transport_dsmc/{gas}_{mode}_k{kl}_U{amp}.log",
     benchmark:
