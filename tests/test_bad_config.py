@@ -5,9 +5,11 @@ One parametrised table, run through the validation entry point that the Snakefil
 """
 
 import copy
+import os
 import re
 import subprocess
 import sys
+import time
 
 import pytest
 import yaml
@@ -296,6 +298,15 @@ def test_preflight(tmp_path, monkeypatch):
     with pytest.raises(ConfigError, match="'.*my results' has a space in its path"):
         preflight(config, tmp_path / "my results")
     assert not (tmp_path / "my results").exists()
+    # a result dated in the future (tester: Snakemake then deleted the timeseries made from it)
+    moments = tmp_path / "results/hcs/a/seed1/moments.txt"
+    moments.parent.mkdir(parents=True)
+    moments.write_text("sample\n")
+    os.utime(moments, (time.time(), time.time() + 3600))
+    with pytest.raises(ConfigError, match=r"1 file\(s\) in .* future: .*seed1/moments.txt \(36\d\d s ahead\)"):
+        preflight(config, tmp_path / "results")
+    os.utime(moments, (time.time(), time.time() + 30))  # within a shared file system's clock skew
+    preflight(config, tmp_path / "results")
     monkeypatch.setenv("PATH", str(tmp_path))
     with pytest.raises(ConfigError, match="'liggghts' is not on PATH"):
         preflight(config, tmp_path / "results")

@@ -2,9 +2,11 @@
 
 import dataclasses
 import json
+import os
 import shutil
 import subprocess
 import sys
+import time
 from html import unescape
 
 import numpy as np
@@ -88,6 +90,18 @@ def test_a_seed_folder_linked_to_another_seeds_is_refused(tiny_run, tmp_path):
     log = (work / "logs/average_seeds/tiny.log").read_text()
     assert "seed2/timeseries.csv: its origin's seed is 1, expected 2" in log
     assert not (seeds / "ensemble.csv").exists()
+
+
+def test_a_result_dated_in_the_future_stops_the_run_before_any_job(tiny_run, tmp_path):
+    # the tester's case: Snakemake took such a moments.txt as newer than its timeseries.csv and deleted it
+    work = tmp_path / "work"
+    shutil.copytree(tiny_run / "results", work / "results", symlinks=True)
+    moments = work / "results/hcs/tiny/seed1/moments.txt"
+    os.utime(moments, (time.time(), time.time() + 86400))
+    proc = _snakemake(work, TINY)
+    assert proc.returncode != 0, proc.stdout
+    assert "have a modification time in the future" in proc.stderr and "seed1/moments.txt" in proc.stderr
+    assert (work / "results/hcs/tiny/seed1/timeseries.csv").is_file()
 
 
 @pytest.mark.liggghts
