@@ -8,6 +8,7 @@ import yaml
 from snakemake.utils import validate
 
 from hcs_pipeline.config import CASE_KEYS, RUN_KEYS, ConfigError, case_settings, case_setup, run_settings
+from hcs_pipeline.cost_model import DSMC_COLLISIONS_PER_CORE_SECOND, PARTICLE_STEPS_PER_CORE_SECOND
 from hcs_pipeline.run_data import steps_per_sample
 from hcs_pipeline.validation import SCHEMA, check_config
 
@@ -98,6 +99,15 @@ def test_warnings_for_doubtful_cases():
     warnings = check_config(config)
     assert any("initial restitution coefficient" in w and "< 0.6" in w for w in warnings)
     assert any("one seed gives no error bars" in w for w in warnings)
+
+
+def test_the_budget_warning_says_which_speeds_it_assumed():
+    config = valid_config()
+    config["budget"]["core_hours"] = 1e-4
+    (warning,) = [w for w in check_config(config) if "core-hours" in w]
+    assert "more than budget.core_hours = 0.0001" in warning
+    liggghts, dsmc = PARTICLE_STEPS_PER_CORE_SECOND, DSMC_COLLISIONS_PER_CORE_SECOND
+    assert f"LIGGGHTS at {liggghts:.2g} particle-steps and the DSMC at {dsmc:.2g} collisions per core-second" in warning
 
 
 def test_case_setup_time_step_and_sampling():

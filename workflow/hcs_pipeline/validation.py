@@ -25,7 +25,7 @@ from theory.moments import mu2_expansion_ratio
 from .config import ConfigError, base_material, case_setup, initial_temperature, steps_per_collision
 from .config_checks import CASE_CHECKS, CHECKS, numbers_from_strings
 from .contact import RAYLEIGH_FRACTION, rayleigh_time
-from .cost_model import estimate_cost
+from .cost_model import DSMC_COLLISIONS_PER_CORE_SECOND, PARTICLE_STEPS_PER_CORE_SECOND, estimate_cost
 from .extrapolation import expand_families
 from .homogeneity import critical_size
 from .initial_state import MIN_CELLS
@@ -231,7 +231,9 @@ def check_config(config):
             )
     if total_seconds > budget["core_hours"] * 3600:
         warnings.append(
-            f"the study needs about {total_seconds / 3600:.1g} core-hours, more than budget.core_hours = "
-            f"{budget['core_hours']}"
+            f"the study needs about {total_seconds / 3600:.2g} core-hours, more than budget.core_hours = "
+            f"{budget['core_hours']} (assuming LIGGGHTS at {PARTICLE_STEPS_PER_CORE_SECOND:.2g} particle-steps "
+            f"and the DSMC at {DSMC_COLLISIONS_PER_CORE_SECOND:.2g} collisions per core-second, as measured "
+            "on a loaded 2-core machine: scale by your machine's speed)"
         )
     return warnings
