@@ -297,3 +297,22 @@ def test_a_finished_run_that_fails_its_check_loses_its_checkpoints(tmp_path, mon
     stats = run_hcs(*run, log=log, checkpoint_minutes=1e-3)
     assert stats["resumed_at_sample"] == 0 and "resuming" not in log.getvalue()
     assert len(read_moments(tmp_path / "run/moments.txt", setup, initial)) == setup.samples
+
+
+@pytest.mark.liggghts
+@pytest.mark.parametrize("tasks", [1, 2])
+def test_one_sample_segments_resume_through_samples_without_contacts(tmp_path, tasks):
+    # the tester's crash: checkpoint_minutes = 1e-9 (segments of one sample) made LIGGGHTS segfault in
+    # FixAveHisto::end_of_step on a resumed segment whose sample ends with no contact; with the histogram
+    # made at each sample's last step it does not happen (also not at N = 2000 over 60 tau_c(0), 240
+    # segments), and this keeps the trigger: every sample a resumed segment, several without contacts
+    config = valid_config()
+    setup = case_setup(config, {**config["cases"][0], "particles": 200, "t_max": 3})
+    make_initial_state(setup, 3, tmp_path / "initial.data", tmp_path / "initial.json")
+    initial = json.loads((tmp_path / "initial.json").read_text())
+    outputs = (tmp_path / "run/moments.txt", tmp_path / "run/log.liggghts")
+    data = tmp_path / "initial.data"
+    stats = run_hcs(IN_HCS, setup, data, initial, *outputs, "mpirun", tasks, checkpoint_minutes=1e-9)
+    assert stats["segments"] == setup.samples
+    moments = read_moments(tmp_path / "run/moments.txt", setup, initial)
+    assert (moments["contact_pairs"].iloc[1:] == 0).sum() >= 2, moments["contact_pairs"].tolist()
