@@ -9,7 +9,8 @@ from hcs_pipeline.attribution import FAMILY_PARTS
 from hcs_pipeline.compare import LIMIT_WINDOW
 from hcs_pipeline.config import case_setup
 from hcs_pipeline.extrapolation import expand_families, extrapolate, fit_family, values_at
-from hcs_pipeline.validation import ConfigError, validate_config
+from hcs_pipeline.family_axes import FAMILY_AXES, FIT_AXES
+from hcs_pipeline.validation import SCHEMA, ConfigError, validate_config
 
 from test_config import valid_config
 from tiny_run import TINY_COOLING, snakemake_run
@@ -29,6 +30,17 @@ def test_a_family_expands_into_a_star_of_members_around_its_case():
     assert cases[5] == {**cases[0], "name": "d-ndt1", "steps_per_collision": 100}
     assert cases[0]["youngs_modulus"] == 1e9 and "family" not in cases[0]
     assert cases[2]["youngs_modulus"] == 1.6e10 and cases[3] == {**cases[0], "name": "d-phi1", "packing_fraction": 0.1}
+
+
+def test_the_family_axes_are_the_schemas_and_each_fit_axis_has_its_attribution_part():
+    family = yaml.safe_load(SCHEMA.read_text())["properties"]["cases"]["items"]["properties"]["family"]
+    assert [axis.key for axis in FAMILY_AXES] == list(family["properties"])
+    config = valid_config()
+    setup = case_setup(config, config["cases"][0])
+    for axis in FIT_AXES:
+        assert FAMILY_PARTS[axis.part] == axis.meaning and axis.label
+        assert np.isfinite(axis.value(setup)) and axis.value(setup) > 0
+    assert len({axis.tag for axis in FAMILY_AXES}) == len(FAMILY_AXES)
 
 
 def test_members_differ_only_in_their_setting():

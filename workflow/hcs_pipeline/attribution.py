@@ -33,6 +33,7 @@ import numpy as np
 import pandas as pd
 
 from .beyond import SHARES
+from .family_axes import FIT_AXES
 
 __all__ = ["attribution", "attribution_times", "PARTS", "FAMILY_PARTS", "COLLISION_PARTS", "summary_sentence"]
 
@@ -46,19 +47,12 @@ PARTS = {
 }
 #: The parts of (iv) a family measures: column stem and meaning (from extrapolation.csv).
 FAMILY_PARTS = {
-    "beyond_stiffness": "the soft contact (collision time / free time)",
-    "beyond_density": "the density beyond Enskog",
-    "beyond_size": "the finite number of particles",
+    **{axis.part: axis.meaning for axis in FIT_AXES},
     "beyond_limit": "what remains in the hard-sphere, dilute limit",
     "beyond_off_fit": "the base's departure from the family's fit",
 }
 #: The parts of (iv) the collisions measure (beyond.py), and what (iv) leaves beyond their sum.
 COLLISION_PARTS = {**{f"beyond_{s}": text for s, text in SHARES.items()}, "beyond_remainder": "what the shares leave"}
-_SHARES = {
-    "beyond_stiffness": "collision_to_free_time",
-    "beyond_density": "packing_fraction",
-    "beyond_size": "inverse_particles",
-}
 _FIXED_TIMES = (5.0, 10.0, 20.0)
 
 
@@ -80,7 +74,7 @@ def _family_parts(family, q, times, beyond):
         return np.interp(times, rows["t_over_tauc0"], rows[column])
 
     parts = {}
-    for stem, axis in _SHARES.items():
+    for stem, axis in ((a.part, a.fit_variable) for a in FIT_AXES):
         if f"share_{axis}" in rows and rows[f"share_{axis}"].notna().all():
             slope, slope_err, share = at(f"slope_{axis}"), at(f"slope_{axis}_err"), at(f"share_{axis}")
             parts[stem] = (share, np.abs(share / np.where(slope == 0, 1, slope)) * slope_err)

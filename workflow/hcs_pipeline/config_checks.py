@@ -13,7 +13,8 @@ from pathlib import Path
 import yaml
 
 from .config import ConfigError, case_setup
-from .extrapolation import FAMILY_AXES, member_name
+from .extrapolation import member_name
+from .family_axes import FAMILY_AXES
 
 __all__ = ["CHECKS", "CASE_CHECKS", "check_config_file", "numbers_from_strings", "MAX_CONFIG_BYTES"]
 
@@ -90,7 +91,7 @@ def families_are_the_pipelines(config, schema):
             raise ConfigError(f"families = {config['families']!r}: set by the pipeline from 'family', not by a user")
         for name in members[1:]:
             member = cases.get(name)
-            axes = [key for key in FAMILY_AXES if member and any(name == member_name(base, key, i) for i in range(6))]
+            axes = [a.key for a in FAMILY_AXES if member and any(name == member_name(base, a.key, i) for i in range(6))]
             others = {k: v for k, v in (member or {}).items() if k not in ("name", *axes)}
             base_rest = {k: v for k, v in cases[base].items() if k not in ("name", *axes)}
             if not axes or others != base_rest:

@@ -28,8 +28,9 @@ import math
 import numpy as np
 import pandas as pd
 
+from .family_axes import FAMILY_AXES
+
 __all__ = [
-    "FAMILY_AXES",
     "expand_families",
     "member_name",
     "values_at",
@@ -39,13 +40,12 @@ __all__ = [
     "member_table",
 ]
 
-#: The members' settings a family can vary: the case key and the short tag of a member's name.
-FAMILY_AXES = {"youngs_modulus": "Y", "packing_fraction": "phi", "particles": "N", "steps_per_collision": "ndt"}
+_TAGS = {axis.key: axis.tag for axis in FAMILY_AXES}
 QUANTITIES = ("T_over_T0", "a2")
 
 
 def member_name(case_name, key, index):
-    return f"{case_name}-{FAMILY_AXES[key]}{index + 1}"
+    return f"{case_name}-{_TAGS[key]}{index + 1}"
 
 
 def expand_families(cases, base_youngs_modulus):
@@ -61,9 +61,9 @@ def expand_families(cases, base_youngs_modulus):
         base = {k: v for k, v in case.items() if k != "family"}
         base.setdefault("youngs_modulus", base_youngs_modulus)
         members = [base]
-        for key in FAMILY_AXES:
-            for i, value in enumerate(family.get(key, [])):
-                members.append({**base, key: value, "name": member_name(case["name"], key, i)})
+        for axis in FAMILY_AXES:
+            for i, value in enumerate(family.get(axis.key, [])):
+                members.append({**base, axis.key: value, "name": member_name(case["name"], axis.key, i)})
         expanded += members
         families[case["name"]] = [m["name"] for m in members]
     return expanded, families

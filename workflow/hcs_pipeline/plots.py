@@ -6,6 +6,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from .family_axes import axis_of  # noqa: E402
+
 __all__ = ["plot_case", "plot_restitution", "plot_attribution", "plot_collisions", "plot_summary"]
 
 _STYLE = {
@@ -135,9 +137,6 @@ def plot_attribution(ensemble, theory, dsmc_exact, dsmc_series, title, path):
     plt.close(fig)
 
 
-_AXIS_LABELS = {"collision_to_free_time": "collision / free time (t = 0)", "inverse_particles": "1 / N"}
-
-
 def plot_extrapolation(table, members, axes, path):
     """One panel per quantity and axis: the member means with standard errors against the axis, with the
     other axes' fitted effect taken out (a partial-regression plot: the points lie on the line when the
@@ -166,7 +165,7 @@ def plot_extrapolation(table, members, axes, path):
                 ax.plot(x, y * scale - offset, color=f"C{k}", lw=1)
                 ax.errorbar([0], [row["limit"] * scale - offset], yerr=[row["limit_err"] * scale], fmt="*", ms=10,
                             color=f"C{k}")  # fmt: skip
-            ax.set_xlabel(_AXIS_LABELS.get(axis, axis.replace("_", " ")))
+            ax.set_xlabel(axis_of(axis).label)
             ax.set_ylabel("T / T_DSMC - 1 [%]" if q == "T_over_T0" else q)
             ax.grid(alpha=0.3)
     grid[0, 0].legend(fontsize=8, title="tau_c(0); star: hard-sphere dilute")

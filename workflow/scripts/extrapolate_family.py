@@ -8,6 +8,7 @@ import pandas as pd
 from hcs_pipeline.attribution import attribution_times
 from hcs_pipeline.config import case_setup, case_timeseries, steps_per_collision
 from hcs_pipeline.extrapolation import extrapolate, member_table
+from hcs_pipeline.family_axes import FIT_AXES
 from hcs_pipeline.homogeneity import homogeneous_until
 from hcs_pipeline.plots import plot_extrapolation
 from hcs_pipeline.run_data import ensemble
@@ -21,11 +22,7 @@ for m, s in settings.items():
 n_dt = {m: steps_per_collision(s, s["case"]) for m, s in settings.items()}
 members = [m for m in settings if n_dt[m] == n_dt[next(iter(settings))]]  # the fit's; the others: time step
 timestep = next(((n_dt[m], runs[m]) for m in settings if m not in members), None)
-values = {
-    "collision_to_free_time": [setups[m].collision_to_free_time for m in members],
-    "packing_fraction": [setups[m].packing_fraction for m in members],
-    "inverse_particles": [1 / setups[m].particles for m in members],
-}
+values = {axis.fit_variable: [axis.value(setups[m]) for m in members] for axis in FIT_AXES}
 axes = {name: v for name, v in values.items() if len(set(v)) > 1}  # the axes this family varies
 t_max = min(float(r[0]["t_over_tauc0"].iloc[-1]) for r in runs.values())
 times = attribution_times(t_max)  # the attribution splits (iv) at the same times
