@@ -1,11 +1,16 @@
-"""Shared fixtures: one tiny end-to-end run of the workflow for the whole session."""
+"""Shared fixtures: one tiny end-to-end run of the workflow for the whole session; the reliability tally
+of the tests marked ``fault`` (reliability.py), written to test-artifacts/reliability.json."""
 
 import shutil
 import signal
 
 import pytest
 
+from paths import ROOT
+from reliability import write_tally
 from tiny_run import TINY, snakemake_run
+
+_FAULT_OUTCOMES = []
 
 
 def _interrupt(signum, frame):
@@ -31,3 +36,19 @@ def tiny_run(tmp_path_factory):
 @pytest.fixture(scope="session")
 def tiny_report(tiny_run):
     return tiny_run / "report_pristine.html"
+
+
+@pytest.hookimpl(wrapper=True)
+def pytest_runtest_makereport(item, call):
+    report = yield
+    marker = item.get_closest_marker("fault")
+    # a case counts once: by its call, or by a setup that failed or skipped it
+    if marker and (report.when == "call" or (report.when == "setup" and not report.passed)):
+        _FAULT_OUTCOMES.append((marker.args[0], report.outcome))
+    return report
+
+
+def pytest_sessionfinish(session):
+    if _FAULT_OUTCOMES:
+        args = session.config.invocation_params.args
+        write_tally(ROOT / "test-artifacts" / "reliability.json", _FAULT_OUTCOMES, args, ROOT)

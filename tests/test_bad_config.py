@@ -192,6 +192,7 @@ BAD = {
 }
 
 
+@pytest.mark.fault("configuration")
 @pytest.mark.parametrize("name", BAD)
 def test_bad_configuration_is_refused_naming_key_and_value(name):
     mutate, fragments = BAD[name]
@@ -217,6 +218,7 @@ RAW_FILES = {
 }
 
 
+@pytest.mark.fault("configuration")
 @pytest.mark.parametrize("name", RAW_FILES)
 def test_a_configuration_file_is_checked_as_written(tmp_path, name):
     text, message = RAW_FILES[name]
@@ -233,6 +235,7 @@ def test_a_configuration_file_is_checked_as_written(tmp_path, name):
     check_config_file(ROOT / "config" / "beyond.yaml")
 
 
+@pytest.mark.fault("configuration")
 def test_a_huge_configuration_file_is_refused_unread(tmp_path):
     path = tmp_path / "c.yaml"
     path.write_text("x: " + "a" * (MAX_CONFIG_BYTES + 1))
@@ -240,6 +243,7 @@ def test_a_huge_configuration_file_is_refused_unread(tmp_path):
         check_config_file(path)
 
 
+@pytest.mark.fault("configuration")
 def test_snakemake_refuses_an_octal_seed_before_any_job(tmp_path):
     (tmp_path / "c.yaml").write_text(
         "cases:\n  - {name: a, delta: 0.1, packing_fraction: 0.05, particles: 300, seeds: [010], t_max: 5}\n"
@@ -280,6 +284,7 @@ def test_default_material_needs_14_steps_per_collision():
     assert validate_config(config) is not None
 
 
+@pytest.mark.fault("configuration")
 def test_duplicate_yaml_keys_are_found(tmp_path):
     path = tmp_path / "c.yaml"
     path.write_text("material:\n  density: 1.0\n  density: 2.0\nmpi_ranks: 1\nmpi_ranks: 2\n")
@@ -287,6 +292,7 @@ def test_duplicate_yaml_keys_are_found(tmp_path):
     assert duplicate_keys(ROOT / "config" / "config.yaml") == []
 
 
+@pytest.mark.fault("pre-flight")
 def test_preflight(tmp_path, monkeypatch):
     config = copy.deepcopy(BASE)
     validate_config(config)
@@ -312,6 +318,7 @@ def test_preflight(tmp_path, monkeypatch):
         preflight(config, tmp_path / "results")
 
 
+@pytest.mark.fault("configuration")
 @pytest.mark.parametrize(
     "name", ["NaN delta", "name with a newline", "n_dt below the Rayleigh guard", "memory beyond the budget"]
 )
@@ -325,6 +332,7 @@ def test_snakemake_refuses_before_any_job(tmp_path, name):
     assert not (tmp_path / "results").exists() and not (tmp_path / "logs").exists()
 
 
+@pytest.mark.fault("configuration")
 def test_numbers_written_as_strings_are_read_as_numbers():
     # what Snakemake's --config passes for nested values, and what PyYAML makes of 1e9 (no dot)
     config = copy.deepcopy(BASE)

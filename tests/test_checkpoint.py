@@ -35,6 +35,7 @@ def _commit(folder, sample, payload=b"state"):
     folder.commit(sample, restart, f"{sample} 0 0 0 1 1 1 0\n", f"log {sample}\n")
 
 
+@pytest.mark.fault("interruptions")
 def test_commit_and_resume_keep_the_last_checkpoints(tmp_path):
     folder = _folder(tmp_path / "ck")
     with folder.owned():
@@ -58,6 +59,7 @@ def test_commit_and_resume_keep_the_last_checkpoints(tmp_path):
     ]
 
 
+@pytest.mark.fault("interruptions")
 @pytest.mark.parametrize(
     "damage, message",
     [
@@ -86,6 +88,7 @@ def test_a_damaged_checkpoint_falls_back_to_the_one_before(tmp_path, damage, mes
     assert third.moments.read_text() == HEADER + "\n" and not list(third.folder.glob("restart.*"))
 
 
+@pytest.mark.fault("interruptions")
 def test_changed_rows_under_a_checkpoint_make_it_fall_back(tmp_path):
     # a value changed in place (the same length) in the verified rows, as an edit or a bit flip would
     folder = _folder(tmp_path / "ck")
@@ -103,6 +106,7 @@ def test_changed_rows_under_a_checkpoint_make_it_fall_back(tmp_path):
     assert again.moments.read_text().splitlines()[-1] == "10 0 0 0 1 1 1 0"
 
 
+@pytest.mark.fault("interruptions")
 def test_a_manifest_without_the_hashes_starts_from_zero(tmp_path):
     # a manifest of an earlier version, without appended_sha256, cannot vouch for its rows
     with _folder(tmp_path / "ck").owned() as folder:
@@ -117,6 +121,7 @@ def test_a_manifest_without_the_hashes_starts_from_zero(tmp_path):
     assert "lacks a checkpoint's fields" in log.getvalue()
 
 
+@pytest.mark.fault("interruptions")
 def test_checkpoints_of_other_settings_are_discarded(tmp_path):
     with _folder(tmp_path / "ck", key="old").owned() as folder:
         folder.resume()
@@ -127,6 +132,7 @@ def test_checkpoints_of_other_settings_are_discarded(tmp_path):
     assert "made with other settings; discarded" in log.getvalue()
 
 
+@pytest.mark.fault("interruptions")
 def test_an_orphaned_owner_is_stopped_before_the_folder_is_taken(tmp_path):
     holder = subprocess.Popen(
         [
@@ -195,6 +201,7 @@ def _liggghts_pids(pid):
     return found
 
 
+@pytest.mark.fault("interruptions")
 @pytest.mark.liggghts
 @pytest.mark.parametrize("tasks, victim, corrupt", [(1, "liggghts", False), (2, "job", False), (1, "job", True)])
 def test_a_run_killed_with_sigkill_resumes_and_matches_an_uninterrupted_run(tmp_path, tasks, victim, corrupt):
@@ -270,6 +277,7 @@ def test_a_run_killed_with_sigkill_resumes_and_matches_an_uninterrupted_run(tmp_
     assert not (tmp_path / "run/checkpoint").exists()
 
 
+@pytest.mark.fault("interruptions")
 @pytest.mark.liggghts
 def test_a_finished_run_that_fails_its_check_loses_its_checkpoints(tmp_path, monkeypatch):
     # kept, a finished run's checkpoint that fails the final check would be resumed into the same failure
@@ -299,6 +307,7 @@ def test_a_finished_run_that_fails_its_check_loses_its_checkpoints(tmp_path, mon
     assert len(read_moments(tmp_path / "run/moments.txt", setup, initial)) == setup.samples
 
 
+@pytest.mark.fault("interruptions")
 @pytest.mark.liggghts
 @pytest.mark.parametrize("tasks", [1, 2])
 def test_one_sample_segments_resume_through_samples_without_contacts(tmp_path, tasks):

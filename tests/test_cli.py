@@ -83,6 +83,7 @@ def test_hcs_at_delta_zero_skips_the_linear_theory_and_says_why(tmp_path, capsys
     assert "T_over_T0_linear" not in df and np.allclose(df["T_over_T0_sonine_exact"], 1.0, atol=1e-10)
 
 
+@pytest.mark.fault("theory input")
 def test_hcs_bad_input_is_reported(capsys):
     assert main(["hcs", "--delta", "-1", "--t-max", "10"]) == 2
     assert "delta must be >= 0, got -1.0" in capsys.readouterr().err
@@ -115,6 +116,7 @@ def test_dsmc_csv(tmp_path, capsys):
     assert "collisions" in capsys.readouterr().err
 
 
+@pytest.mark.fault("theory input")
 @pytest.mark.parametrize(
     "args, message",
     [

@@ -87,6 +87,7 @@ def test_dissipation_for_delta_round_trip():
         assert delta(GLASS.with_A(A), T0) == pytest.approx(target, rel=1e-13)
 
 
+@pytest.mark.fault("theory input")
 @pytest.mark.parametrize(
     "field, value",
     [
@@ -109,6 +110,7 @@ def test_bad_material_names_field_and_value(field, value):
         Material(**kwargs)
 
 
+@pytest.mark.fault("theory input")
 @pytest.mark.parametrize(
     "call, name",
     [

@@ -50,6 +50,7 @@ def _schema_error(mutate):
     return str(info.value) + str(getattr(info.value, "args", ""))
 
 
+@pytest.mark.fault("configuration")
 @pytest.mark.parametrize(
     "mutate, fragment",
     [

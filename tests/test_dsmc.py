@@ -112,6 +112,7 @@ def test_reproducible_from_seed_and_n():
     assert a.equals(b) and not a.equals(c)
 
 
+@pytest.mark.fault("theory input")
 @pytest.mark.parametrize(
     "kwargs, message",
     [

@@ -31,6 +31,7 @@ def test_elastic_units_are_the_first_sonine_coefficients_in_collision_units():
     assert dsmc_space.mean_free_path(3) == pytest.approx(2 / np.sqrt(np.pi))
 
 
+@pytest.mark.fault("theory input")
 @pytest.mark.parametrize(
     "kwargs, field",
     [

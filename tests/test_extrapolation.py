@@ -55,6 +55,7 @@ def test_members_differ_only_in_their_setting():
     assert dense.packing_fraction == 0.1 and dense.material == base.material
 
 
+@pytest.mark.fault("configuration")
 def test_a_member_too_stiff_for_the_time_step_guard_is_refused():
     # the Rayleigh guard's n_dt minimum grows as Y^(1/10): 13.54 at 1 GPa, 17.86 at 16 GPa
     config = {**valid_config(), "steps_per_collision": 14}

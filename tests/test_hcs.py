@@ -144,6 +144,7 @@ def test_two_dimensional_ode_runs_and_cools_faster_per_collision():
     assert df2["T_over_T0"].iloc[-1] < df3["T_over_T0"].iloc[-1]
 
 
+@pytest.mark.fault("theory input")
 @pytest.mark.parametrize(
     "kwargs, message",
     [
@@ -163,6 +164,7 @@ def test_bad_input(kwargs, message):
         hcs_reduced(**args)
 
 
+@pytest.mark.fault("theory input")
 def test_bad_physical_input():
     material = Material(1e9, 0.3, 2500.0, 1e-3, 5e-7)
     with pytest.raises(ValueError, match="n must be > 0, got 0"):

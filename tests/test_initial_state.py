@@ -37,6 +37,7 @@ def test_uniform_positions():
     assert chi2 < 30  # 9 degrees of freedom: P(chi2 > 30) ~ 4e-4
 
 
+@pytest.mark.fault("configuration")
 @pytest.mark.parametrize(
     "phi, message", [(0.35, "random insertion cannot reach"), (0.0, "packing_fraction"), (-0.1, "packing_fraction")]
 )
@@ -45,6 +46,7 @@ def test_refuses_unreachable_packing(phi, message):
         random_positions(100, SIGMA, phi, np.random.default_rng(0))
 
 
+@pytest.mark.fault("configuration")
 def test_refuses_tiny_box():
     with pytest.raises(ValueError, match="too small"):
         random_positions(2, SIGMA, 0.05, np.random.default_rng(0))
@@ -64,6 +66,7 @@ def test_a2_standard_error_matches_theory_for_maxwell():
     assert a2_standard_error(v) == pytest.approx(math.sqrt(8 / 15 / 50000), rel=0.05)
 
 
+@pytest.mark.fault("configuration")
 def test_bad_a2_initial():
     with pytest.raises(ValueError, match="a2_initial must lie in"):
         velocities(10, 1.0, 1.0, np.random.default_rng(0), a2=0.9)

@@ -68,6 +68,7 @@ def _rerun_resumes(workdir):
     assert not list((workdir / "results/hcs/tiny/seed1").glob("run_*"))
 
 
+@pytest.mark.fault("interruptions")
 @pytest.mark.liggghts
 def test_sigint_to_snakemake_stops_liggghts_now_and_the_rerun_resumes(tmp_path):
     pids, seconds, output = _interrupt_after_a_checkpoint(tmp_path, signal.SIGINT)
@@ -77,6 +78,7 @@ def test_sigint_to_snakemake_stops_liggghts_now_and_the_rerun_resumes(tmp_path):
     _rerun_resumes(tmp_path)
 
 
+@pytest.mark.fault("interruptions")
 @pytest.mark.liggghts
 def test_sigkill_on_snakemake_stops_the_orphans_and_unlock_then_resume(tmp_path):
     pids, _, _ = _interrupt_after_a_checkpoint(tmp_path, signal.SIGKILL)

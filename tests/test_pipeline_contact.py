@@ -69,6 +69,7 @@ def test_check_log_quotes_the_offending_line():
     check_log("Loop time of 0.1 on 1 procs for 10 steps with 2 atoms\n")
 
 
+@pytest.mark.fault("pre-flight")
 def test_missing_liggghts_says_how_to_install(monkeypatch):
     monkeypatch.setenv("PATH", "/nonexistent")
     with pytest.raises(LiggghtsError, match="apt-get install liggghts"):
@@ -113,6 +114,7 @@ def test_oblique_impact_gives_head_on_restitution(tmp_path):
     assert gaps[1] / gaps[0] == pytest.approx(100**-0.4, rel=0.1)
 
 
+@pytest.mark.fault("interruptions")
 def test_a_killed_liggghts_says_which_signal(tmp_path, monkeypatch):
     fake = tmp_path / "bin" / "liggghts"
     fake.parent.mkdir()

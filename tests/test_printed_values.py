@@ -49,6 +49,7 @@ def test_table_has_all_keys(dim):
     assert tuple(table(dim)) == TABLE_KEYS
 
 
+@pytest.mark.fault("theory input")
 def test_table_bad_dim():
     with pytest.raises(ValueError, match="dim must be 2 or 3, got 4"):
         table(4)

@@ -48,6 +48,7 @@ def test_a_sealed_run_passes_and_its_origin_is_the_case_and_the_seed(tmp_path, c
     assert case_origin(case_settings(config, case), case, 1) == origin  # a rule's settings give the same
 
 
+@pytest.mark.fault("run data")
 @pytest.mark.parametrize("name", RUN_FILES)
 def test_a_changed_value_in_a_sealed_file_is_refused_with_the_file_named(tmp_path, config, name):
     case = config["cases"][0]
@@ -57,6 +58,7 @@ def test_a_changed_value_in_a_sealed_file_is_refused_with_the_file_named(tmp_pat
         verify_run(run / "run.json", case_origin(config, case, 1))
 
 
+@pytest.mark.fault("run data")
 def test_an_edited_run_json_is_refused(tmp_path, config):
     case = config["cases"][0]
     run = _run(tmp_path / "seed1", config, case, 1)
@@ -66,6 +68,7 @@ def test_an_edited_run_json_is_refused(tmp_path, config):
         verify_run(run / "run.json", case_origin(config, case, 1))
 
 
+@pytest.mark.fault("run data")
 def test_a_run_copied_from_another_seed_or_case_is_refused(tmp_path, config):
     first, second = config["cases"][:2]
     source = _run(tmp_path / "a" / "seed1", config, first, 1)
@@ -79,6 +82,7 @@ def test_a_run_copied_from_another_seed_or_case_is_refused(tmp_path, config):
         verify_run(case_copy / "run.json", case_origin(config, second, 1))
 
 
+@pytest.mark.fault("run data")
 def test_a_stamped_file_passes_and_refuses_a_change_a_copy_and_a_missing_stamp(tmp_path, config):
     first, second = config["cases"][:2]
     path = tmp_path / "ensemble.csv"
@@ -96,6 +100,7 @@ def test_a_stamped_file_passes_and_refuses_a_change_a_copy_and_a_missing_stamp(t
         verify(other, case_origin(config, first))
 
 
+@pytest.mark.fault("run data")
 def test_two_seeds_with_identical_runs_are_refused():
     refuse_identical({1: "a", 2: "b", 3: "c"})
     with pytest.raises(ProvenanceError, match="seeds 1 and 3"):

@@ -122,6 +122,7 @@ MOMENT_CORRUPTIONS = {
 }
 
 
+@pytest.mark.fault("run data")
 @pytest.mark.parametrize("name", MOMENT_CORRUPTIONS)
 def test_corrupt_moments_are_refused(run, name):
     setup, initial, folder = run
@@ -132,6 +133,7 @@ def test_corrupt_moments_are_refused(run, name):
     assert str(folder / "moments.txt") in str(err.value)
 
 
+@pytest.mark.fault("run data")
 def test_unwritten_and_oversized_moments_are_refused(run):
     setup, initial, folder = run
     full = folder / "full.txt"
@@ -154,6 +156,7 @@ TABLE_CORRUPTIONS = {
 }
 
 
+@pytest.mark.fault("run data")
 @pytest.mark.parametrize("name", TABLE_CORRUPTIONS)
 def test_corrupt_timeseries_and_ensemble_are_refused(run, name):
     setup, _, folder = run
@@ -167,6 +170,7 @@ def test_corrupt_timeseries_and_ensemble_are_refused(run, name):
             reader(folder / file)
 
 
+@pytest.mark.fault("run data")
 def test_ensemble_seed_count_and_garbage(run):
     setup, _, folder = run
     assert len(read_ensemble(folder / "ensemble.csv", setup, 2)) == 5
@@ -177,6 +181,7 @@ def test_ensemble_seed_count_and_garbage(run):
         read_timeseries(folder / "timeseries.csv", setup)
 
 
+@pytest.mark.fault("interruptions")
 @pytest.mark.liggghts
 def test_full_disk_during_a_liggghts_run_is_detected(tmp_path, monkeypatch):
     # LIGGGHTS exits 0 although every write of moments.txt failed (the file is /dev/full)

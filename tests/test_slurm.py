@@ -103,6 +103,7 @@ def test_default_study_with_two_ranks_through_slurm(cluster, tmp_path):
         assert "srun -n 2 " in text and " on 2 procs for " in text, log
 
 
+@pytest.mark.fault("slurm")
 def test_sigterm_to_snakemake_cancels_its_slurm_jobs(cluster, tmp_path):
     config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
     config["cases"] = [{**config["cases"][0], "name": "long", "t_max": 600, "seeds": [1, 2]}]

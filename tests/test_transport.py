@@ -71,6 +71,7 @@ def test_vectorised():
         assert out[10] == pytest.approx(f(temps[10], MATERIAL))
 
 
+@pytest.mark.fault("theory input")
 @pytest.mark.parametrize(
     "call, message",
     [

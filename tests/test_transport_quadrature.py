@@ -81,6 +81,7 @@ def test_the_elastic_gas_has_the_elastic_coefficients():
         assert values == pytest.approx([1.0, 1.0, 0.0], abs=1e-10), law
 
 
+@pytest.mark.fault("theory input")
 def test_bad_arguments_name_the_field():
     with pytest.raises(ValueError, match="delta_prime"):
         transport_quadrature.first_sonine("eta", 0.6, ExactLaw())

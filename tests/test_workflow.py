@@ -73,6 +73,7 @@ def test_tiny_workflow_outputs(tiny_run):
     assert stats["particle_steps_per_s"] > 0
 
 
+@pytest.mark.fault("run data")
 @pytest.mark.liggghts
 def test_a_seed_folder_linked_to_another_seeds_is_refused(tiny_run, tmp_path):
     # the tester's case: seed2 replaced by a link to seed1 gave errors of 0 and "inf sigma"; on a copy of the
@@ -92,6 +93,7 @@ def test_a_seed_folder_linked_to_another_seeds_is_refused(tiny_run, tmp_path):
     assert not (seeds / "ensemble.csv").exists()
 
 
+@pytest.mark.fault("pre-flight")
 def test_a_result_dated_in_the_future_stops_the_run_before_any_job(tiny_run, tmp_path):
     # the tester's case: Snakemake took such a moments.txt as newer than its timeseries.csv and deleted it
     work = tmp_path / "work"
@@ -104,6 +106,7 @@ def test_a_result_dated_in_the_future_stops_the_run_before_any_job(tiny_run, tmp
     assert (work / "results/hcs/tiny/seed1/timeseries.csv").is_file()
 
 
+@pytest.mark.fault("interruptions")
 @pytest.mark.liggghts
 def test_rerun_after_interruption_redoes_only_what_is_missing(tiny_run):
     # as if the run had stopped while seed 2 was in LIGGGHTS: its outputs and everything downstream missing
@@ -128,6 +131,7 @@ def test_rerun_after_interruption_redoes_only_what_is_missing(tiny_run):
     assert "make_initial_state" not in counts and "sweep_restitution" not in counts
 
 
+@pytest.mark.fault("configuration")
 @pytest.mark.parametrize(
     "mutate, message",
     [
@@ -192,6 +196,7 @@ def test_two_mpi_ranks(tmp_path):
     assert len((tmp_path / "moments.txt").read_text().splitlines()) == 1 + 4
 
 
+@pytest.mark.fault("run data")
 @pytest.mark.liggghts
 def test_truncated_moments_stop_the_rerun(tiny_run):
     # the tester's case: delete the last two lines of moments.txt, touch it, rerun; before, the report was

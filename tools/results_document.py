@@ -186,10 +186,37 @@ def _precision(hcs, cases, beyond):
     return pd.DataFrame(rows)
 
 
+def reliability_section(path):
+    """The reliability table from a test run's tally (tests/reliability.py, test-artifacts/reliability.json)."""
+    record = json.loads(Path(path).read_text())
+    args = " ".join(["python3 -m pytest", *record["pytest_args"]])
+    rows = [(kind, counts) for kind, counts in record["kinds"].items()]
+    total = {key: sum(c[key] for _, c in rows) for key in ("tried", "met", "failed", "skipped")}
+    sys.path.insert(0, str(ROOT / "tests"))
+    from reliability import KINDS
+
+    return [
+        "## Reliability",
+        "",
+        f"From the test run `{args}` at commit `{record['commit']}`, {record['date']}: per kind of bad input or "
+        "fault, the cases the tests tried and those the pipeline met as it should (a refusal that names the "
+        "key and the value, or the file and the check, before any result is written; a run that resumes).",
+        "",
+        "| kind | what | tried | met | failed | skipped |",
+        "|---|---|---|---|---|---|",
+        *(
+            f"| {kind} | {KINDS.get(kind, '')} | {c['tried']} | {c['met']} | {c['failed']} | {c['skipped']} |"
+            for kind, c in rows
+        ),
+        f"| all |  | {total['tried']} | {total['met']} | {total['failed']} | {total['skipped']} |",
+    ]
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("studies", nargs="+", help="RESULTS_FOLDER:CONFIG_FILE")
     parser.add_argument("-o", "--output", default=str(ROOT / "docs" / "results.md"))
+    parser.add_argument("--reliability", help="a test run's tally (test-artifacts/reliability.json)")
     args = parser.parse_args(argv)
     sections = []
     for i, study in enumerate(args.studies):
@@ -208,6 +235,8 @@ def main(argv=None):
         "`results/report/index.html`.",
         "",
     ]
+    if args.reliability:
+        sections.append("\n".join(reliability_section(args.reliability)))
     Path(args.output).write_text("\n".join(header) + "\n" + "\n\n".join(sections) + "\n")
 
 

@@ -1,0 +1,41 @@
+"""The reliability tally of the tests marked ``fault`` (tests/reliability.py) and its table in
+docs/results.md (tools/results_document.py)."""
+
+import json
+import re
+import sys
+
+import pytest
+
+from paths import ROOT
+from reliability import KINDS, tally, write_tally
+
+sys.path.insert(0, str(ROOT / "tools"))
+from results_document import reliability_section  # noqa: E402
+
+_FAULT = re.compile(r'@pytest\.mark\.fault\("([^"]+)"\)')
+
+
+def test_each_case_counts_once_by_kind_and_outcome():
+    counts = tally([("run data", "passed"), ("run data", "failed"), ("slurm", "skipped"), ("run data", "passed")])
+    assert counts["run data"] == {"tried": 3, "met": 2, "failed": 1, "skipped": 0}
+    assert counts["slurm"] == {"tried": 0, "met": 0, "failed": 0, "skipped": 1}
+    assert list(counts) == list(KINDS)
+    with pytest.raises(ValueError, match="fault kind 'typo' is not one of"):
+        tally([("typo", "passed")])
+
+
+def test_every_marked_test_names_a_known_kind():
+    marks = [m for path in (ROOT / "tests").glob("test_*.py") for m in _FAULT.findall(path.read_text())]
+    assert len(marks) > 40 and set(marks) <= set(KINDS), set(marks) - set(KINDS)
+
+
+def test_the_results_document_tabulates_a_test_runs_tally(tmp_path):
+    path = tmp_path / "reliability.json"
+    write_tally(path, [("configuration", "passed")] * 3 + [("pre-flight", "failed")], ["tests"], ROOT)
+    record = json.loads(path.read_text())
+    lines = reliability_section(path)
+    assert f"commit `{record['commit']}`" in lines[2] and "`python3 -m pytest tests`" in lines[2]
+    assert f"| configuration | {KINDS['configuration']} | 3 | 3 | 0 | 0 |" in lines
+    assert f"| pre-flight | {KINDS['pre-flight']} | 1 | 0 | 1 | 0 |" in lines
+    assert "| all |  | 4 | 3 | 1 | 0 |" in lines
