@@ -83,10 +83,12 @@ def _submitted(output):
 
 
 def test_default_study_with_two_ranks_through_slurm(cluster, tmp_path):
-    # every case and rule of the default study, with two seeds a case instead of four (half the LIGGGHTS
-    # time: the whole test-suite stays well under an hour)
+    # every case and rule of the default study, made cheaper where only the physics would change: two
+    # seeds a case instead of four, 30 tau_c(0) instead of 60 (the late window still starts at 20) and a
+    # DSMC of 50,000 particles instead of 200,000 (the whole test-suite stays well under an hour)
     config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
-    config["cases"] = [{**case, "seeds": case["seeds"][:2]} for case in config["cases"]]
+    config["cases"] = [{**case, "seeds": case["seeds"][:2], "t_max": 30} for case in config["cases"]]
+    config["dsmc"] = {"particles": 50000}
     (tmp_path / "config.yaml").write_text(yaml.safe_dump(config))
     proc = _slurm_snakemake(tmp_path, "--configfile", str(tmp_path / "config.yaml"), "--config", "mpi_ranks=2")
     output = proc.stdout + proc.stderr
@@ -128,6 +130,7 @@ def test_sigterm_to_snakemake_cancels_its_slurm_jobs(cluster, tmp_path):
         _stop(proc, output_path)
 
 
+@pytest.mark.fault("slurm")
 def test_a_run_killed_at_its_time_limit_resumes_when_resubmitted(cluster, tmp_path):
     # about 2.5 minutes of LIGGGHTS (measured; this machine's speed varies up to 2x) in segments of about
     # 6 s, with a limit of 1 minute on the first attempt: it is killed (SLURM enforces a limit up to about a
