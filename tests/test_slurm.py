@@ -1,8 +1,8 @@
 """The workflow through a real SLURM: the one-node cluster of tools/slurm/local-cluster.sh on this machine.
 
-The default study (two seeds a case) end to end with every rule a SLURM job and LIGGGHTS on two ranks
-through srun; and a cooling run killed by SLURM at its time limit that resumes from its checkpoint when
-resubmitted.
+The default study (one case of each kind, two seeds a case) end to end with every rule a SLURM job and
+LIGGGHTS on two ranks through srun; and a cooling run killed by SLURM at its time limit that resumes from
+its checkpoint when resubmitted.
 """
 
 import os
@@ -83,11 +83,14 @@ def _submitted(output):
 
 
 def test_default_study_with_two_ranks_through_slurm(cluster, tmp_path):
-    # every case and rule of the default study, made cheaper where only the physics would change: two
-    # seeds a case instead of four, 30 tau_c(0) instead of 60 (the late window still starts at 20) and a
-    # DSMC of 50,000 particles instead of 200,000 (the whole test-suite stays well under an hour)
+    # every rule of the default study, made cheaper where only the physics would change: one case of each
+    # kind (restitution law and dimension: every rule runs), two seeds a case instead of four, 30 tau_c(0)
+    # instead of 60 (the late window still starts at 20) and a DSMC of 50,000 particles instead of 200,000
+    # (the whole test-suite stays well under an hour)
     config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
-    config["cases"] = [{**case, "seeds": case["seeds"][:2], "t_max": 30} for case in config["cases"]]
+    kinds = {(case.get("restitution", "viscoelastic"), case.get("dimension", 3)): case for case in config["cases"]}
+    assert len(kinds) == 3 < len(config["cases"])
+    config["cases"] = [{**case, "seeds": case["seeds"][:2], "t_max": 30} for case in kinds.values()]
     config["dsmc"] = {"particles": 50000}
     (tmp_path / "config.yaml").write_text(yaml.safe_dump(config))
     proc = _slurm_snakemake(tmp_path, "--configfile", str(tmp_path / "config.yaml"), "--config", "mpi_ranks=2")
