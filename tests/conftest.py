@@ -24,18 +24,26 @@ signal.signal(signal.SIGTERM, _interrupt)
 
 @pytest.fixture(scope="session")
 def tiny_run(tmp_path_factory):
-    """Working directory of a complete tiny run. Some tests then damage it on purpose; a pristine copy
-    of its report is kept as tiny_report."""
+    """Working directory of a complete tiny run, shared by the tests that read it; a test that damages it
+    takes tiny_copy."""
     workdir = tmp_path_factory.mktemp("workflow")
     proc = snakemake_run(workdir, TINY)
     assert proc.returncode == 0, proc.stderr[-3000:]
-    shutil.copy(workdir / "results/report/index.html", workdir / "report_pristine.html")
     return workdir
+
+
+@pytest.fixture
+def tiny_copy(tiny_run, tmp_path):
+    """A copy of the tiny run (results, logs and Snakemake's records) for a test that damages it, so that
+    the shared run stays whole whatever order the tests run in."""
+    work = tmp_path / "tiny"
+    shutil.copytree(tiny_run, work, symlinks=True, ignore=shutil.ignore_patterns("locks"))
+    return work
 
 
 @pytest.fixture(scope="session")
 def tiny_report(tiny_run):
-    return tiny_run / "report_pristine.html"
+    return tiny_run / "results/report/index.html"
 
 
 @pytest.hookimpl(wrapper=True)

@@ -75,11 +75,9 @@ def test_tiny_workflow_outputs(tiny_run):
 
 @pytest.mark.fault("run data")
 @pytest.mark.liggghts
-def test_a_seed_folder_linked_to_another_seeds_is_refused(tiny_run, tmp_path):
-    # the tester's case: seed2 replaced by a link to seed1 gave errors of 0 and "inf sigma"; on a copy of the
-    # tiny run's results, as the other tests share them (before the next test removes seed2's run)
-    work = tmp_path / "work"
-    shutil.copytree(tiny_run / "results", work / "results", symlinks=True)
+def test_a_seed_folder_linked_to_another_seeds_is_refused(tiny_copy):
+    # the tester's case: seed2 replaced by a link to seed1 gave errors of 0 and "inf sigma"
+    work = tiny_copy
     seeds = work / "results/hcs/tiny"
     shutil.rmtree(seeds / "seed2")
     (seeds / "seed2").symlink_to(seeds / "seed1", target_is_directory=True)
@@ -94,12 +92,13 @@ def test_a_seed_folder_linked_to_another_seeds_is_refused(tiny_run, tmp_path):
 
 
 @pytest.mark.fault("pre-flight")
-def test_a_result_dated_in_the_future_stops_the_run_before_any_job(tiny_run, tmp_path):
-    # the tester's case: Snakemake took such a moments.txt as newer than its timeseries.csv and deleted it
-    work = tmp_path / "work"
-    shutil.copytree(tiny_run / "results", work / "results", symlinks=True)
+def test_a_result_dated_in_the_future_stops_the_run_before_any_job(tiny_copy):
+    # the tester's case: Snakemake took such a moments.txt as newer than its timeseries.csv and deleted it;
+    # here a rerun with work to do (the report is missing), as Snakemake starts nothing when none is left
+    work = tiny_copy
     moments = work / "results/hcs/tiny/seed1/moments.txt"
     os.utime(moments, (time.time(), time.time() + 86400))
+    (work / "results/report/index.html").unlink()
     proc = _snakemake(work, TINY)
     assert proc.returncode != 0, proc.stdout
     assert "have a modification time in the future" in proc.stderr and "seed1/moments.txt" in proc.stderr
@@ -108,9 +107,9 @@ def test_a_result_dated_in_the_future_stops_the_run_before_any_job(tiny_run, tmp
 
 @pytest.mark.fault("interruptions")
 @pytest.mark.liggghts
-def test_rerun_after_interruption_redoes_only_what_is_missing(tiny_run):
+def test_rerun_after_interruption_redoes_only_what_is_missing(tiny_copy):
     # as if the run had stopped while seed 2 was in LIGGGHTS: its outputs and everything downstream missing
-    results = tiny_run / "results"
+    results = tiny_copy / "results"
     for path in [
         "hcs/tiny/seed2/moments.txt",
         "hcs/tiny/seed2/log.liggghts",
@@ -122,7 +121,7 @@ def test_rerun_after_interruption_redoes_only_what_is_missing(tiny_run):
         "report/index.html",
     ]:
         (results / path).unlink()
-    proc = _snakemake(tiny_run, TINY, "-n", "--quiet", "rules")
+    proc = _snakemake(tiny_copy, TINY, "-n", "--quiet", "rules")
     assert proc.returncode == 0, proc.stderr
     counts = dict(
         line.split() for line in proc.stdout.splitlines() if len(line.split()) == 2 and line.split()[1].isdigit()
@@ -198,17 +197,17 @@ def test_two_mpi_ranks(tmp_path):
 
 @pytest.mark.fault("run data")
 @pytest.mark.liggghts
-def test_truncated_moments_stop_the_rerun(tiny_run):
+def test_truncated_moments_stop_the_rerun(tiny_copy):
     # the tester's case: delete the last two lines of moments.txt, touch it, rerun; before, the report was
     # rebuilt on fewer samples with exit code 0
-    moments = tiny_run / "results/hcs/tiny/seed1/moments.txt"
+    moments = tiny_copy / "results/hcs/tiny/seed1/moments.txt"
     lines = moments.read_text().splitlines()
     moments.write_text("\n".join(lines[:-2]) + "\n")
-    proc = _snakemake(tiny_run, TINY, "results/hcs/tiny/seed1/timeseries.csv")
+    proc = _snakemake(tiny_copy, TINY, "results/hcs/tiny/seed1/timeseries.csv")
     assert proc.returncode != 0
-    log = (tiny_run / "logs/extract_moments/tiny_seed1.log").read_text()
+    log = (tiny_copy / "logs/extract_moments/tiny_seed1.log").read_text()
     assert "results/hcs/tiny/seed1/moments.txt: its SHA-256 is" in log  # against the run's seal in run.json
-    assert not (tiny_run / "results/hcs/tiny/seed1/timeseries.csv").exists()
+    assert not (tiny_copy / "results/hcs/tiny/seed1/timeseries.csv").exists()
 
 
 @pytest.mark.liggghts
