@@ -5,7 +5,7 @@ import dataclasses
 
 import pytest
 import yaml
-from snakemake.utils import validate
+from snakemake.utils import update_config, validate
 
 from hcs_pipeline.config import CASE_KEYS, RUN_KEYS, ConfigError, case_settings, case_setup, run_settings
 from hcs_pipeline.cost_model import DSMC_COLLISIONS_PER_CORE_SECOND, PARTICLE_STEPS_PER_CORE_SECOND
@@ -35,9 +35,11 @@ def test_defaults_filled_in():
     assert check_config(config) == []
 
 
-@pytest.mark.parametrize("shipped", ["config.yaml", "medium.yaml", "full.yaml", "limits.yaml"])
+@pytest.mark.parametrize("shipped", sorted(p.name for p in (ROOT / "config").glob("*.yaml")))
 def test_shipped_configs_are_valid(shipped):
-    config = yaml.safe_load((ROOT / "config" / shipped).read_text())
+    # as Snakemake reads a --configfile: onto the Snakefile's own config/config.yaml
+    config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    update_config(config, yaml.safe_load((ROOT / "config" / shipped).read_text()))
     validate(config, SCHEMA)
     check_config(config)
 
