@@ -26,7 +26,7 @@ import os
 import shutil
 import signal
 import time
-from dataclasses import asdict, dataclass, replace
+from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from .provenance import sha256
@@ -105,13 +105,14 @@ class CheckpointFolder:
         for file, length in self._appended(c):
             if not file.is_file() or file.stat().st_size < length:
                 return f"{file} is shorter than the {length} bytes written up to sample {c.sample}"
-        if self._appended_digest(c) != c.appended_sha256:
+        if self._appended_digest(c.moments_bytes, c.log_bytes, c.sightings_bytes) != c.appended_sha256:
             return f"the rows, logs or contacts written up to sample {c.sample} do not match their SHA-256"
         return None
 
-    def _appended_digest(self, c):
+    def _appended_digest(self, *lengths):
+        """SHA-256 of the first ``lengths`` bytes of the appended files, in the order of :meth:`_appended`."""
         digest = hashlib.sha256()
-        for file, length in self._appended(c):
+        for (file, _), length in zip(self._appended(), lengths, strict=True):
             with open(file, "rb") as fh:
                 digest.update(fh.read(length))
         return digest.hexdigest()
@@ -152,8 +153,8 @@ class CheckpointFolder:
         name = f"restart.{sample}"
         os.replace(restart, self.folder / name)
         lengths = [file.stat().st_size for file, _ in self._appended()]
-        c = Checkpoint(sample, name, (self.folder / name).stat().st_size, sha256(self.folder / name), *lengths, "")
-        c = replace(c, appended_sha256=self._appended_digest(c))
+        restart_size, restart_hash = (self.folder / name).stat().st_size, sha256(self.folder / name)
+        c = Checkpoint(sample, name, restart_size, restart_hash, *lengths, self._appended_digest(*lengths))
         kept = [*entries, c][-KEEP:]
         self._write_manifest(kept)
         for old in entries:
