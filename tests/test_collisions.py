@@ -15,6 +15,7 @@ from hcs_pipeline.collisions import ContactForce, collisions, contact_stride, re
 from hcs_pipeline.config import case_setup
 from hcs_pipeline.contact import elastic_energy
 from hcs_pipeline.cooling import make_initial_state, run_hcs
+from hcs_pipeline.restitution import Restitution
 from hcs_pipeline.run_data import read_moments
 from theory import dsmc
 from theory.collision_quadrature import impact_statistics
@@ -68,7 +69,7 @@ def _oblique_collision(force, sigma, g, v_t, stride_time, offset):
 @pytest.mark.parametrize("v_t", [0.0, 1.5])
 def test_an_isolated_collision_is_rebuilt_from_its_sightings(restitution, v_t):
     setup = _setup() if restitution is None else _setup(restitution="constant", epsilon=restitution)
-    setup = dataclasses.replace(setup, epsilon=restitution)
+    setup = dataclasses.replace(setup, restitution=Restitution(restitution))
     force, material = ContactForce.of(setup), setup.material
     g = 0.8
     stride_time = 7.3e-7

@@ -9,8 +9,10 @@ from snakemake.utils import update_config, validate
 
 from hcs_pipeline.config import CASE_KEYS, RUN_KEYS, ConfigError, case_settings, case_setup, run_settings
 from hcs_pipeline.cost_model import DSMC_COLLISIONS_PER_CORE_SECOND, PARTICLE_STEPS_PER_CORE_SECOND
+from hcs_pipeline.restitution import VISCOELASTIC, Restitution
 from hcs_pipeline.run_data import steps_per_sample
 from hcs_pipeline.validation import SCHEMA, check_config
+from theory.laws import ConstantLaw, ExactLaw
 
 from paths import ROOT
 
@@ -149,3 +151,16 @@ def test_case_setup_reads_only_the_case_keys():
     assert partial == dataclasses.replace(full, adaptive=None)
     with pytest.raises(ValueError, match="adaptive_time_step not given"):
         steps_per_sample(partial, 1.0, 1.0)
+
+
+def test_a_cases_restitution_gives_its_contact_dsmc_laws_and_law():
+    control = case_setup(valid_config(), {**valid_config()["cases"][0], "restitution": "constant", "epsilon": 0.9})
+    viscoelastic = case_setup(valid_config(), valid_config()["cases"][0])
+    assert control.restitution == Restitution(0.9) and viscoelastic.restitution == VISCOELASTIC
+    assert control.restitution.dsmc_laws == ("constant",) and viscoelastic.restitution.dsmc_laws == ("exact", "series")
+    assert control.restitution.liggghts_variables() == {"constant_restitution": 1, "epsilon": 0.9}
+    assert viscoelastic.restitution.liggghts_variables() == {}
+    # the control's theory and DSMC use the epsilon its contact realises, when measured
+    assert control.restitution.law(0.897) == ConstantLaw(0.897) and control.restitution.law() == ConstantLaw(0.9)
+    assert isinstance(viscoelastic.restitution.law(0.897), ExactLaw)
+    assert control.initial_restitution == 0.9 and 0.8 < viscoelastic.initial_restitution < 1

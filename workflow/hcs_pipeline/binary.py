@@ -10,6 +10,7 @@ from theory import Material, collision_duration_exact, epsilon_exact, epsilon_se
 
 from .contact import contact_variables, liggghts_density, time_step
 from .liggghts import LiggghtsError, loop_timing, run_liggghts
+from .restitution import Restitution
 
 __all__ = [
     "binary_variables",
@@ -42,7 +43,7 @@ def binary_variables(material: Material, g, offset=0.0, steps_per_collision=50, 
     gap = _GAP_STEPS * speed * dt
     steps = _GAP_STEPS + math.ceil(_AFTER_CONTACT * collision_duration_exact(g, material) / dt) + 10
     return {
-        **contact_variables(material, dim, epsilon),
+        **contact_variables(material, dim, Restitution(epsilon)),
         "diameter": material.diameter,
         "density": liggghts_density(material, dim),
         "speed": speed,

@@ -27,7 +27,6 @@ import numpy as np
 import pandas as pd
 
 from theory import hertz_contact_time
-from theory.laws import ExactLaw
 
 __all__ = [
     "ContactForce",
@@ -99,9 +98,9 @@ class ContactForce:
         """The law of ``setup``'s contact; for the control, at the restitution LIGGGHTS is asked for."""
         m = setup.material
         rho_over_mass = m.rho_hertz / m.effective_mass
-        if setup.epsilon is None:
+        if not setup.restitution.constant:
             return cls(rho_over_mass, 1.5 * m.A, 0.0)
-        e = setup.epsilon
+        e = setup.restitution.epsilon
         beta = math.log(e) / math.hypot(math.log(e), math.pi)
         y_star = m.youngs_modulus / (2 * (1 - m.poisson_ratio**2))
         damping = (
@@ -385,11 +384,8 @@ def binary_loss(impact_speed, setup, epsilon=None):
     """(1 - eps^2) g^2 / 4 of an isolated binary collision at each impact speed [m^2/s^2]: the exact
     viscoelastic law of the case's material, or the control's constant (realised) ``epsilon``."""
     g = np.asarray(impact_speed, dtype=float)
-    if setup.epsilon is not None:
-        eps = np.full_like(g, epsilon if epsilon is not None else setup.epsilon)
-    else:
-        m = setup.material
-        eps = ExactLaw().epsilon(m.A * m.alpha**0.4 * g**0.2)
+    m = setup.material
+    eps = setup.restitution.law(epsilon).epsilon(m.A * m.alpha**0.4 * g**0.2)
     return 0.25 * (1 - eps**2) * g**2
 
 

@@ -19,6 +19,7 @@ from theory import (
 from .contact import time_step
 from .initial_state import box_length
 from .provenance import origin, verify
+from .restitution import VISCOELASTIC, Restitution
 from .run_data import read_ensemble, read_timeseries
 
 __all__ = [
@@ -91,7 +92,7 @@ class CaseSetup:
     particles: int
     a2_initial: float
     dimension: int = 3  # 2: spheres confined to a plane (quasi-2D)
-    epsilon: float | None = None  # constant restitution (the control gas); None: viscoelastic
+    restitution: Restitution = VISCOELASTIC  # or the control's constant epsilon
     adaptive: bool | None = None  # dt follows the cooling (in.hcs); False: dt throughout; None: not given
     steps_per_collision: float = 50.0  # n_dt: dt = t_col(g_max) / n_dt
 
@@ -113,8 +114,8 @@ class CaseSetup:
     @property
     def initial_restitution(self):
         """Restitution coefficient at the thermal speed v_T(0) (exact law, or the constant one)."""
-        if self.epsilon is not None:
-            return self.epsilon
+        if self.restitution.constant:
+            return self.restitution.epsilon
         return float(epsilon_exact((2 * self.T0 / self.material.mass) ** 0.5, self.material))
 
 
@@ -150,7 +151,7 @@ def case_setup(config, case):
         case["particles"],
         case.get("a2_initial", 0.0),
         dim,
-        case.get("epsilon"),
+        Restitution.of_case(case),
         config.get("adaptive_time_step"),  # only in the configs of rules that run LIGGGHTS (run_settings)
         steps_per_collision(config, case),
     )

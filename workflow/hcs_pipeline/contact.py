@@ -10,6 +10,8 @@ from math import pi, sqrt
 
 from theory import Material, hertz_contact_time
 
+from .restitution import VISCOELASTIC
+
 __all__ = [
     "ContactParameters",
     "contact_parameters",
@@ -94,13 +96,14 @@ def rayleigh_time(material: Material):
     return pi * material.radius * sqrt(material.density / shear) / (0.1631 * material.poisson_ratio + 0.8766)
 
 
-def contact_variables(material: Material, dim=3, epsilon=None):
-    """Every -var of the contact: the viscoelastic law (contact_model.in) or, given ``epsilon``, the
-    constant-restitution control (contact_constant.in), in ``dim`` dimensions."""
-    variables = {**contact_parameters(material).liggghts_variables(), **dimension_variables(material, dim)}
-    if epsilon is not None:
-        variables.update(constant_restitution=1, epsilon=float(epsilon))
-    return variables
+def contact_variables(material: Material, dim=3, restitution=VISCOELASTIC):
+    """Every -var of the contact in ``dim`` dimensions: the viscoelastic law (contact_model.in) or the
+    constant-restitution control (contact_constant.in), as ``restitution`` says."""
+    return {
+        **contact_parameters(material).liggghts_variables(),
+        **dimension_variables(material, dim),
+        **restitution.liggghts_variables(),
+    }
 
 
 def liggghts_density(material: Material, dim=3):

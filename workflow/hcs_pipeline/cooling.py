@@ -101,7 +101,7 @@ def run_variables(setup: CaseSetup, initial, vtk_every=0):
     """The -var values of in.hcs for a run of ``setup`` from the state ``initial`` (initial.json) sums,
     but for the segment's own (first, last, resume)."""
     return {
-        **contact_variables(setup.material, setup.dimension, setup.epsilon),
+        **contact_variables(setup.material, setup.dimension, setup.restitution),
         "dt": setup.dt,
         "sample_every": setup.sample_every,
         "adaptive": int(setup.adaptive),

@@ -3,11 +3,7 @@
 from theory import dsmc
 from theory.laws import restitution_law
 
-__all__ = ["DsmcError", "run_dsmc", "size_reference", "DSMC_LAWS", "MAX_SIZE_SEEDS"]
-
-#: Laws the pipeline runs the DSMC with: the physical one and the paper's series (for the attribution).
-DSMC_LAWS = ("exact", "series")
-
+__all__ = ["DsmcError", "run_dsmc", "size_reference", "MAX_SIZE_SEEDS"]
 
 #: The most seeds of a DSMC at a DEM case's own N (small N needs many for the reference's precision).
 MAX_SIZE_SEEDS = 1000

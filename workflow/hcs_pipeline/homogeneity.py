@@ -71,10 +71,11 @@ def critical_size(setup):
     T(t) (sonine_exact, or Haff for a constant-restitution gas) over the first 0.01 tau_c(0).
     """
     s = np.array([0.0, 0.01])
-    if setup.epsilon is None:
-        T = hcs_reduced(setup.delta, s, "sonine_exact", dim=setup.dimension)["T_over_T0"].to_numpy()
+    if setup.restitution.constant:
+        epsilon = setup.restitution.epsilon
+        T = constant_restitution_variants(epsilon, s, dim=setup.dimension)["T_over_T0_haff"].to_numpy()
     else:
-        T = constant_restitution_variants(setup.epsilon, s, dim=setup.dimension)["T_over_T0_haff"].to_numpy()
+        T = hcs_reduced(setup.delta, s, "sonine_exact", dim=setup.dimension)["T_over_T0"].to_numpy()
     zeta = -math.log(T[1]) / (s[1] * setup.tauc0)
     rho = setup.n * setup.material.mass
     return 2 * math.pi * math.sqrt(2 * float(eta0(setup.T0, setup.material, setup.dimension)) / (rho * zeta))

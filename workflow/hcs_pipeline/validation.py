@@ -201,7 +201,7 @@ def check_config(config):
         if len(case["seeds"]) < 2:
             warnings.append(f"{where}: one seed gives no error bars")
         eps0 = setup.initial_restitution
-        if setup.epsilon is None and eps0 < EPSILON_WARNING:
+        if not setup.restitution.constant and eps0 < EPSILON_WARNING:
             warnings.append(
                 f"{where}: delta = {setup.delta:.3g} gives an initial restitution coefficient "
                 f"{eps0:.3f} < {EPSILON_WARNING} at the thermal speed, beyond the paper's range "

@@ -13,7 +13,7 @@ os.environ.update(PYTHONPATH=os.pathsep.join(_OWN_CODE + _INHERITED))
 
 from snakemake.exceptions import WorkflowError
 
-from hcs_pipeline.dsmc_reference import DSMC_LAWS, size_reference
+from hcs_pipeline.dsmc_reference import size_reference
 from hcs_pipeline.config import ConfigError, base_material, binary_material, binary_speeds, case_setup
 from hcs_pipeline.config import case_settings as settings_of_case
 from hcs_pipeline.config import run_settings as settings_of_run
@@ -25,6 +25,7 @@ from hcs_pipeline.cost_model import liggghts_bytes, runtime_minutes
 from hcs_pipeline.duplicate_keys import duplicate_keys
 from hcs_pipeline.preflight import preflight
 from hcs_pipeline.provenance import code_version
+from hcs_pipeline.restitution import Restitution
 from hcs_pipeline.validation import validate_config
 
 for _path in workflow.configfiles:
@@ -56,7 +57,7 @@ NDT_DEFAULT = f"{float(config['steps_per_collision']):.12g}"
 NDT_VALUES = sorted({f"{float(n):.12g}" for n in config["binary_collisions"]["timestep_study"]} | {NDT_DEFAULT}, key=float)
 
 
-VISCOELASTIC_CASES = [name for name, case in CASES.items() if case.get("restitution") != "constant"]
+VISCOELASTIC_CASES = [name for name, case in CASES.items() if not Restitution.of_case(case).constant]
 
 
 def mpi_launcher(wildcards):
@@ -76,12 +77,12 @@ def run_setup(wildcards):
 
 
 def is_control(case):
-    return CASES[case].get("restitution") == "constant"
+    return Restitution.of_case(CASES[case]).constant
 
 
 def dsmc_laws(case):
     """DSMC laws of a case: exact and series for the viscoelastic gas, the constant law for a control."""
-    return ("constant",) if is_control(case) else DSMC_LAWS
+    return Restitution.of_case(CASES[case]).dsmc_laws
 
 
 def dsmc_files(case):

@@ -10,7 +10,6 @@ from hcs_pipeline.collisions import read_collisions
 from hcs_pipeline.config import case_origin, case_setup
 from hcs_pipeline.provenance import stamp, verify_run
 from hcs_pipeline.run_data import read_moments, timeseries
-from theory.laws import ConstantLaw, ExactLaw
 
 sys.stderr = open(snakemake.log[0], "w")
 settings = snakemake.params.settings
@@ -20,7 +19,7 @@ setup = case_setup(settings, settings["case"])
 initial = json.loads(Path(snakemake.input.initial).read_text())
 moments = read_moments(snakemake.input.moments, setup, initial)
 collisions = read_collisions(snakemake.input.collisions, setup)
-epsilon = realised_epsilon(snakemake.input.restitution[0]) if setup.epsilon is not None else None
-law = ExactLaw() if epsilon is None else ConstantLaw(epsilon)
+epsilon = realised_epsilon(snakemake.input.restitution[0]) if setup.restitution.constant else None
+law = setup.restitution.law(epsilon)
 timeseries(moments, initial, setup, collisions, law, epsilon).to_csv(snakemake.output.timeseries, index=False)
 stamp(snakemake.output.timeseries, run_origin)

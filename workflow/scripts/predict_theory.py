@@ -12,10 +12,10 @@ settings = snakemake.params.settings
 setup = case_setup(settings, settings["case"])
 ensemble = case_ensemble(snakemake.input.ensemble, settings, settings["case"])
 grid, a2_0 = ensemble["t_over_tauc0"], ensemble["a2"].iloc[0]
-if setup.epsilon is None:
-    theory = predict(setup.delta, grid, a2_0, setup.dimension)
-else:  # the control gas, at the epsilon its contact realises
+if setup.restitution.constant:  # the control gas, at the epsilon its contact realises
     theory = constant_restitution_variants(
         realised_epsilon(snakemake.input.restitution[0]), grid, a2_0, setup.dimension
     )
+else:
+    theory = predict(setup.delta, grid, a2_0, setup.dimension)
 theory.to_csv(snakemake.output[0], index=False)
