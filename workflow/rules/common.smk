@@ -120,6 +120,11 @@ def seeds_of(case):
     return CASES[case]["seeds"]
 
 
+def settings_by_case(names):
+    """{case: case_settings}: what a rule over several cases depends on (its inputs in this order)."""
+    return {name: settings_of_case(config, CASES[name]) for name in names}
+
+
 def case_settings(wildcards):
     """Params entry: the configuration one case depends on (hcs_pipeline.config.case_settings)."""
     return settings_of_case(config, CASES[wildcards.case])

@@ -178,7 +178,7 @@ rule compare_theory:
     output:
         report("results/hcs/comparison.csv", caption="../report/comparison.rst", category="Comparison"),
     params:
-        config=config,
+        cases=settings_by_case(CASES),
         families=list(FAMILIES),
         dsmc={case: dict(zip(dsmc_laws(case), dsmc_files(case))) for case in CASES},
         comparison=config["comparison"],
@@ -219,8 +219,7 @@ rule attribute_differences:
     output:
         report("results/hcs/attribution.csv", caption="../report/attribution.rst", category="Comparison"),
     params:
-        config=config,
-        cases=VISCOELASTIC_CASES,
+        cases=settings_by_case(VISCOELASTIC_CASES),
         families=list(FAMILIES),
     conda:
         "../envs/pipeline.yaml"
@@ -257,8 +256,9 @@ rule check_claims:
     output:
         report("results/hcs/claims.csv", caption="../report/claims.rst", category="Comparison"),
     params:
-        config=config,
-        cases=[CASES[c] for c in VISCOELASTIC_CASES],
+        cases=settings_by_case(VISCOELASTIC_CASES),
+        binary_delta=config["binary_collisions"]["delta"],
+        thermal_speed=config["initial_thermal_speed"],
     conda:
         "../envs/pipeline.yaml"
     log:

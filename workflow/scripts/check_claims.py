@@ -9,11 +9,12 @@ from hcs_pipeline.claims import evaluate_claims
 from hcs_pipeline.config import case_setup
 
 sys.stderr = open(snakemake.log[0], "w")
-config = snakemake.params.config
 inp = snakemake.input
 cases = []
-for case, theory_path, dsmc_path in zip(snakemake.params.cases, inp.theories, inp.dsmc, strict=True):
-    setup, theory, dsmc = case_setup(config, case), pd.read_csv(theory_path), pd.read_csv(dsmc_path)
+settings_of = snakemake.params.cases  # {case: case_settings} of the viscoelastic cases, in the order of the inputs
+for settings, theory_path, dsmc_path in zip(settings_of.values(), inp.theories, inp.dsmc, strict=True):
+    setup = case_setup(settings, settings["case"])
+    theory, dsmc = pd.read_csv(theory_path), pd.read_csv(dsmc_path)
     s = theory["t_over_tauc0"]
     on_grid = pd.DataFrame(
         {
@@ -24,7 +25,6 @@ for case, theory_path, dsmc_path in zip(snakemake.params.cases, inp.theories, in
     cases.append(
         {"name": setup.name, "delta": setup.delta, "dimension": setup.dimension, "theory": theory, "dsmc": on_grid}
     )
-table = evaluate_claims(
-    cases, pd.read_csv(inp.restitution), config["binary_collisions"]["delta"], config["initial_thermal_speed"]
-)
+params = snakemake.params
+table = evaluate_claims(cases, pd.read_csv(inp.restitution), params.binary_delta, params.thermal_speed)
 table.to_csv(snakemake.output[0], index=False)
