@@ -89,11 +89,15 @@ def dsmc_files(case):
     return [f"results/hcs/{case}/dsmc_{law}.csv" for law in dsmc_laws(case)]
 
 
+def control_sweep_of(case):
+    """The binary-collision sweep that measures a control case's realised epsilon (none for the others)."""
+    restitution = Restitution.of_case(CASES[case])
+    return [f"results/contact/constant_eps{restitution.epsilon:.12g}.csv"] if restitution.constant else []
+
+
 def control_sweep(wildcards):
-    """Input function: the binary-collision sweep that measures a control case's realised epsilon."""
-    if not is_control(wildcards.case):
-        return []
-    return [f"results/contact/constant_eps{CASES[wildcards.case]['epsilon']:.12g}.csv"]
+    """Input function: :func:`control_sweep_of` the case of the job."""
+    return control_sweep_of(wildcards.case)
 
 
 def restitution_study():

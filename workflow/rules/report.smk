@@ -28,7 +28,7 @@ rule render_report:
         extrapolation="results/hcs/extrapolation.csv",
         extrapolation_figures=expand("results/hcs/{family}/extrapolation.png", family=FAMILIES),
         attribution_figures=expand("results/hcs/{case}/attribution.png", case=VISCOELASTIC_CASES),
-        control_sweeps=[f"results/contact/constant_eps{CASES[c]['epsilon']:.12g}.csv" for c in CASES if is_control(c)],
+        control_sweeps=[path for case in CASES for path in control_sweep_of(case)],
         figures=expand("results/hcs/{case}/evolution.png", case=CASES),
         ensembles=expand("results/hcs/{case}/ensemble.csv", case=CASES),
         stats=[f"results/hcs/{c}/seed{s}/run.json" for c in CASES for s in seeds_of(c)],
