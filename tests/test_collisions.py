@@ -4,13 +4,14 @@ and the DSMC zero check of the comparison with molecular chaos."""
 import dataclasses
 import json
 import math
+from functools import partial
 
 import numpy as np
 import pandas as pd
 import pytest
 from scipy.integrate import solve_ivp
 
-from hcs_pipeline.collision_statistics import chaos_ratios, propagate
+from hcs_pipeline.collision_statistics import chaos_ratios, cooling_rate, dsmc_diagnostics, propagate, run_diagnostics
 from hcs_pipeline.collisions import ContactForce, collisions, contact_stride, read_collisions, sample_sums
 from hcs_pipeline.config import case_setup
 from hcs_pipeline.contact import elastic_energy
@@ -204,6 +205,28 @@ def test_dsmc_counts_its_collisions_as_molecular_chaos_predicts(law, delta, dim)
     assert np.all(np.abs(mean) < 4 * err), (mean, err)
 
 
+def test_the_diagnostics_see_what_a_small_n_does():
+    """The zero check at a DEM's N: a Boltzmann gas of 50 particles cools faster than the large-N gas (its
+    partners' velocities are correlated by the zero total momentum), and its collision counts see it:
+    the rebuilt T of the small gas is the large gas's T.  This is why the DEM's shares are measured
+    against the DSMC of the same N (beyond.py)."""
+    law, delta, N = ExactLaw(), 0.3, 50
+    small = dsmc.ensemble(
+        delta, 10.0, N, range(1, 601), law, derived=partial(dsmc_diagnostics, particles=N, dim=3, law=law, delta=delta)
+    ).iloc[-1]
+    large = dsmc.ensemble(delta, 10.0, 20000, range(1, 5), law).iloc[-1]
+
+    def against_large(column):
+        ratio = small[column] / large["T_over_T0"]
+        relative = (small[f"{column}_err"] / small[column], large["T_over_T0_err"] / large["T_over_T0"])
+        return ratio - 1, ratio * math.hypot(*relative)
+
+    finite_n, finite_n_err = against_large("T_over_T0")
+    rebuilt, rebuilt_err = against_large("T_rebuilt_over_T0")
+    assert finite_n < -4 * finite_n_err, (finite_n, finite_n_err)
+    assert abs(rebuilt) < 3 * rebuilt_err and rebuilt_err < 0.5 * abs(finite_n), (rebuilt, rebuilt_err)
+
+
 def test_molecular_chaos_statistics_of_a_maxwell_gas():
     s = impact_statistics(0.0, law=ConstantLaw(0.9))
     # flux-weighted normal speed g e^{-g^2/2}: <g> = sqrt(pi/2), <g^2> = 2, <g^3> = 3 sqrt(pi/2)
@@ -225,3 +248,54 @@ def test_propagation_of_a_constant_defect_in_haffs_law():
     T_d = (1 + zeta0 * (1 + D) * t / 2) ** -2
     y = propagate(t, zeta0 * np.sqrt(T), np.full_like(t, 0.5), np.full(len(t) - 1, D))
     assert y == pytest.approx(np.log(T_d / T), rel=1e-3, abs=1e-12)
+
+
+def _chaos_counts(t, T, law, particles):
+    """Per-interval collision sums of a gas whose collisions are molecular chaos's at T (a2 = a3 = 0),
+    with the interval's values the mean of those at its two ends."""
+    stats = [impact_statistics(0.0, law=law) for _ in T]
+    per = {
+        "rate": np.array([s["rate"] for s in stats]) * np.sqrt(T),
+        **{f"g{k}": np.array([s[f"g{k}"] for s in stats]) * T ** (k / 2) for k in (1, 2, 3)},
+        "loss": 0.25 * T * np.array([s["loss"] for s in stats]),
+    }
+    mean = {k: 0.5 * (v[1:] + v[:-1]) for k, v in per.items()}
+    n = 0.5 * particles * mean["rate"] * np.diff(t)
+    sums = {"collisions": n, **{f"sum_g{k}": n * mean[f"g{k}"] for k in (1, 2, 3)}, "energy_removed": n * mean["loss"]}
+    sums["binary_loss"] = sums["energy_removed"]
+    return {k: np.concatenate([[0.0], v]) for k, v in sums.items()}
+
+
+def test_energy_held_in_flow_and_contacts_is_rebuilt():
+    """A Haff gas whose collisions are exactly molecular chaos's at its thermal temperature T (1 - f), but
+    which holds a fraction f of its kinetic energy in flow and u in contacts (both growing from 0): the
+    held energy escapes dissipation, so the gas cools more slowly than the Boltzmann gas, by far more
+    than f + u as it accumulates.  The rebuilt T must be the Boltzmann gas's, to second order in f, u."""
+    law, particles, f0, u0 = ConstantLaw(0.9), 1000, 0.02, 0.004
+    zeta0 = cooling_rate([1.0], [0.0], [0.0], 3, law, 0.0)[0][0]
+    flow = lambda t: f0 * (1 - np.exp(-t / 3))  # noqa: E731
+    stored = lambda t: u0 * (1 - np.exp(-t))  # noqa: E731
+
+    def energy(t, y):  # ln of the total energy (kinetic plus stored) over its initial value
+        T = np.exp(y[0]) / (1 + stored(t))
+        return [-zeta0 * np.sqrt(T * (1 - flow(t))) * (1 - flow(t)) / (1 + stored(t))]
+
+    t = np.linspace(0, 100, 401)
+    E = np.exp(solve_ivp(energy, (0, 100), [0.0], t_eval=t, rtol=1e-11, atol=1e-13).y[0])
+    T = E / (1 + stored(t))
+    ts = pd.DataFrame(
+        {
+            "t_over_tauc0": t,
+            "T_over_T0": T,
+            "a2": 0.0,
+            "a3": 0.0,
+            "flow": flow(t),
+            "contact_energy_fraction": stored(t),
+            **_chaos_counts(t, T * (1 - flow(t)), law, particles),
+        }
+    )
+    out = run_diagnostics(ts, particles, 3, law, 0.0)
+    boltzmann = (1 + zeta0 * t / 2) ** -2
+    assert T[-1] / boltzmann[-1] - 1 > 2 * (f0 + u0)  # the effect accumulates beyond the held fraction
+    assert np.abs(out["rate_ratio"][1:] - 1).max() < 1e-12 and np.abs(out["loss_ratio"][1:] - 1).max() < 1e-12
+    assert np.abs(out["T_rebuilt_over_T0"] / boltzmann - 1).max() < (f0 + u0) ** 2

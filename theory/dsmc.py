@@ -359,20 +359,27 @@ def run(delta, t_max, particles, seed, law, a2_0=0.0, dim=3, sample_interval=0.2
     )
 
 
-def ensemble(delta, t_max, particles, seeds, law, a2_0=0.0, dim=3, sample_interval=0.25, step=DEFAULT_STEP):
+def ensemble(
+    delta, t_max, particles, seeds, law, a2_0=0.0, dim=3, sample_interval=0.25, step=DEFAULT_STEP, derived=None
+):
     """Mean and standard error over independent seeds.
 
     Returns a DataFrame with ``t_over_tauc0``, ``X`` and ``X_err`` for T_over_T0, a2, a3, and
-    ``collisions_per_particle``; ``.attrs`` holds the summed counters.  Needs at least one seed
-    (with one seed the errors are NaN).
+    ``collisions_per_particle``; ``.attrs`` holds the summed counters.  ``derived``, a function of a
+    run's ``samples`` returning {column: values per sample}, adds those columns, averaged the same
+    way.  Needs at least one seed (with one seed the errors are NaN).
     """
     seeds = list(seeds)
     if not seeds:
         raise ValueError("seeds must name at least one seed")
     runs = [run(delta, t_max, particles, s, law, a2_0, dim, sample_interval, step) for s in seeds]
+    columns = {col: [r.samples[col].to_numpy() for r in runs] for col in ("T_over_T0", "a2", "a3")}
+    if derived is not None:
+        values = [derived(r.samples) for r in runs]
+        columns.update({col: [np.asarray(v[col]) for v in values] for col in values[0]})
     out = {"t_over_tauc0": runs[0].samples["t_over_tauc0"].to_numpy()}
-    for col in ("T_over_T0", "a2", "a3"):
-        stack = np.stack([r.samples[col].to_numpy() for r in runs])
+    for col, per_run in columns.items():
+        stack = np.stack(per_run)
         out[col] = stack.mean(axis=0)
         out[f"{col}_err"] = (
             stack.std(axis=0, ddof=1) / sqrt(len(runs)) if len(runs) > 1 else np.full(stack.shape[1], np.nan)

@@ -1,25 +1,28 @@
 """Part (iv), DEM - Boltzmann, split into measured shares, per case and time (results/hcs/beyond.csv).
 
 (iv) = T_DEM / T_B - 1, T_B the exact Boltzmann-Enskog solution (DSMC, exact or constant law, large N).
-Its shares, each a relative change of T with the standard error over seeds:
+Its shares, each a relative change of T with the standard error over seeds, propagated through the
+cooling (collision_statistics.run_diagnostics):
 
     collision_rate     the counted collision frequency against Enskog's (g2 of Carnahan-Starling or
-                       Henderson), propagated through the cooling (collision_statistics)
-    impact_speeds      impacts harder or softer than molecular chaos gives for the sample's T, a2, a3
+                       Henderson), beyond what a Boltzmann gas of the same N shows
+    impact_speeds      impacts harder or softer than molecular chaos gives for the sample's T, a2, a3,
+                       beyond what a Boltzmann gas of the same N shows
     contact_loss       a contact's loss against an isolated head-on collision at the same speed
                        (oblique contacts of finite duration, three spheres in contact)
-    stored_energy      -U / E_kin: T is kinetic, the elastic energy in contacts is missing from it
+    stored_energy      the elastic energy in contacts: missing from T (-U / E_kin), and not dissipated
     flow               the kinetic energy of the coarse-grained velocity field beyond equipartition
-                       (Fourier shells |n|^2 <= 4), which T holds and collisions do not dissipate
+                       (Fourier shells |n|^2 <= 4): in T, but not dissipated, so the gas cools slower
     finite_n           DSMC of the DEM's N against the large-N DSMC: the N-particle master equation
 
-    remainder          (iv) - sum of the shares = T_rebuilt / T_B(N) - 1, T_rebuilt the seeds' T with
-                       the measured defects removed (collision_statistics.run_diagnostics)
+    remainder          (iv) - sum of the shares = T_rebuilt / T_rebuilt(N) - 1: the DEM seeds' T with
+                       the measured defects removed over the DSMC's of the DEM's N with its own
+                       diagnosed shares removed (the same estimator on both sides)
 
 The shares are first order in the defects; the remainder holds their second order, the difference
 of the DEM's a2 from the Boltzmann one (which changes the cooling rate through the predictor), and
-whatever the diagnostics do not see.  Its standard error is that of T_rebuilt, far below (iv)'s,
-because each seed's shares follow that seed's fluctuations.
+whatever the diagnostics do not see.  Its standard error is that of the two rebuilt T, far below
+(iv)'s, because each seed's shares follow that seed's fluctuations.
 """
 
 import numpy as np
@@ -29,11 +32,11 @@ __all__ = ["SHARES", "beyond_boltzmann", "hard_sphere_dilute_limit", "softness",
 
 #: Column stem and meaning of each share of (iv).
 SHARES = {
-    "collision_rate": "collision frequency against Enskog's",
-    "impact_speeds": "impact speeds against molecular chaos",
+    "collision_rate": "collision frequency against Enskog's, beyond a Boltzmann gas of the same N",
+    "impact_speeds": "impact speeds against molecular chaos, beyond a Boltzmann gas of the same N",
     "contact_loss": "loss per contact against an isolated head-on collision",
-    "stored_energy": "elastic energy stored in contacts",
-    "flow": "kinetic energy of the flow beyond equipartition",
+    "stored_energy": "elastic energy stored in contacts, not dissipated",
+    "flow": "kinetic energy of the flow beyond equipartition, not dissipated",
     "finite_n": "finite N (DSMC at the DEM's N)",
 }
 _FROM_ENSEMBLE = {
@@ -43,6 +46,8 @@ _FROM_ENSEMBLE = {
     "stored_energy": "share_stored",
     "flow": "share_flow",
 }
+#: The shares the DSMC of the DEM's N has too (collision_statistics.DSMC_SHARE_COLUMNS).
+_AGAINST_SIZE = ("collision_rate", "impact_speeds")
 
 
 def _at(df, column, times):
@@ -54,7 +59,8 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times):
     the diagnostics' ratios over the interval up to it (collision rate over Enskog's, impact moments
     over molecular chaos, loss per contact over a head-on collision's).
 
-    ``ensemble``: the case's ensemble.csv; ``dsmc``: the large-N DSMC; ``dsmc_size``: DSMC at the DEM's N.
+    ``ensemble``: the case's ensemble.csv; ``dsmc``: the large-N DSMC; ``dsmc_size``: DSMC at the DEM's N
+    with its diagnosed shares and rebuilt T (dsmc_reference.run_dsmc, ``diagnosed``).
     """
     times = np.asarray(times, dtype=float)
     dem, dem_err = _at(ensemble, "T_over_T0", times), _at(ensemble, "T_over_T0_err", times)
@@ -65,11 +71,16 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times):
     out["beyond_err"] = dem / boltz * np.hypot(dem_err / dem, boltz_err / boltz)
     for stem, column in _FROM_ENSEMBLE.items():
         out[stem], out[f"{stem}_err"] = _at(ensemble, column, times), _at(ensemble, f"{column}_err", times)
+        if stem in _AGAINST_SIZE:
+            out[stem] = out[stem] - _at(dsmc_size, column, times)
+            out[f"{stem}_err"] = np.hypot(out[f"{stem}_err"], _at(dsmc_size, f"{column}_err", times))
     out["finite_n"] = sized / boltz - 1
     out["finite_n_err"] = sized / boltz * np.hypot(sized_err / sized, boltz_err / boltz)
     rebuilt, rebuilt_err = _at(ensemble, "T_rebuilt_over_T0", times), _at(ensemble, "T_rebuilt_over_T0_err", times)
-    out["remainder"] = rebuilt / sized - 1
-    out["remainder_err"] = rebuilt / sized * np.hypot(rebuilt_err / rebuilt, sized_err / sized)
+    baseline = _at(dsmc_size, "T_rebuilt_over_T0", times)
+    baseline_err = _at(dsmc_size, "T_rebuilt_over_T0_err", times)
+    out["remainder"] = rebuilt / baseline - 1
+    out["remainder_err"] = rebuilt / baseline * np.hypot(rebuilt_err / rebuilt, baseline_err / baseline)
     out["sum_of_shares"] = sum(out[s] for s in SHARES)
     for ratio in ("rate_ratio", "g1_ratio", "g2_ratio", "g3_ratio", "realised_ratio"):
         out[ratio] = _window_mean(ensemble, ratio, times)

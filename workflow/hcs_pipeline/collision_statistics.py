@@ -7,7 +7,7 @@ impact speed g and the energy a collision removes
 each sample interval with those predictions.  The same function serves the DSMC, which counts its
 collisions exactly and must give ratios of 1 (the zero check), and the DEM (collisions.py).
 
-The DEM's cooling rate, dissipated power over kinetic energy, is the Boltzmann one times
+The DEM's dissipated power over its thermal kinetic energy is the Boltzmann cooling rate times
 
     (1 + rate) (1 + impact) (1 + realised),
 
@@ -20,7 +20,8 @@ D acts on ln T like a change of the cooling rate; to first order y = ln T_DEM - 
     dy/dt = -zeta(t) (D(t) + beta y),    beta = d ln zeta / d ln T,
 
 where the beta term is the feedback (a hotter gas collides more often).  :func:`propagate` integrates
-it for each D on the run's time grid; the shares add up to the whole to first order.
+it for each D on the run's time grid; the shares add up to the whole to first order.  Energy held
+outside the thermal motion (in flow, in contacts) enters the same way (:func:`run_diagnostics`).
 """
 
 import numpy as np
@@ -34,6 +35,8 @@ __all__ = [
     "cooling_rate",
     "propagate",
     "run_diagnostics",
+    "dsmc_diagnostics",
+    "DSMC_SHARE_COLUMNS",
     "RATIO_COLUMNS",
     "DEFECTS",
     "SHARE_COLUMNS",
@@ -68,10 +71,10 @@ def _predictions(T, a2, a3, dim, law, delta):
     return pd.DataFrame(rows)
 
 
-def _interval_means(states):
+def _interval_mean(values):
     """Trapezoid mean over each interval (rows 1..): the mean of the values at its two ends."""
-    values = states.to_numpy()
-    return pd.DataFrame(0.5 * (values[1:] + values[:-1]), columns=states.columns)
+    values = np.asarray(values)
+    return 0.5 * (values[1:] + values[:-1])
 
 
 def chaos_ratios(samples, particles, dim, law, delta):
@@ -86,11 +89,10 @@ def chaos_ratios(samples, particles, dim, law, delta):
     Returns rows 1..S with ``t_over_tauc0`` (the interval's end), ``predicted`` collisions and
     :data:`RATIO_COLUMNS` (the last two NaN without ``binary_loss``).
     """
-    pred = _interval_means(
-        _predictions(
-            samples["T_over_T0"].to_numpy(), samples["a2"].to_numpy(), samples["a3"].to_numpy(), dim, law, delta
-        )
+    states = _predictions(
+        samples["T_over_T0"].to_numpy(), samples["a2"].to_numpy(), samples["a3"].to_numpy(), dim, law, delta
     )
+    pred = pd.DataFrame(_interval_mean(states.to_numpy()), columns=states.columns)
     counts = samples.iloc[1:].reset_index(drop=True)
     dt = np.diff(samples["t_over_tauc0"].to_numpy())
     predicted = 0.5 * particles * pred["rate"].to_numpy() * dt
@@ -132,8 +134,7 @@ def propagate(t, zeta, beta, defect):
     S interval values (rows 1..S), ``zeta`` and ``beta`` the S + 1 states.  Exact for D, zeta and
     beta constant within an interval (their interval means)."""
     t = np.asarray(t, dtype=float)
-    z = 0.5 * (zeta[1:] + zeta[:-1])
-    b = 0.5 * (beta[1:] + beta[:-1])
+    z, b = _interval_mean(zeta), _interval_mean(beta)
     y = np.zeros(len(t))
     for k, (dt, z_k, b_k, d_k) in enumerate(zip(np.diff(t), z, b, np.nan_to_num(defect), strict=True)):
         decay = np.exp(-z_k * b_k * dt)
@@ -151,17 +152,26 @@ def run_diagnostics(ts, particles, dim, law, delta):
     """One run's collisions against molecular chaos, and the shares of ln(T_DEM / T_Boltzmann).
 
     ``ts``: the run's timeseries (rows 0..S) with T_over_T0, a2, a3, the per-sample sums of
-    collisions.SUM_COLUMNS, ``flow`` (the collective share of the kinetic energy, fourier_shells) and
-    ``contact_energy_fraction``.  The predictions use the thermal temperature T (1 - flow): the
-    collective motion is measured in T but not in the relative speeds of neighbours.  Shares:
-    ``share_rate``, ``share_impact``, ``share_realised`` (:func:`propagate`), ``share_flow`` = flow
-    (T holds it on top of the thermal part) and ``share_stored`` = -U/E_kin (T misses the elastic
-    energy in contacts).  ``T_rebuilt_over_T0`` = T exp(-sum of the shares): the temperature the run
-    would have had without the measured defects, i.e. its estimate of the Boltzmann gas's; its
-    seed-to-seed scatter is far below T's, because the shares follow each seed's own fluctuations (a
-    control variate).  Row 0 of the ratios is NaN.
+    collisions.SUM_COLUMNS, ``flow`` f (the collective share of the kinetic energy, fourier_shells) and
+    ``contact_energy_fraction`` u (elastic energy in contacts over the kinetic).  The predictions use
+    the thermal temperature T (1 - f): the collective motion is measured in T but not in the
+    relative speeds of neighbours.  The counted losses Q = (1 + D) zeta(T (1 - f)) E (1 - f) then
+    remove energy from E (1 + u), E the kinetic energy, so to first order
+
+        d ln T / dt = -zeta(T) (1 + D - (1 + beta) (f + u)) - du/dt:
+
+    energy held in flow or in contacts is not dissipated at the thermal rate, and the gas cools more
+    slowly than its T says, an effect that accumulates (for Haff's law a constant f gives
+    (1 + beta) f / beta, three times f).  Shares: ``share_rate``, ``share_impact``,
+    ``share_realised`` (:func:`propagate` of each D), ``share_flow`` (of -(1 + beta) f) and
+    ``share_stored`` (of -(1 + beta) u, and -u: T misses the energy in contacts).
+    ``T_rebuilt_over_T0`` = T exp(-sum of the shares): the temperature the run would have had without
+    the measured defects, i.e. its estimate of the Boltzmann gas's; its seed-to-seed scatter is far
+    below T's, because the shares follow each seed's own fluctuations (a control variate).  Row 0 of
+    the ratios is NaN.
     """
-    thermal = ts["T_over_T0"].to_numpy() * (1 - ts["flow"].to_numpy())
+    flow, stored = ts["flow"].to_numpy(), ts["contact_energy_fraction"].to_numpy()
+    thermal = ts["T_over_T0"].to_numpy() * (1 - flow)
     states = ts.assign(T_over_T0=thermal)
     ratios = chaos_ratios(states, particles, dim, law, delta)
     zeta, beta = cooling_rate(thermal, ts["a2"].to_numpy(), ts["a3"].to_numpy(), dim, law, delta)
@@ -170,7 +180,23 @@ def run_diagnostics(ts, particles, dim, law, delta):
     out["zeta_chaos"] = zeta
     for d in DEFECTS:
         out[f"share_{d}"] = propagate(t, zeta, beta, ratios[f"{d}_ratio"].to_numpy() - 1)
-    out["share_flow"] = ts["flow"].to_numpy()
-    out["share_stored"] = -ts["contact_energy_fraction"].to_numpy()
+    undissipated = -(1 + _interval_mean(beta))
+    out["share_flow"] = propagate(t, zeta, beta, undissipated * _interval_mean(flow))
+    out["share_stored"] = propagate(t, zeta, beta, undissipated * _interval_mean(stored)) - stored
     out["T_rebuilt_over_T0"] = ts["T_over_T0"].to_numpy() * np.exp(-sum(out[c] for c in SHARE_COLUMNS))
     return pd.DataFrame(out)
+
+
+#: The shares a DSMC run can have: its collisions are binary and its gas has neither flow nor contacts.
+DSMC_SHARE_COLUMNS = ("share_rate", "share_impact")
+
+
+def dsmc_diagnostics(samples, particles, dim, law, delta):
+    """:func:`run_diagnostics` of a DSMC run (``theory.dsmc.run``'s samples): {column: values} of
+    :data:`DSMC_SHARE_COLUMNS` and ``T_rebuilt_over_T0``.  A Boltzmann gas of N particles is not
+    molecular chaos's: in a gas of zero total momentum a particle's partners move against it on average
+    (<v_1.v_2> = -<v^2>/(N - 1)), which the counts see as more and harder collisions than T, a2, a3
+    predict, a 1/N effect.  Its diagnosed shares are what the DEM's are measured against."""
+    gas = samples.assign(flow=0.0, contact_energy_fraction=0.0, binary_loss=samples["energy_removed"])
+    out = run_diagnostics(gas, particles, dim, law, delta)
+    return {c: out[c].to_numpy() for c in (*DSMC_SHARE_COLUMNS, "T_rebuilt_over_T0")}

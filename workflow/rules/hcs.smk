@@ -88,6 +88,7 @@ rule run_dsmc:
         settings=case_settings,
         dsmc=config["dsmc"],
         law=lambda wildcards: wildcards.law,
+        diagnosed=False,
         code=code_of("run_dsmc.py"),
     conda:
         "../envs/pipeline.yaml"
@@ -108,6 +109,8 @@ rule run_dsmc_at_size:
         settings=case_settings,
         dsmc=lambda wildcards: size_reference(config["dsmc"], CASES[wildcards.case]["particles"], len(seeds_of(wildcards.case))),
         law=lambda wildcards: dsmc_laws(wildcards.case)[0],
+        # the DEM's collision diagnostics, for the same N: what the DEM's shares are measured against
+        diagnosed=True,
         code=code_of("run_dsmc.py"),
     conda:
         "../envs/pipeline.yaml"

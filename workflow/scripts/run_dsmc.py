@@ -20,5 +20,6 @@ out = run_dsmc(
     settings["sampling_interval"],
     log=sys.stderr,
     epsilon=realised_epsilon(snakemake.input.restitution[0]) if snakemake.input.restitution else None,
+    diagnosed=snakemake.params.diagnosed,
 )
 out.to_csv(snakemake.output[0], index=False)
