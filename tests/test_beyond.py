@@ -7,7 +7,13 @@ import pytest
 from hcs_pipeline.beyond import SHARES, beyond_boltzmann
 
 TIMES = np.array([0.0, 5.0, 10.0, 20.0])
-DEM_SHARES = {"share_rate": 0.004, "share_impact": -0.002, "share_realised": 0.003, "share_stored": 0.0005}
+DEM_SHARES = {
+    "share_rate": 0.004,
+    "share_impact": -0.002,
+    "share_realised": 0.003,
+    "share_uncounted": -0.001,
+    "share_stored": 0.0005,
+}
 SIZE_SHARES = {"share_rate": -0.001, "share_impact": -0.0015}
 
 

@@ -205,6 +205,16 @@ def test_dsmc_counts_its_collisions_as_molecular_chaos_predicts(law, delta, dim)
     assert np.all(np.abs(mean) < 4 * err), (mean, err)
 
 
+@pytest.mark.parametrize("dim", [2, 3])
+def test_the_energy_balance_of_the_dsmc_closes(dim):
+    """The closure share's zero check: a DSMC removes exactly what its collisions' losses sum to, so the
+    energy lost (from T) over the counted losses is 1, interval by interval; this also checks the units."""
+    r = dsmc.run(0.3, 5.0, 2000, 1, ExactLaw(), dim=dim)
+    gas = r.samples.assign(flow=0.0, contact_energy_fraction=0.0, binary_loss=r.samples["energy_removed"])
+    out = run_diagnostics(gas, 2000, dim, ExactLaw(), 0.3)
+    assert np.abs(out["share_uncounted"]).max() < 1e-12
+
+
 def test_the_diagnostics_see_what_a_small_n_does():
     """The zero check at a DEM's N: a Boltzmann gas of 50 particles cools faster than the large-N gas (its
     partners' velocities are correlated by the zero total momentum), and its collision counts see it:

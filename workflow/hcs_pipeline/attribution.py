@@ -20,7 +20,7 @@ differences.  Standard errors: DEM and DSMC errors over independent seeds, combi
 conservative.
 
 Every case has (iv) split into the shares its collisions measure (beyond.py: collision frequency,
-impact speeds, loss per contact, stored energy, flow, finite N, and the remainder), as columns
+impact speeds, loss per contact, uncounted loss, stored energy, flow, finite N, and the remainder), as columns
 ``T_over_T0_beyond_<share>`` in the same units (points of the paper's T).
 
 A case that is the base of a family (extrapolation.py) has (iv) split further, from the family's fit

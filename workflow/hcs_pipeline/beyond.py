@@ -10,6 +10,7 @@ cooling (collision_statistics.run_diagnostics):
                        beyond what a Boltzmann gas of the same N shows
     contact_loss       a contact's loss against an isolated head-on collision at the same speed
                        (oblique contacts of finite duration, three spheres in contact)
+    uncounted_loss     the energy balance's loss against the counted collisions' (the closure check)
     stored_energy      the elastic energy in contacts: missing from T (-U / E_kin), and not dissipated
     flow               the kinetic energy of the coarse-grained velocity field beyond equipartition
                        (Fourier shells |n|^2 <= 4): in T, but not dissipated, so the gas cools slower
@@ -35,6 +36,7 @@ SHARES = {
     "collision_rate": "collision frequency against Enskog's, beyond a Boltzmann gas of the same N",
     "impact_speeds": "impact speeds against molecular chaos, beyond a Boltzmann gas of the same N",
     "contact_loss": "loss per contact against an isolated head-on collision",
+    "uncounted_loss": "energy lost beyond the counted collisions' losses",
     "stored_energy": "elastic energy stored in contacts, not dissipated",
     "flow": "kinetic energy of the flow beyond equipartition, not dissipated",
     "finite_n": "finite N (DSMC at the DEM's N)",
@@ -43,6 +45,7 @@ _FROM_ENSEMBLE = {
     "collision_rate": "share_rate",
     "impact_speeds": "share_impact",
     "contact_loss": "share_realised",
+    "uncounted_loss": "share_uncounted",
     "stored_energy": "share_stored",
     "flow": "share_flow",
 }

@@ -143,8 +143,9 @@ def propagate(t, zeta, beta, defect):
 
 
 #: Columns :func:`run_diagnostics` adds to a run's timeseries: the ratios, molecular chaos's cooling
-#: rate, and the shares of ln T (first order) of each defect, of the flow and of the stored energy.
-SHARE_COLUMNS = tuple(f"share_{d}" for d in DEFECTS) + ("share_flow", "share_stored")
+#: rate, and the shares of ln T (first order) of each defect, of the losses the counts miss, of the
+#: flow and of the stored energy.
+SHARE_COLUMNS = tuple(f"share_{d}" for d in DEFECTS) + ("share_uncounted", "share_flow", "share_stored")
 DIAGNOSTIC_COLUMNS = RATIO_COLUMNS + ("zeta_chaos",) + SHARE_COLUMNS + ("T_rebuilt_over_T0",)
 
 
@@ -163,8 +164,10 @@ def run_diagnostics(ts, particles, dim, law, delta):
     energy held in flow or in contacts is not dissipated at the thermal rate, and the gas cools more
     slowly than its T says, an effect that accumulates (for Haff's law a constant f gives
     (1 + beta) f / beta, three times f).  Shares: ``share_rate``, ``share_impact``,
-    ``share_realised`` (:func:`propagate` of each D), ``share_flow`` (of -(1 + beta) f) and
-    ``share_stored`` (of -(1 + beta) u, and -u: T misses the energy in contacts).
+    ``share_realised`` (:func:`propagate` of each D), ``share_uncounted`` (of the energy balance's
+    loss, the drop of E (1 + u), over the counted losses - 1: what the collision count misses, e.g.
+    contacts that touched a third sphere, counted with their two-body loss), ``share_flow`` (of
+    -(1 + beta) f) and ``share_stored`` (of -(1 + beta) u, and -u: T misses the energy in contacts).
     ``T_rebuilt_over_T0`` = T exp(-sum of the shares): the temperature the run would have had without
     the measured defects, i.e. its estimate of the Boltzmann gas's; its seed-to-seed scatter is far
     below T's, because the shares follow each seed's own fluctuations (a control variate).  Row 0 of
@@ -180,11 +183,22 @@ def run_diagnostics(ts, particles, dim, law, delta):
     out["zeta_chaos"] = zeta
     for d in DEFECTS:
         out[f"share_{d}"] = propagate(t, zeta, beta, ratios[f"{d}_ratio"].to_numpy() - 1)
+    out["share_uncounted"] = propagate(t, zeta, beta, _uncounted(ts, particles, dim))
     undissipated = -(1 + _interval_mean(beta))
     out["share_flow"] = propagate(t, zeta, beta, undissipated * _interval_mean(flow))
     out["share_stored"] = propagate(t, zeta, beta, undissipated * _interval_mean(stored)) - stored
     out["T_rebuilt_over_T0"] = ts["T_over_T0"].to_numpy() * np.exp(-sum(out[c] for c in SHARE_COLUMNS))
     return pd.DataFrame(out)
+
+
+def _uncounted(ts, particles, dim):
+    """Per interval: the energy the gas lost (kinetic plus stored, dim N T / 4 in m v_T(0)^2) over the
+    losses of the collisions counted in it, - 1; 0 for an interval without collisions.  A contact in
+    progress at an interval's end is counted whole in the interval of its onset; that telescopes."""
+    energy = dim * particles / 4 * ts["T_over_T0"].to_numpy() * (1 + ts["contact_energy_fraction"].to_numpy())
+    counted = ts["energy_removed"].to_numpy()[1:]
+    lost = -np.diff(energy)
+    return np.divide(lost, counted, out=np.ones_like(lost), where=counted > 0) - 1
 
 
 #: The shares a DSMC run can have: its collisions are binary and its gas has neither flow nor contacts.
