@@ -37,6 +37,7 @@ __all__ = [
     "case_settings",
     "steps_per_collision",
     "run_settings",
+    "setup_of",
     "RUN_KEYS",
 ]
 
@@ -161,6 +162,11 @@ def case_settings(config, case):
     """What one case depends on: :data:`CASE_KEYS` and the case itself (a rule's params, so that changing
     any of it reruns the case; :func:`case_setup` accepts it in place of the whole config)."""
     return {**{key: config[key] for key in CASE_KEYS}, "case": case}
+
+
+def setup_of(settings):
+    """The :class:`CaseSetup` of a rule's settings (:func:`case_settings` or :func:`run_settings`)."""
+    return case_setup(settings, settings["case"])
 
 
 def run_settings(config, case):

@@ -6,14 +6,14 @@ import numpy as np
 import pandas as pd
 
 from hcs_pipeline.claims import evaluate_claims
-from hcs_pipeline.config import case_setup
+from hcs_pipeline.config import setup_of
 
 sys.stderr = open(snakemake.log[0], "w")
 inp = snakemake.input
 cases = []
 settings_of = snakemake.params.cases  # {case: case_settings} of the viscoelastic cases, in the order of the inputs
 for settings, theory_path, dsmc_path in zip(settings_of.values(), inp.theories, inp.dsmc, strict=True):
-    setup = case_setup(settings, settings["case"])
+    setup = setup_of(settings)
     theory, dsmc = pd.read_csv(theory_path), pd.read_csv(dsmc_path)
     s = theory["t_over_tauc0"]
     on_grid = pd.DataFrame(

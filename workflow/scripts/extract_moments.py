@@ -7,7 +7,7 @@ from pathlib import Path
 
 from hcs_pipeline.binary import realised_epsilon
 from hcs_pipeline.collisions import read_collisions
-from hcs_pipeline.config import case_origin, case_setup
+from hcs_pipeline.config import case_origin, setup_of
 from hcs_pipeline.provenance import stamp, verify_run
 from hcs_pipeline.run_data import read_moments, timeseries
 
@@ -15,7 +15,7 @@ sys.stderr = open(snakemake.log[0], "w")
 settings = snakemake.params.settings
 run_origin = case_origin(settings, settings["case"], int(snakemake.wildcards.seed))
 verify_run(snakemake.input.stats, run_origin)
-setup = case_setup(settings, settings["case"])
+setup = setup_of(settings)
 initial = json.loads(Path(snakemake.input.initial).read_text())
 moments = read_moments(snakemake.input.moments, setup, initial)
 collisions = read_collisions(snakemake.input.collisions, setup)

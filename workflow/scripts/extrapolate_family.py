@@ -6,7 +6,7 @@ import sys
 import pandas as pd
 
 from hcs_pipeline.attribution import attribution_times
-from hcs_pipeline.config import case_setup, case_timeseries, steps_per_collision
+from hcs_pipeline.config import case_timeseries, setup_of, steps_per_collision
 from hcs_pipeline.extrapolation import extrapolate, member_table
 from hcs_pipeline.family_axes import FIT_AXES
 from hcs_pipeline.homogeneity import homogeneous_until
@@ -15,7 +15,7 @@ from hcs_pipeline.run_data import ensemble
 
 sys.stderr = open(snakemake.log[0], "w")
 settings = snakemake.params.settings  # {member: case_settings}, the base first
-setups = {m: case_setup(s, s["case"]) for m, s in settings.items()}
+setups = {m: setup_of(s) for m, s in settings.items()}
 runs, paths = {}, iter(snakemake.input.runs)
 for m, s in settings.items():
     runs[m] = [case_timeseries(next(paths), s, s["case"], seed)[0] for seed in s["case"]["seeds"]]

@@ -2,9 +2,9 @@
 
 import sys
 
-from hcs_pipeline.config import case_setup
+from hcs_pipeline.config import setup_of
 from hcs_pipeline.cooling import make_initial_state
 
 sys.stderr = open(snakemake.log[0], "w")
-setup = case_setup(snakemake.params.settings, snakemake.params.settings["case"])
+setup = setup_of(snakemake.params.settings)
 make_initial_state(setup, int(snakemake.wildcards.seed), snakemake.output.data, snakemake.output.summary)

@@ -4,11 +4,11 @@ import sys
 
 import pandas as pd
 
-from hcs_pipeline.config import case_ensemble, case_setup
+from hcs_pipeline.config import case_ensemble, setup_of
 from hcs_pipeline.plots import plot_attribution
 
 sys.stderr = open(snakemake.log[0], "w")
-setup = case_setup(snakemake.params.settings, snakemake.params.settings["case"])
+setup = setup_of(snakemake.params.settings)
 inp = snakemake.input
 settings = snakemake.params.settings
 plot_attribution(

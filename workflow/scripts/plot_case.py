@@ -4,11 +4,11 @@ import sys
 
 import pandas as pd
 
-from hcs_pipeline.config import case_ensemble, case_setup
+from hcs_pipeline.config import case_ensemble, setup_of
 from hcs_pipeline.plots import plot_case
 
 sys.stderr = open(snakemake.log[0], "w")
-setup = case_setup(snakemake.params.settings, snakemake.params.settings["case"])
+setup = setup_of(snakemake.params.settings)
 title = f"{setup.name}: delta = {setup.delta:.3g}, packing fraction {setup.packing_fraction:g}, N = {setup.particles}"
 settings = snakemake.params.settings
 plot_case(

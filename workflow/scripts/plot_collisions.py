@@ -2,12 +2,12 @@
 
 import sys
 
-from hcs_pipeline.config import case_ensemble, case_setup
+from hcs_pipeline.config import case_ensemble, setup_of
 from hcs_pipeline.plots import plot_collisions
 
 sys.stderr = open(snakemake.log[0], "w")
 settings = snakemake.params.settings
-setup = case_setup(settings, settings["case"])
+setup = setup_of(settings)
 plot_collisions(
     case_ensemble(snakemake.input.ensemble, settings, settings["case"]),
     f"{setup.name}: the collisions against molecular chaos (phi = {setup.packing_fraction:g}, N = {setup.particles})",

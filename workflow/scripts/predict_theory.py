@@ -4,12 +4,12 @@ import sys
 
 from hcs_pipeline.binary import realised_epsilon
 from hcs_pipeline.compare import predict
-from hcs_pipeline.config import case_ensemble, case_setup
+from hcs_pipeline.config import case_ensemble, setup_of
 from theory.hcs import constant_restitution_variants
 
 sys.stderr = open(snakemake.log[0], "w")
 settings = snakemake.params.settings
-setup = case_setup(settings, settings["case"])
+setup = setup_of(settings)
 ensemble = case_ensemble(snakemake.input.ensemble, settings, settings["case"])
 grid, a2_0 = ensemble["t_over_tauc0"], ensemble["a2"].iloc[0]
 if setup.restitution.constant:  # the control gas, at the epsilon its contact realises

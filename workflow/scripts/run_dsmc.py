@@ -4,12 +4,12 @@ law (theory.dsmc), at the reference N or at the case's own."""
 import sys
 
 from hcs_pipeline.binary import realised_epsilon
-from hcs_pipeline.config import case_setup
+from hcs_pipeline.config import setup_of
 from hcs_pipeline.dsmc_reference import run_dsmc
 
 sys.stderr = open(snakemake.log[0], "w")
 settings = snakemake.params.settings
-setup = case_setup(settings, settings["case"])
+setup = setup_of(settings)
 reference = snakemake.params.dsmc
 out = run_dsmc(
     setup,

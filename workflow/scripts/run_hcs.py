@@ -4,7 +4,7 @@ import json
 import sys
 from pathlib import Path
 
-from hcs_pipeline.config import case_origin, case_setup
+from hcs_pipeline.config import case_origin, setup_of
 from hcs_pipeline.cooling import run_hcs
 from hcs_pipeline.interrupts import exit_on_sigterm, stop_when_orphaned
 from hcs_pipeline.provenance import seal_run
@@ -14,7 +14,7 @@ exit_on_sigterm()
 stop_when_orphaned()
 settings = snakemake.params.settings
 seed = int(snakemake.wildcards.seed)
-setup = case_setup(settings, settings["case"])
+setup = setup_of(settings)
 initial = json.loads(Path(snakemake.input.initial).read_text())
 stats = run_hcs(
     snakemake.input.liggghts[0],
