@@ -26,6 +26,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT), str(ROOT / "workflow")]
 
 from hcs_pipeline.beyond import SHARES  # noqa: E402
+from hcs_pipeline.columns import column  # noqa: E402
 from hcs_pipeline.report import _beyond_context, summary_table, table  # noqa: E402
 from hcs_pipeline.validation import validate_config  # noqa: E402
 
@@ -129,7 +130,7 @@ def _cooling_lines(hcs, checked):
     ]
     if len(attribution):
         columns = ["case", "t_over_tauc0", "T_over_T0_total", "T_over_T0_total_err"]
-        columns += [f"T_over_T0_{p}" for p in ("eps_series", "delta_expansion", "sonine_truncation")]
+        columns += [column("T_over_T0", p) for p in ("eps_series", "delta_expansion", "sonine_truncation")]
         columns += ["T_over_T0_beyond_boltzmann", "T_over_T0_beyond_boltzmann_err", "T_over_T0_residual"]
         shown = attribution[columns].copy()
         shown[columns[2:]] = (100 * shown[columns[2:]]).round(2)

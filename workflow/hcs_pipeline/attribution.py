@@ -33,6 +33,7 @@ import numpy as np
 import pandas as pd
 
 from .beyond import SHARES
+from .columns import column, err
 from .family_axes import FIT_AXES
 
 __all__ = ["attribution", "attribution_times", "PARTS", "FAMILY_PARTS", "COLLISION_PARTS", "summary_sentence"]
@@ -76,7 +77,7 @@ def _family_parts(family, q, times, beyond):
     parts = {}
     for stem, axis in ((a.part, a.fit_variable) for a in FIT_AXES):
         if f"share_{axis}" in rows and rows[f"share_{axis}"].notna().all():
-            slope, slope_err, share = at(f"slope_{axis}"), at(f"slope_{axis}_err"), at(f"share_{axis}")
+            slope, slope_err, share = at(column("slope", axis)), at(err(column("slope", axis))), at(f"share_{axis}")
             parts[stem] = (share, np.abs(share / np.where(slope == 0, 1, slope)) * slope_err)
         else:
             parts[stem] = (np.zeros_like(times), np.zeros_like(times))
@@ -96,10 +97,10 @@ def attribution(case, ensemble, theory, dsmc_exact, dsmc_series, times=None, fam
     times = np.asarray(times, dtype=float)
     out = {"case": case, "t_over_tauc0": times}
     for q in ("T_over_T0", "a2"):
-        dem, dem_err = _at(ensemble, q, times), _at(ensemble, f"{q}_err", times)
-        de, de_err = _at(dsmc_exact, q, times), _at(dsmc_exact, f"{q}_err", times)
-        ds, ds_err = _at(dsmc_series, q, times), _at(dsmc_series, f"{q}_err", times)
-        se, ss, paper = (_at(theory, f"{q}_{v}", times) for v in ("sonine_exact", "sonine_series", "numerical"))
+        dem, dem_err = _at(ensemble, q, times), _at(ensemble, err(q), times)
+        de, de_err = _at(dsmc_exact, q, times), _at(dsmc_exact, err(q), times)
+        ds, ds_err = _at(dsmc_series, q, times), _at(dsmc_series, err(q), times)
+        se, ss, paper = (_at(theory, column(q, v), times) for v in ("sonine_exact", "sonine_series", "numerical"))
         scale = paper if q == "T_over_T0" else 1.0
         values = {
             "dem": dem,
@@ -119,26 +120,26 @@ def attribution(case, ensemble, theory, dsmc_exact, dsmc_series, times=None, fam
         total = dem - paper
         residual = total - sum(v for v, _ in parts.values())
         for name, v in values.items():
-            out[f"{q}_{name}"] = v
-        out[f"{q}_dem_err"], out[f"{q}_dsmc_exact_err"], out[f"{q}_dsmc_series_err"] = dem_err, de_err, ds_err
-        out[f"{q}_total"], out[f"{q}_total_err"] = total / scale, dem_err / scale
-        for name, (v, err) in parts.items():
-            out[f"{q}_{name}"], out[f"{q}_{name}_err"] = v / scale, err / scale
+            out[column(q, name)] = v
+        for source, error in (("dem", dem_err), ("dsmc_exact", de_err), ("dsmc_series", ds_err)):
+            out[err(column(q, source))] = error
+        out[column(q, "total")], out[err(column(q, "total"))] = total / scale, dem_err / scale
+        for name, (v, error) in parts.items():
+            out[column(q, name)], out[err(column(q, name))] = v / scale, error / scale
         out[f"{q}_residual"], out[f"{q}_residual_err"] = residual / scale, np.hypot(de_err, ds_err) / scale
         split = _family_parts(family, q, times, dem - de) if family is not None else {}
         for name in FAMILY_PARTS:
-            v, err = split.get(name, (np.full_like(dem, np.nan), np.full_like(dem, np.nan)))
-            out[f"{q}_{name}"], out[f"{q}_{name}_err"] = v / scale, err / scale
+            v, error = split.get(name, (np.full_like(dem, np.nan), np.full_like(dem, np.nan)))
+            out[column(q, name)], out[err(column(q, name))] = v / scale, error / scale
     for name in COLLISION_PARTS:
         stem = name.removeprefix("beyond_")
         if beyond is None:
-            out[f"T_over_T0_{name}"] = out[f"T_over_T0_{name}_err"] = np.full(len(times), np.nan)
+            out[column("T_over_T0", name)] = out[err(column("T_over_T0", name))] = np.full(len(times), np.nan)
             continue
         rows = beyond.sort_values("t_over_tauc0")
         to_points = out["T_over_T0_dsmc_exact"] / out["T_over_T0_paper"]  # beyond.csv: fractions of T_DSMC
-        for suffix in ("", "_err"):
-            column = np.interp(times, rows["t_over_tauc0"], rows[f"{stem}{suffix}"])
-            out[f"T_over_T0_{name}{suffix}"] = column * to_points
+        for source, target in ((stem, column("T_over_T0", name)), (err(stem), err(column("T_over_T0", name)))):
+            out[target] = np.interp(times, rows["t_over_tauc0"], rows[source]) * to_points
     return pd.DataFrame(out)
 
 
@@ -149,13 +150,13 @@ def _pct(x):
 def summary_sentence(row, delta):
     """One sentence in words from one attribution row (numbers computed, never typed in)."""
     t = row["t_over_tauc0"]
-    parts = sorted(PARTS, key=lambda p: -abs(row[f"T_over_T0_{p}"]))
+    parts = sorted(PARTS, key=lambda p: -abs(row[column("T_over_T0", p)]))
     text = (
         f"At delta = {delta:.3g} and t = {t:g} tau_c(0) the paper's ODE is {_pct(row['T_over_T0_total'])} % "
         f"(+- {100 * row['T_over_T0_total_err']:.2g}) off the simulated T: "
         + "; ".join(
             f"{_pct(row[f'T_over_T0_{p}'])} points from {PARTS[p]}"
-            + (f" (+- {100 * row[f'T_over_T0_{p}_err']:.2g})" if row[f"T_over_T0_{p}_err"] > 0 else "")
+            + (f" (+- {100 * row[f'T_over_T0_{p}_err']:.2g})" if row[err(column("T_over_T0", p))] > 0 else "")
             for p in parts
         )
         + f"; residual {_pct(row['T_over_T0_residual'])} (+- {100 * row['T_over_T0_residual_err']:.2g}). "
@@ -174,7 +175,7 @@ def summary_sentence(row, delta):
             )
             + "."
         )
-    contributions = [row[f"T_over_T0_{p}"] for p in PARTS]
+    contributions = [row[column("T_over_T0", p)] for p in PARTS]
     largest = max(abs(c) for c in contributions)
     if largest > 0 and abs(row["T_over_T0_total"]) < 0.5 * largest and min(contributions) < 0 < max(contributions):
         text += (

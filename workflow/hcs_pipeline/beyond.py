@@ -29,6 +29,8 @@ whatever the diagnostics do not see.  Its standard error is that of the two rebu
 import numpy as np
 import pandas as pd
 
+from .columns import err
+
 __all__ = ["SHARES", "beyond_boltzmann", "hard_sphere_dilute_limit", "softness", "LIMIT_AXES"]
 
 #: Column stem and meaning of each share of (iv).
@@ -73,10 +75,10 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times):
     out["beyond"] = dem / boltz - 1
     out["beyond_err"] = dem / boltz * np.hypot(dem_err / dem, boltz_err / boltz)
     for stem, column in _FROM_ENSEMBLE.items():
-        out[stem], out[f"{stem}_err"] = _at(ensemble, column, times), _at(ensemble, f"{column}_err", times)
+        out[stem], out[err(stem)] = _at(ensemble, column, times), _at(ensemble, err(column), times)
         if stem in _AGAINST_SIZE:
             out[stem] = out[stem] - _at(dsmc_size, column, times)
-            out[f"{stem}_err"] = np.hypot(out[f"{stem}_err"], _at(dsmc_size, f"{column}_err", times))
+            out[err(stem)] = np.hypot(out[err(stem)], _at(dsmc_size, err(column), times))
     out["finite_n"] = sized / boltz - 1
     out["finite_n_err"] = sized / boltz * np.hypot(sized_err / sized, boltz_err / boltz)
     rebuilt, rebuilt_err = _at(ensemble, "T_rebuilt_over_T0", times), _at(ensemble, "T_rebuilt_over_T0_err", times)
@@ -118,7 +120,7 @@ def hard_sphere_dilute_limit(table, axes, column):
     {"limit": intercept, "limit_err", and "<axis>", "<axis>_err" for each fitted axis's slope}.  The
     intercept is the value at phi -> 0 and softness -> 0: the hard-sphere, dilute limit."""
     y = table[column].to_numpy(dtype=float)
-    w = 1 / table[f"{column}_err"].to_numpy(dtype=float) ** 2
+    w = 1 / table[err(column)].to_numpy(dtype=float) ** 2
     fitted = {name: np.asarray(v, dtype=float) for name, v in axes.items() if len(set(v)) > 1}
     X = np.column_stack([np.ones_like(y), *fitted.values()])
     if len(y) <= X.shape[1] - 1 or not np.all(np.isfinite(w)):
@@ -127,5 +129,5 @@ def hard_sphere_dilute_limit(table, axes, column):
     coef = cov @ X.T @ (w * y)
     out = {"limit": float(coef[0]), "limit_err": float(np.sqrt(cov[0, 0]))}
     for k, name in enumerate(fitted, start=1):
-        out[name], out[f"{name}_err"] = float(coef[k]), float(np.sqrt(cov[k, k]))
+        out[name], out[err(name)] = float(coef[k]), float(np.sqrt(cov[k, k]))
     return out

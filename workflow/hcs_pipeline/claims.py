@@ -13,6 +13,7 @@ says so.
 import numpy as np
 import pandas as pd
 
+from .columns import column, err
 from .compare import A2_Z_LIMIT, T_Z_LIMIT
 
 __all__ = ["evaluate_claims", "CLAIMS", "RELAXED_AFTER", "A2_THEORY_TOLERANCE", "T_THEORY_TOLERANCE"]
@@ -46,9 +47,9 @@ def _vs_theory(case, q):
 def _vs_dsmc(case, variant, q):
     """(largest relative deviation, largest |deviation| in DSMC standard errors) after RELAXED_AFTER."""
     th, ref, sel = case["theory"], case["dsmc"], _late(case)
-    diff = (ref[q] - th[f"{q}_{variant}"])[sel]
+    diff = (ref[q] - th[column(q, variant)])[sel]
     scale = np.abs(ref[q][sel]) if q == "T_over_T0" else 1.0
-    return float(np.max(np.abs(diff / scale))), float(np.max(np.abs(diff / ref[f"{q}_err"][sel])))
+    return float(np.max(np.abs(diff / scale))), float(np.max(np.abs(diff / ref[err(q)][sel])))
 
 
 def _row(claim, tested, number, verdict):

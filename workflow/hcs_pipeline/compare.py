@@ -7,6 +7,8 @@ import pandas as pd
 
 from theory.hcs import CONSTANT_VARIANTS, VARIANTS, hcs_variants
 
+from .columns import column, dsmc_variant, err, variants_with_errors
+
 __all__ = ["predict", "with_dsmc", "compare", "compare_limit", "LIMIT_WINDOW", "T_Z_LIMIT", "A2_Z_LIMIT"]
 
 #: A theory "agrees" when its T/T0 stays within this many standard errors of the seed average ...
@@ -24,19 +26,19 @@ def predict(delta, t_over_tauc0, a2_0, dim=3):
 
 def with_dsmc(theory, dsmc_runs):
     """theory.csv plus the DSMC references ``{law: DataFrame}`` interpolated onto its grid, as variants
-    ``dsmc_<law>`` with their standard errors (``T_over_T0_err_dsmc_<law>``, ``a2_err_dsmc_<law>``)."""
+    ``columns.dsmc_variant(law)`` with their standard errors (``T_over_T0_dsmc_<law>_err``, ...)."""
     out = theory.copy()
     s = out["t_over_tauc0"].to_numpy()
     for law, df in dsmc_runs.items():
         for q in ("T_over_T0", "a2", "a3"):
-            out[f"{q}_dsmc_{law}"] = np.interp(s, df["t_over_tauc0"], df[q])
-            out[f"{q}_err_dsmc_{law}"] = np.interp(s, df["t_over_tauc0"], df[f"{q}_err"])
+            out[column(q, dsmc_variant(law))] = np.interp(s, df["t_over_tauc0"], df[q])
+            out[err(column(q, dsmc_variant(law)))] = np.interp(s, df["t_over_tauc0"], df[err(q)])
     return out
 
 
 def _variants(theory):
-    dsmc = sorted(c[len("a2_err_") :] for c in theory if c.startswith("a2_err_dsmc_"))
-    return [v for v in (*VARIANTS, *CONSTANT_VARIANTS) if f"a2_{v}" in theory] + dsmc
+    theories = [v for v in (*VARIANTS, *CONSTANT_VARIANTS) if column("a2", v) in theory]
+    return theories + variants_with_errors(theory)
 
 
 def _verdict(t_rel, t_z, a2_z, n_seeds):
@@ -58,12 +60,13 @@ def _statistics(row, variant, sim, theory, sel):
     ``sim``: t_over_tauc0, T_over_T0, a2 and their _err on the grid of ``theory``.  A variant with
     standard errors of its own (DSMC) is compared in the combined error.
     """
-    T_sim, T_th = sim["T_over_T0"].to_numpy()[sel], theory[f"T_over_T0_{variant}"].to_numpy()[sel]
-    a_sim, a_th = sim["a2"].to_numpy()[sel], theory[f"a2_{variant}"].to_numpy()[sel]
+    T, a2 = column("T_over_T0", variant), column("a2", variant)
+    T_sim, T_th = sim["T_over_T0"].to_numpy()[sel], theory[T].to_numpy()[sel]
+    a_sim, a_th = sim["a2"].to_numpy()[sel], theory[a2].to_numpy()[sel]
     T_err, a_err = sim["T_over_T0_err"].to_numpy()[sel], sim["a2_err"].to_numpy()[sel]
-    if f"a2_err_{variant}" in theory:
-        T_err = np.hypot(T_err, theory[f"T_over_T0_err_{variant}"].to_numpy()[sel])
-        a_err = np.hypot(a_err, theory[f"a2_err_{variant}"].to_numpy()[sel])
+    if err(a2) in theory:
+        T_err = np.hypot(T_err, theory[err(T)].to_numpy()[sel])
+        a_err = np.hypot(a_err, theory[err(a2)].to_numpy()[sel])
     t_rel = float(np.max(np.abs(T_sim / T_th - 1)))
     t_z = float(np.max(np.abs(T_sim - T_th) / T_err))
     a2_z = float(np.sqrt(np.mean(((a_sim - a_th) / a_err) ** 2)))
@@ -120,7 +123,7 @@ def compare_limit(case, extrapolation, theory, n_seeds):
     sim = pd.DataFrame({"t_over_tauc0": times})
     for q in ("T_over_T0", "a2"):
         sim[q] = by_quantity[q].loc[times, "limit"].to_numpy()
-        sim[f"{q}_err"] = by_quantity[q].loc[times, "limit_err"].to_numpy()
+        sim[err(q)] = by_quantity[q].loc[times, "limit_err"].to_numpy()
     grid = theory["t_over_tauc0"].to_numpy()
     at = pd.DataFrame({c: np.interp(times, grid, theory[c].to_numpy()) for c in theory.columns if c != "t_over_tauc0"})
     sel = by_quantity["T_over_T0"].loc[times, "homogeneous"].to_numpy(dtype=bool)

@@ -28,6 +28,7 @@ import math
 import numpy as np
 import pandas as pd
 
+from .columns import column, err
 from .family_axes import FAMILY_AXES
 
 __all__ = [
@@ -139,7 +140,7 @@ def extrapolate(family, members, axes, runs, times, boltzmann, homogeneous_until
             per_seed = np.column_stack([values[m][q][:, k] for m in members])
             fit = fit_family(x, per_seed)
             dsmc = np.interp(t, boltzmann["t_over_tauc0"], boltzmann[q])
-            dsmc_err = np.interp(t, boltzmann["t_over_tauc0"], boltzmann[f"{q}_err"])
+            dsmc_err = np.interp(t, boltzmann["t_over_tauc0"], boltzmann[err(q)])
             row = {
                 "family": family,
                 "t_over_tauc0": t,
@@ -151,8 +152,8 @@ def extrapolate(family, members, axes, runs, times, boltzmann, homogeneous_until
                 "limit_err": fit["params_err"][0],
             }
             for j, name in enumerate(names):
-                row[f"slope_{name}"] = fit["params"][j + 1]
-                row[f"slope_{name}_err"] = fit["params_err"][j + 1]
+                row[column("slope", name)] = fit["params"][j + 1]
+                row[err(column("slope", name))] = fit["params_err"][j + 1]
                 row[f"share_{name}"] = fit["params"][j + 1] * x[0, j]
             row.update(
                 boltzmann=dsmc,

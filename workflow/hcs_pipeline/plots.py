@@ -6,6 +6,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from .columns import column, err
 from .family_axes import axis_of  # noqa: E402
 
 __all__ = ["plot_case", "plot_restitution", "plot_attribution", "plot_collisions", "plot_summary"]
@@ -35,7 +36,7 @@ def plot_case(ensemble, theory, title, short_window, path):
             ax.errorbar(
                 s[sel],
                 ensemble[q][sel],
-                yerr=ensemble[f"{q}_err"][sel],
+                yerr=ensemble[err(q)][sel],
                 fmt="o",
                 ms=2.5,
                 color="0.45",
@@ -45,8 +46,8 @@ def plot_case(ensemble, theory, title, short_window, path):
             ts = theory["t_over_tauc0"]
             tsel = (ts >= lo) & (ts <= hi)
             for variant, style in _STYLE.items():
-                if f"{q}_{variant}" in theory and variant in _EVOLUTION:
-                    ax.plot(ts[tsel], theory[f"{q}_{variant}"][tsel], lw=1.4, **style)
+                if column(q, variant) in theory and variant in _EVOLUTION:
+                    ax.plot(ts[tsel], theory[column(q, variant)][tsel], lw=1.4, **style)
             ax.set_xlabel("t / tau_c(0)")
             ax.set_ylabel(ylabel)
             if q == "T_over_T0" and col == 1:
@@ -94,7 +95,7 @@ def plot_attribution(ensemble, theory, dsmc_exact, dsmc_series, title, path):
     )
     axes[0].errorbar(s, ensemble["T_over_T0"] / ref, yerr=ensemble["T_over_T0_err"] / ref, **dem)
     for q, ax in zip(("a2", "a3"), axes[1:], strict=True):
-        ax.errorbar(s, ensemble[q], yerr=ensemble[f"{q}_err"], **dem)
+        ax.errorbar(s, ensemble[q], yerr=ensemble[err(q)], **dem)
     for df, style in (
         (dsmc_exact, dict(color="k", lw=2.2, label="DSMC, exact eps (reference)")),
         (dsmc_series, dict(color="C1", lw=1.6, ls="-.", label="DSMC, series eps")),
@@ -104,11 +105,11 @@ def plot_attribution(ensemble, theory, dsmc_exact, dsmc_series, title, path):
         for q, ax in zip(("a2", "a3"), axes[1:], strict=True):
             ax.plot(df["t_over_tauc0"], df[q], **style)
     for variant, style in _STYLE.items():
-        if f"T_over_T0_{variant}" in theory:
-            axes[0].plot(ts, theory[f"T_over_T0_{variant}"] / ref_theory, lw=1.3, **style)
-            axes[1].plot(ts, theory[f"a2_{variant}"], lw=1.3, **style)
-        if f"a3_{variant}" in theory:
-            axes[2].plot(ts, theory[f"a3_{variant}"], lw=1.3, **style)
+        if column("T_over_T0", variant) in theory:
+            axes[0].plot(ts, theory[column("T_over_T0", variant)] / ref_theory, lw=1.3, **style)
+            axes[1].plot(ts, theory[column("a2", variant)], lw=1.3, **style)
+        if column("a3", variant) in theory:
+            axes[2].plot(ts, theory[column("a3", variant)], lw=1.3, **style)
     # the axis shows DEM, DSMC and the quadrature variants at full resolution (a 1 % gap is visible);
     # the paper's approximations may leave it, which is the point of the figure
     core = [
@@ -117,9 +118,9 @@ def plot_attribution(ensemble, theory, dsmc_exact, dsmc_series, title, path):
         / np.interp(dsmc_series["t_over_tauc0"], dsmc_exact["t_over_tauc0"], dsmc_exact["T_over_T0"]),
     ]
     core += [
-        theory[f"T_over_T0_{v}"] / ref_theory
+        theory[column("T_over_T0", v)] / ref_theory
         for v in ("sonine_exact", "sonine_series", "sonine3_exact")
-        if f"T_over_T0_{v}" in theory
+        if column("T_over_T0", v) in theory
     ]
     lo, hi = min(float(np.min(c)) for c in core), max(float(np.max(c)) for c in core)
     pad = max(0.3 * (hi - lo), 0.01)
@@ -156,12 +157,12 @@ def plot_extrapolation(table, members, axes, path):
                 row = rows.iloc[0]
                 scale, offset = (100 / row["boltzmann"], 100.0) if q == "T_over_T0" else (1.0, 0.0)
                 pts = members[(members["quantity"] == q) & (members["t_over_tauc0"] == t)]
-                others = sum(row[f"slope_{a}"] * (pts[a] - base[a]) for a in axes if a != axis)
+                others = sum(row[column("slope", a)] * (pts[a] - base[a]) for a in axes if a != axis)
                 ax.errorbar(pts[axis], (pts["mean"] - others) * scale - offset, yerr=pts["err"] * scale, fmt="o",
                             color=f"C{k}", label=f"t = {t:.3g}")  # fmt: skip
                 x = np.linspace(0, float(members[axis].max()) * 1.05, 50)
-                at_base = sum(row[f"slope_{a}"] * base[a] for a in axes if a != axis)
-                y = row["limit"] + row[f"slope_{axis}"] * x + at_base
+                at_base = sum(row[column("slope", a)] * base[a] for a in axes if a != axis)
+                y = row["limit"] + row[column("slope", axis)] * x + at_base
                 ax.plot(x, y * scale - offset, color=f"C{k}", lw=1)
                 ax.errorbar([0], [row["limit"] * scale - offset], yerr=[row["limit_err"] * scale], fmt="*", ms=10,
                             color=f"C{k}")  # fmt: skip
@@ -190,16 +191,16 @@ def plot_collisions(ensemble, title, path, per_point=8):
     blocks = np.arange(len(t)) // per_point
     centre = np.bincount(blocks, t) / np.bincount(blocks)
     for ax, columns in ((axes[0], ("rate_ratio", "realised_ratio")), (axes[1], ("g1_ratio", "g2_ratio", "g3_ratio"))):
-        for column in columns:
-            mean = ensemble[column].to_numpy()[1:]
-            err = ensemble[f"{column}_err"].to_numpy()[1:]
+        for name in columns:
+            mean = ensemble[name].to_numpy()[1:]
+            error = ensemble[err(name)].to_numpy()[1:]
             ok = np.isfinite(mean)
             n = np.bincount(blocks[ok], minlength=blocks[-1] + 1)
             block_mean = np.bincount(blocks[ok], mean[ok], minlength=len(n)) / np.maximum(n, 1)
-            block_err = np.sqrt(np.bincount(blocks[ok], np.nan_to_num(err[ok]) ** 2, minlength=len(n))) / np.maximum(
+            block_err = np.sqrt(np.bincount(blocks[ok], np.nan_to_num(error[ok]) ** 2, minlength=len(n))) / np.maximum(
                 n, 1
             )
-            ax.errorbar(centre, block_mean, yerr=block_err, fmt="o-", ms=3, lw=1, label=_COLLISION_RATIOS[column])
+            ax.errorbar(centre, block_mean, yerr=block_err, fmt="o-", ms=3, lw=1, label=_COLLISION_RATIOS[name])
         ax.axhline(1.0, color="k", lw=0.8)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
@@ -241,8 +242,8 @@ def plot_summary(attribution, beyond, parts, shares, path):
         _stacked(
             axes[0],
             last["case"].tolist(),
-            {p: 100 * last[f"T_over_T0_{p}"].to_numpy() for p in parts},
-            {p: 100 * last[f"T_over_T0_{p}_err"].to_numpy() for p in parts},
+            {p: 100 * last[column("T_over_T0", p)].to_numpy() for p in parts},
+            {p: 100 * last[err(column("T_over_T0", p))].to_numpy() for p in parts},
             100 * last["T_over_T0_total"].to_numpy(),
             100 * last["T_over_T0_total_err"].to_numpy(),
             _PART_COLOURS,
@@ -255,7 +256,7 @@ def plot_summary(attribution, beyond, parts, shares, path):
         axes[1],
         b["case"].tolist(),
         {s: 100 * b[s].to_numpy() for s in [*shares, "remainder"]},
-        {s: 100 * b[f"{s}_err"].to_numpy() for s in [*shares, "remainder"]},
+        {s: 100 * b[err(s)].to_numpy() for s in [*shares, "remainder"]},
         100 * b["beyond"].to_numpy(),
         100 * b["beyond_err"].to_numpy(),
         colours,

@@ -25,6 +25,7 @@ from theory.printed import compare_with_print
 from .attribution import FAMILY_PARTS, PARTS, attribution_times, summary_sentence
 from .beyond import LIMIT_AXES, SHARES, hard_sphere_dilute_limit, softness
 from .binary import RESTITUTION_TOLERANCE
+from .columns import column, err
 from .compare import A2_Z_LIMIT, LIMIT_WINDOW, T_Z_LIMIT
 from .config import case_setup
 from .homogeneity import FALSE_ALARM, homogeneous_until, limits
@@ -242,8 +243,8 @@ _PART_NAMES = {
 
 def _largest_part(row):
     """The part of (i)-(iv) with the largest |T share|, flagged when the agreement is a cancellation."""
-    largest = max(PARTS, key=lambda p: abs(row[f"T_over_T0_{p}"]))
-    values = [row[f"T_over_T0_{p}"] for p in PARTS]
+    largest = max(PARTS, key=lambda p: abs(row[column("T_over_T0", p)]))
+    values = [row[column("T_over_T0", p)] for p in PARTS]
     cancel = abs(row["T_over_T0_total"]) < 0.5 * max(map(abs, values)) and min(values) < 0 < max(values)
     return f"{_PART_NAMES[largest]} ({_points(row[f'T_over_T0_{largest}'])})" + ("; parts cancel" if cancel else "")
 
@@ -311,7 +312,7 @@ def _beyond_context(beyond, config):
                 "t": _cell(r["t_over_tauc0"], 3),
                 "beyond": _points(r["beyond"], r["beyond_err"]),
                 "largest_name": SHARES[largest],
-                "largest": _points(r[largest], r[f"{largest}_err"]),
+                "largest": _points(r[largest], r[err(largest)]),
                 "rate": _points(r["rate_ratio"] - 1),
                 "remainder": _points(r["remainder"], r["remainder_err"]),
                 "remainder_z": f"{z:+.1f}",
@@ -330,19 +331,19 @@ def _beyond_context(beyond, config):
         if not fitted or len(cases) <= len(fitted) + 1 or not set(cases) <= set(last.index):
             continue  # nothing varied, or no degree of freedom left to estimate the scatter
         rows = last.loc[cases]
-        for column in ("beyond", *SHARES, "remainder"):
-            fit = hard_sphere_dilute_limit(rows, {a: [axes[c][a] for c in cases] for a in LIMIT_AXES}, column)
+        for name in ("beyond", *SHARES, "remainder"):
+            fit = hard_sphere_dilute_limit(rows, {a: [axes[c][a] for c in cases] for a in LIMIT_AXES}, name)
             limits.append(
                 {
                     "cases": ", ".join(cases),
-                    "quantity": column.replace("_", " "),
+                    "quantity": name.replace("_", " "),
                     "hard-sphere dilute limit [%]": _points(fit["limit"], fit["limit_err"]),
                     "slope in phi [% per 0.01]": _slope(fit, "packing_fraction", 0.01),
                     "slope in softness [% per 0.01]": _slope(fit, "softness", 0.01),
                 }
             )
     columns = ["case", "t_over_tauc0", "beyond", "beyond_err"]
-    columns += [f"{s}{e}" for s in SHARES for e in ("", "_err")] + ["sum_of_shares", "remainder", "remainder_err"]
+    columns += [c for s in SHARES for c in (s, err(s))] + ["sum_of_shares", "remainder", "remainder_err"]
     shown = beyond[columns].copy()
     shown[columns[2:]] = 100 * shown[columns[2:]]
     return {"sentences": sentences, "limits": table(pd.DataFrame(limits)) if limits else None, "table": table(shown, 3)}
@@ -351,27 +352,26 @@ def _beyond_context(beyond, config):
 def _slope(fit, axis, unit):
     if axis not in fit:
         return "–"
-    return f"{100 * unit * fit[axis]:+.3g} ± {100 * unit * fit[f'{axis}_err']:.2g}"
+    return f"{100 * unit * fit[axis]:+.3g} ± {100 * unit * fit[err(axis)]:.2g}"
+
+
+def _with_errors(quantity, sources):
+    """The columns of ``quantity`` from each source, each followed by its error."""
+    return [c for source in sources for c in (column(quantity, source), err(column(quantity, source)))]
 
 
 def _why_context(attribution, deltas):
     stems = ["total", *PARTS, "residual"]
-    shown = attribution[
-        ["case", "t_over_tauc0", "T_over_T0_dem", "T_over_T0_dsmc_exact", "T_over_T0_paper"]
-        + [f"T_over_T0_{s}{e}" for s in stems for e in ("", "_err")]
-        + ["a2_dem", "a2_dsmc_exact", "a2_paper"]
-        + [f"a2_{s}{e}" for s in stems for e in ("", "_err")]
-    ]
+    columns = ["case", "t_over_tauc0"]
+    for q in ("T_over_T0", "a2"):
+        columns += [column(q, source) for source in ("dem", "dsmc_exact", "paper")] + _with_errors(q, stems)
+    shown = attribution[columns]
     split = attribution[attribution["T_over_T0_beyond_limit"].notna()]
     family = None
     if len(split):
         stems = ["beyond_boltzmann", *FAMILY_PARTS]
         family = table(
-            split[
-                ["case", "t_over_tauc0"]
-                + [f"{q}_{s}{e}" for q in ("T_over_T0", "a2") for s in stems for e in ("", "_err")]
-            ],
-            3,
+            split[["case", "t_over_tauc0"] + _with_errors("T_over_T0", stems) + _with_errors("a2", stems)], 3
         )
     return {
         "sentences": [

@@ -15,6 +15,7 @@ from theory.sonine import sonine_coefficient
 from .collision_statistics import DIAGNOSTIC_COLUMNS, RATIO_COLUMNS, run_diagnostics
 from .collisions import SUM_COLUMNS as COLLISION_SUMS
 from .collisions import sample_sums
+from .columns import err
 from .contact import elastic_energy
 from .fourier_shells import excess_fraction, shell_columns
 from .homogeneity import signals
@@ -257,7 +258,7 @@ _UNDEFINED_WITHOUT_COLLISIONS = RATIO_COLUMNS
 _ENSEMBLE_COLUMNS = (
     "t",
     "t_over_tauc0",
-    *(f"{q}{e}" for q in _QUANTITIES for e in ("", "_err")),
+    *(c for q in _QUANTITIES for c in (q, err(q))),
     *(f"{q}_max" for q in _SIGNALS),
     "n_seeds",
 )
@@ -303,7 +304,7 @@ def read_ensemble(path, setup, n_seeds):
         _ENSEMBLE_COLUMNS,
         setup.steps // setup.sample_every + 1,
         allow_nan=[
-            *(f"{q}_err" for q in _QUANTITIES if n_seeds == 1 or q in _UNDEFINED_WITHOUT_COLLISIONS),
+            *(err(q) for q in _QUANTITIES if n_seeds == 1 or q in _UNDEFINED_WITHOUT_COLLISIONS),
             *_UNDEFINED_WITHOUT_COLLISIONS,
         ],
     )
@@ -327,7 +328,7 @@ def ensemble(runs):
     for col in _QUANTITIES:
         stack = np.stack([r[col].to_numpy() for r in runs])
         out[col] = stack.mean(axis=0)
-        out[f"{col}_err"] = (
+        out[err(col)] = (
             stack.std(axis=0, ddof=1) / math.sqrt(len(runs)) if len(runs) > 1 else np.full(len(grid), np.nan)
         )
     for col in _SIGNALS:

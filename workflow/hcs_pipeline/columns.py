@@ -1,0 +1,46 @@
+"""How the columns of the pipeline's tables are spelled: the one place writers and readers build names.
+
+A quantity q (``T_over_T0``, ``a2``, ``a3``, or a share, ratio or part) is a column of its own; its
+standard error over seeds is :func:`err` (q) = ``q_err``.  A quantity of one of several sources is
+:func:`column` (q, source) = ``q_source``:
+
+    timeseries.csv, ensemble.csv  q and err(q), per run or seed mean (run_data.TIMESERIES_COLUMNS)
+    theory.csv                    column(q, v) for each theory variant v (theory.hcs.VARIANTS) and
+                                  column(q, dsmc_variant(law)) with its err for the DSMC of each law
+    comparison.csv                one row per case, variant and window (compare.compare)
+    attribution.csv               column(q, part) and its err for each part of DEM - paper
+    beyond.csv                    each share of (iv) (beyond.SHARES) and its err
+    extrapolation.csv             one row per quantity and time: limit, limit_err, column("slope", axis)
+
+:func:`variants_with_errors` reads back which variants of a table carry errors of their own (the
+DSMC's), so no reader matches names by hand.
+"""
+
+__all__ = ["err", "column", "dsmc_variant", "variants_with_errors"]
+
+_ERR = "_err"
+
+
+def err(name):
+    """The standard error's column of ``name``."""
+    return f"{name}{_ERR}"
+
+
+def column(quantity, source):
+    """``quantity`` of one source: a theory variant, a DSMC law's variant, an attribution part, a fit axis."""
+    return f"{quantity}_{source}"
+
+
+def dsmc_variant(law):
+    """The theory.csv variant of the DSMC of restitution law ``law`` (exact, series, constant)."""
+    return f"dsmc_{law}"
+
+
+def variants_with_errors(table, quantity="a2"):
+    """The variants v of ``table`` (its column names) whose column(quantity, v) has an error column."""
+    head = column(quantity, "")
+    return sorted(
+        name[len(head) : -len(_ERR)]
+        for name in table
+        if name.startswith(head) and name.endswith(_ERR) and name[len(head) : -len(_ERR)]
+    )
