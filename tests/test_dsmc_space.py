@@ -100,6 +100,37 @@ def test_collisions_across_a_cell_transfer_momentum_as_the_cell_width_squared():
     assert wide > 10 * wide_err  # a transfer there to measure
 
 
+def _conducted_transfer(cells_per_mfp, seed):
+    """One heat-mode run from 5 tau_c on: the energy mode's change by the counted collisional transfer over
+    its change by the particles' flight (-k times the kinetic heat flux's mode, integrated), and dx / lambda."""
+    run = dsmc_space.run(
+        "heat", 0.3, 0.25, 200000, seed, ELASTIC, 12.0, cells_per_mfp=cells_per_mfp, sample_interval=0.1
+    )
+    s = run.samples[run.samples["t_over_tauc0"] >= 5.0]
+    t, flux = s["t_over_tauc0"].to_numpy(), s["heat_flux"].to_numpy()
+    streamed = -run.k * np.sum(0.5 * (flux[1:] + flux[:-1]) * np.diff(t))
+    transfer = s["energy_transfer"].iloc[-1] - s["energy_transfer"].iloc[0]
+    return transfer / streamed, run.cell_width / dsmc_space.mean_free_path(3)
+
+
+def test_collisions_across_a_cell_conduct_heat_as_alexander_garcia_alder_say():
+    # The energy counterpart of the shear test: in a heat mode the collisional transfer across a cell adds
+    # to the conduction, as (32 / 225 pi)(dx / lambda)^2 of kappa (Alexander, Garcia & Alder 1998).
+    # Measured 0.039 +- 0.005 at dx = lambda and 0.052 +- 0.008 at lambda / 2 (3 seeds each), against 0.0453.
+    coefficients = []
+    for cells_per_mfp in (1, 2):
+        runs = [_conducted_transfer(cells_per_mfp, seed) for seed in range(3)]
+        c = [ratio / width**2 for ratio, width in runs]
+        coefficients.append((np.mean(c), np.std(c, ddof=1) / np.sqrt(len(c))))
+    (wide, wide_err), (narrow, narrow_err) = coefficients
+    assert abs(wide - narrow) < 3 * np.hypot(wide_err, narrow_err), coefficients
+    weights = np.array([wide_err, narrow_err]) ** -2
+    pooled = np.average([wide, narrow], weights=weights)
+    pooled_err = weights.sum() ** -0.5
+    assert pooled > 5 * pooled_err  # the transfer adds to the conduction, and is resolved
+    assert abs(pooled - 32 / (225 * np.pi)) < 3 * pooled_err, (pooled, pooled_err)
+
+
 def _navier_stokes_limit(mode, k_lambda, seeds=5):
     """The constitutive ratio of elastic hard spheres, sample by sample from 5 tau_c on, 1e6 particles, 25
     tau_c, ``seeds`` seeds per k lambda, extrapolated linearly in (k lambda)^2: (limit, error, per k values
