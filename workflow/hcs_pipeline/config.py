@@ -38,6 +38,7 @@ __all__ = [
     "steps_per_collision",
     "run_settings",
     "setup_of",
+    "case_input",
     "RUN_KEYS",
 ]
 
@@ -167,6 +168,12 @@ def case_settings(config, case):
 def setup_of(settings):
     """The :class:`CaseSetup` of a rule's settings (:func:`case_settings` or :func:`run_settings`)."""
     return case_setup(settings, settings["case"])
+
+
+def case_input(inputs, kind, name):
+    """The input ``kind`` of case (or family) ``name`` of a rule over several cases (common.smk's
+    ``by_case``: the input named "<kind>/<name>")."""
+    return inputs[f"{kind}/{name}"]
 
 
 def run_settings(config, case):

@@ -58,6 +58,7 @@ NDT_VALUES = sorted({f"{float(n):.12g}" for n in config["binary_collisions"]["ti
 
 
 VISCOELASTIC_CASES = [name for name, case in CASES.items() if not Restitution.of_case(case).constant]
+CONTROL_CASES = [name for name in CASES if name not in VISCOELASTIC_CASES]
 
 
 def mpi_launcher(wildcards):
@@ -74,10 +75,6 @@ MPI_LAUNCHER = {"mpi": mpi_launcher} if config["mpi_ranks"] > 1 else {}
 
 def run_setup(wildcards):
     return case_setup(config, CASES[wildcards.case])
-
-
-def is_control(case):
-    return Restitution.of_case(CASES[case]).constant
 
 
 def dsmc_laws(case):
@@ -125,8 +122,37 @@ def seeds_of(case):
 
 
 def settings_by_case(names):
-    """{case: case_settings}: what a rule over several cases depends on (its inputs in this order)."""
+    """{case: case_settings}: what a rule over several cases depends on."""
     return {name: settings_of_case(config, CASES[name]) for name in names}
+
+
+def by_case(names, **patterns):
+    """Input function over several cases (or families), one named input "<kind>/<name>" per pattern
+    and name (a pattern: a string with {case}, or a function of the name).  The script finds each
+    case's file by name (hcs_pipeline.config.case_input), not by position."""
+    paths = {
+        f"{kind}/{name}": pattern(name) if callable(pattern) else pattern.format(case=name)
+        for kind, pattern in patterns.items()
+        for name in names
+    }
+    return lambda wildcards: paths
+
+
+def by_run(**patterns):
+    """Named inputs "<kind>/<case>/<seed>" of every run, patterns with {case} and {seed} (see by_case)."""
+    paths = {
+        f"{kind}/{case}/{seed}": pattern.format(case=case, seed=seed)
+        for kind, pattern in patterns.items()
+        for case in CASES
+        for seed in seeds_of(case)
+    }
+    return lambda wildcards: paths
+
+
+def dsmc_by_case(names):
+    """Named inputs "dsmc_<law>/<case>" of every DSMC reference of the cases (see by_case)."""
+    paths = {f"dsmc_{law}/{name}": path for name in names for law, path in zip(dsmc_laws(name), dsmc_files(name))}
+    return lambda wildcards: paths
 
 
 def case_settings(wildcards):

@@ -124,14 +124,18 @@ rule run_dsmc_at_size:
 
 rule analyze_beyond_boltzmann:
     input:
-        ensembles=expand("results/hcs/{case}/ensemble.csv", case=CASES),
-        dsmc=[dsmc_files(case)[0] for case in CASES],
-        dsmc_size=expand("results/hcs/{case}/dsmc_size.csv", case=CASES),
+        unpack(
+            by_case(
+                CASES,
+                ensemble="results/hcs/{case}/ensemble.csv",
+                dsmc=lambda case: dsmc_files(case)[0],
+                dsmc_size="results/hcs/{case}/dsmc_size.csv",
+            )
+        ),
     output:
         report("results/hcs/beyond.csv", caption="../report/beyond.rst", category="Comparison"),
     params:
-        cases=list(CASES),
-        settings={case: settings_of_case(config, CASES[case]) for case in CASES},
+        settings=settings_by_case(CASES),
     conda:
         "../envs/pipeline.yaml"
     log:
@@ -174,16 +178,15 @@ rule predict_theory:
 
 rule compare_theory:
     input:
-        ensembles=expand("results/hcs/{case}/ensemble.csv", case=CASES),
-        theories=expand("results/hcs/{case}/theory.csv", case=CASES),
-        dsmc=[path for case in CASES for path in dsmc_files(case)],
-        families=expand("results/hcs/{family}/extrapolation.csv", family=FAMILIES),
+        unpack(by_case(CASES, ensemble="results/hcs/{case}/ensemble.csv", theory="results/hcs/{case}/theory.csv")),
+        unpack(dsmc_by_case(CASES)),
+        unpack(by_case(FAMILIES, family="results/hcs/{case}/extrapolation.csv")),
     output:
         report("results/hcs/comparison.csv", caption="../report/comparison.rst", category="Comparison"),
     params:
         cases=settings_by_case(CASES),
         families=list(FAMILIES),
-        dsmc={case: dict(zip(dsmc_laws(case), dsmc_files(case))) for case in CASES},
+        dsmc_laws={case: dsmc_laws(case) for case in CASES},
         comparison=config["comparison"],
     conda:
         "../envs/pipeline.yaml"
@@ -213,11 +216,16 @@ rule plot_case:
 
 rule attribute_differences:
     input:
-        ensembles=expand("results/hcs/{case}/ensemble.csv", case=VISCOELASTIC_CASES),
-        theories=expand("results/hcs/{case}/theory.csv", case=VISCOELASTIC_CASES),
-        dsmc_exact=expand("results/hcs/{case}/dsmc_exact.csv", case=VISCOELASTIC_CASES),
-        dsmc_series=expand("results/hcs/{case}/dsmc_series.csv", case=VISCOELASTIC_CASES),
-        families=expand("results/hcs/{family}/extrapolation.csv", family=FAMILIES),
+        unpack(
+            by_case(
+                VISCOELASTIC_CASES,
+                ensemble="results/hcs/{case}/ensemble.csv",
+                theory="results/hcs/{case}/theory.csv",
+                dsmc_exact="results/hcs/{case}/dsmc_exact.csv",
+                dsmc_series="results/hcs/{case}/dsmc_series.csv",
+            )
+        ),
+        unpack(by_case(FAMILIES, family="results/hcs/{case}/extrapolation.csv")),
         beyond="results/hcs/beyond.csv",
     output:
         report("results/hcs/attribution.csv", caption="../report/attribution.rst", category="Comparison"),
@@ -253,8 +261,9 @@ rule plot_attribution:
 
 rule check_claims:
     input:
-        theories=expand("results/hcs/{case}/theory.csv", case=VISCOELASTIC_CASES),
-        dsmc=expand("results/hcs/{case}/dsmc_exact.csv", case=VISCOELASTIC_CASES),
+        unpack(
+            by_case(VISCOELASTIC_CASES, theory="results/hcs/{case}/theory.csv", dsmc="results/hcs/{case}/dsmc_exact.csv")
+        ),
         restitution="results/contact/restitution.csv",
     output:
         report("results/hcs/claims.csv", caption="../report/claims.rst", category="Comparison"),

@@ -14,6 +14,26 @@ rule plot_summary:
 
 rule render_report:
     input:
+        unpack(
+            by_case(
+                CASES,
+                ensemble="results/hcs/{case}/ensemble.csv",
+                theory="results/hcs/{case}/theory.csv",
+                evolution_figure="results/hcs/{case}/evolution.png",
+                collision_figure="results/hcs/{case}/collisions.png",
+            )
+        ),
+        unpack(by_case(VISCOELASTIC_CASES, attribution_figure="results/hcs/{case}/attribution.png")),
+        unpack(by_case(FAMILIES, extrapolation_figure="results/hcs/{case}/extrapolation.png")),
+        unpack(by_case(CONTROL_CASES, control_sweep=lambda case: control_sweep_of(case)[0])),
+        unpack(
+            by_run(
+                stats="results/hcs/{case}/seed{seed}/run.json",
+                log="results/hcs/{case}/seed{seed}/log.liggghts",
+                benchmark="results/benchmarks/run_hcs/{case}_seed{seed}.tsv",
+                initial="results/hcs/{case}/seed{seed}/initial.json",
+            )
+        ),
         restitution="results/contact/restitution.csv",
         restitution_png="results/contact/restitution.png",
         timestep="results/contact/timestep.csv",
@@ -21,27 +41,16 @@ rule render_report:
         attribution="results/hcs/attribution.csv",
         beyond="results/hcs/beyond.csv",
         summary_figure="results/report/summary.png",
-        theories=expand("results/hcs/{case}/theory.csv", case=CASES),
         templates=[str(ROOT / "workflow/templates" / name) for name in ("report.html.j2", "macros.html.j2")],
-        collision_figures=expand("results/hcs/{case}/collisions.png", case=CASES),
         claims="results/hcs/claims.csv",
         extrapolation="results/hcs/extrapolation.csv",
-        extrapolation_figures=expand("results/hcs/{family}/extrapolation.png", family=FAMILIES),
-        attribution_figures=expand("results/hcs/{case}/attribution.png", case=VISCOELASTIC_CASES),
-        control_sweeps=[path for case in CASES for path in control_sweep_of(case)],
-        figures=expand("results/hcs/{case}/evolution.png", case=CASES),
-        ensembles=expand("results/hcs/{case}/ensemble.csv", case=CASES),
-        stats=[f"results/hcs/{c}/seed{s}/run.json" for c in CASES for s in seeds_of(c)],
-        logs=[f"results/hcs/{c}/seed{s}/log.liggghts" for c in CASES for s in seeds_of(c)],
-        benchmarks=[f"results/benchmarks/run_hcs/{c}_seed{s}.tsv" for c in CASES for s in seeds_of(c)],
-        initial=[f"results/hcs/{c}/seed{s}/initial.json" for c in CASES for s in seeds_of(c)],
         transport=TRANSPORT_OUTPUTS,
     output:
         "results/report/index.html",
     params:
         config=config,
         viscoelastic=VISCOELASTIC_CASES,
-        controls=[c for c in CASES if is_control(c)],
+        controls=CONTROL_CASES,
         families=list(FAMILIES),
         warnings=CONFIG_WARNINGS,
     conda:

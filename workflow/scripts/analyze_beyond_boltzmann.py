@@ -6,19 +6,18 @@ import pandas as pd
 
 from hcs_pipeline.attribution import attribution_times
 from hcs_pipeline.beyond import beyond_boltzmann
-from hcs_pipeline.config import case_ensemble
+from hcs_pipeline.config import case_ensemble, case_input
 
 sys.stderr = open(snakemake.log[0], "w")
-inp, params = snakemake.input, snakemake.params
+inp = snakemake.input
 tables = []
-for case, ensemble, dsmc, size in zip(params.cases, inp.ensembles, inp.dsmc, inp.dsmc_size, strict=True):
-    settings = params.settings[case]
+for name, settings in snakemake.params.settings.items():
     tables.append(
         beyond_boltzmann(
-            case,
-            case_ensemble(ensemble, settings, settings["case"]),
-            pd.read_csv(dsmc),
-            pd.read_csv(size),
+            name,
+            case_ensemble(case_input(inp, "ensemble", name), settings, settings["case"]),
+            pd.read_csv(case_input(inp, "dsmc", name)),
+            pd.read_csv(case_input(inp, "dsmc_size", name)),
             attribution_times(settings["case"]["t_max"]),
         )
     )

@@ -5,23 +5,19 @@ import sys
 import pandas as pd
 
 from hcs_pipeline.attribution import attribution
-from hcs_pipeline.config import case_ensemble
+from hcs_pipeline.config import case_ensemble, case_input
 
 sys.stderr = open(snakemake.log[0], "w")
-cases = snakemake.params.cases  # {case: case_settings} of the viscoelastic cases, in the order of the inputs
-inp = snakemake.input
-families = dict(zip(snakemake.params.families, map(pd.read_csv, inp.families), strict=True))  # base: its fit
+inp, params = snakemake.input, snakemake.params
 beyond = pd.read_csv(inp.beyond)
 tables = [
     attribution(
         name,
-        case_ensemble(ensemble, settings, settings["case"]),
-        *(pd.read_csv(p) for p in others),
-        family=families.get(name),
+        case_ensemble(case_input(inp, "ensemble", name), settings, settings["case"]),
+        *(pd.read_csv(case_input(inp, kind, name)) for kind in ("theory", "dsmc_exact", "dsmc_series")),
+        family=pd.read_csv(case_input(inp, "family", name)) if name in params.families else None,  # base: its fit
         beyond=beyond[beyond["case"] == name],
     )
-    for (name, settings), ensemble, *others in zip(
-        cases.items(), inp.ensembles, inp.theories, inp.dsmc_exact, inp.dsmc_series, strict=True
-    )
+    for name, settings in params.cases.items()  # the viscoelastic cases
 ]
 pd.concat(tables, ignore_index=True).to_csv(snakemake.output[0], index=False)

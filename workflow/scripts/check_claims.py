@@ -6,15 +6,14 @@ import numpy as np
 import pandas as pd
 
 from hcs_pipeline.claims import evaluate_claims
-from hcs_pipeline.config import setup_of
+from hcs_pipeline.config import case_input, setup_of
 
 sys.stderr = open(snakemake.log[0], "w")
 inp = snakemake.input
 cases = []
-settings_of = snakemake.params.cases  # {case: case_settings} of the viscoelastic cases, in the order of the inputs
-for settings, theory_path, dsmc_path in zip(settings_of.values(), inp.theories, inp.dsmc, strict=True):
+for name, settings in snakemake.params.cases.items():  # the viscoelastic cases
     setup = setup_of(settings)
-    theory, dsmc = pd.read_csv(theory_path), pd.read_csv(dsmc_path)
+    theory, dsmc = (pd.read_csv(case_input(inp, kind, name)) for kind in ("theory", "dsmc"))
     s = theory["t_over_tauc0"]
     on_grid = pd.DataFrame(
         {

@@ -5,22 +5,21 @@ import sys
 import pandas as pd
 
 from hcs_pipeline.compare import compare, compare_limit, with_dsmc
-from hcs_pipeline.config import case_ensemble
+from hcs_pipeline.config import case_ensemble, case_input
 from hcs_pipeline.homogeneity import homogeneous_until
 
 sys.stderr = open(snakemake.log[0], "w")
-windows = snakemake.params.comparison
-families = dict(zip(snakemake.params.families, snakemake.input.families, strict=True))
+inp, params = snakemake.input, snakemake.params
+windows = params.comparison
 tables = []
-cases = snakemake.params.cases  # {case: case_settings}, in the order of the inputs
-for settings, ensemble, theory in zip(cases.values(), snakemake.input.ensembles, snakemake.input.theories, strict=True):
+for name, settings in params.cases.items():
     case = settings["case"]
-    dsmc = {law: pd.read_csv(path) for law, path in snakemake.params.dsmc[case["name"]].items()}
-    reference = with_dsmc(pd.read_csv(theory), dsmc)
-    ens = case_ensemble(ensemble, settings, case)
+    dsmc = {law: pd.read_csv(case_input(inp, f"dsmc_{law}", name)) for law in params.dsmc_laws[name]}
+    reference = with_dsmc(pd.read_csv(case_input(inp, "theory", name)), dsmc)
+    ens = case_ensemble(case_input(inp, "ensemble", name), settings, case)
     until = homogeneous_until(ens, case["dimension"])
-    tables.append(compare(case["name"], ens, reference, windows["early_window"], windows["late_window_start"], until))
-    if case["name"] in families:  # the family's DEM extrapolated to the theory's limit
-        limit = pd.read_csv(families[case["name"]])
-        tables.append(compare_limit(case["name"], limit, reference, len(case["seeds"])))
+    tables.append(compare(name, ens, reference, windows["early_window"], windows["late_window_start"], until))
+    if name in params.families:  # the family's DEM extrapolated to the theory's limit
+        limit = pd.read_csv(case_input(inp, "family", name))
+        tables.append(compare_limit(name, limit, reference, len(case["seeds"])))
 pd.concat(tables, ignore_index=True).to_csv(snakemake.output[0], index=False)
