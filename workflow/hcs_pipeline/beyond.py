@@ -29,6 +29,7 @@ whatever the diagnostics do not see.  Its standard error is that of the two rebu
 import numpy as np
 import pandas as pd
 
+from .collision_statistics import DSMC_SHARE_COLUMNS
 from .columns import err
 
 __all__ = ["SHARES", "beyond_boltzmann", "hard_sphere_dilute_limit", "softness", "LIMIT_AXES"]
@@ -51,8 +52,8 @@ _FROM_ENSEMBLE = {
     "stored_energy": "share_stored",
     "flow": "share_flow",
 }
-#: The shares the DSMC of the DEM's N has too (collision_statistics.DSMC_SHARE_COLUMNS).
-_AGAINST_SIZE = ("collision_rate", "impact_speeds")
+#: The shares the DSMC of the DEM's N has too: the DEM's are measured against its.
+_AGAINST_SIZE = tuple(stem for stem, column in _FROM_ENSEMBLE.items() if column in DSMC_SHARE_COLUMNS)
 
 
 def _at(df, column, times):
