@@ -136,3 +136,30 @@ def test_a_rules_code_version_follows_the_modules_its_script_imports(tmp_path):
     assert edited("theory/_helpers.py", "def twice(x):\n    return 3 * x\n") != version
     assert edited("theory/__init__.py", "from .kernel import step\n") != version
     assert code_version(script, tmp_path) == version
+
+
+def test_the_code_version_follows_relative_imports_through_nested_packages(tmp_path):
+    files = {
+        "workflow/scripts/run.py": "from hcs_pipeline.analysis.fit import run\nrun()\n",
+        "workflow/hcs_pipeline/__init__.py": "",
+        "workflow/hcs_pipeline/analysis/__init__.py": "",
+        "workflow/hcs_pipeline/analysis/fit.py": "from ..config.settings import N\nfrom . import helpers\n\ndef run():\n    return helpers.f(N)\n",
+        "workflow/hcs_pipeline/analysis/helpers.py": "def f(x):\n    return x\n",
+        "workflow/hcs_pipeline/config/__init__.py": "",
+        "workflow/hcs_pipeline/config/settings.py": "from ..other import M\nN = 1\n",
+        "workflow/hcs_pipeline/other.py": "M = 1\n",
+    }
+    for name, text in files.items():
+        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / name).write_text(text)
+    script = tmp_path / "workflow/scripts/run.py"
+    version = code_version(script, tmp_path)
+    # every module on the way counts: two dots up into a sibling package or to the package's own module,
+    # 'from . import' a module, and the __init__ of each package passed through
+    for name in files:
+        if name == "workflow/scripts/run.py":
+            continue
+        (tmp_path / name).write_text(files[name] + "EDITED = 1\n")
+        assert code_version(script, tmp_path) != version, name
+        (tmp_path / name).write_text(files[name])
+    assert code_version(script, tmp_path) == version

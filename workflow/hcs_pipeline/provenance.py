@@ -133,26 +133,54 @@ def verify(path, file_origin):
     return found
 
 
+def _module_name(path, root):
+    """The dotted name of the project's module at ``path`` (``None`` outside the packages), and whether it
+    is a package's ``__init__``."""
+    for name, folder in _PACKAGES.items():
+        try:
+            parts = path.relative_to(root / folder).with_suffix("").parts
+        except ValueError:
+            continue
+        is_package = parts[-1:] == ("__init__",)
+        return ".".join((name, *parts[: -1 if is_package else None])), is_package
+    return None, False
+
+
+def _files_of(name, root):
+    """The files that importing the dotted ``name`` runs: every package ``__init__`` on the way down and the
+    module itself (``x.py`` or ``x/__init__.py``)."""
+    top, *rest = name.split(".")
+    if top not in _PACKAGES:
+        return
+    folder = root / _PACKAGES[top]
+    yield folder / "__init__.py"
+    for i, part in enumerate(rest):
+        folder = folder / part
+        if (folder / "__init__.py").is_file():
+            yield folder / "__init__.py"
+        elif i == len(rest) - 1:
+            yield folder.with_suffix(".py")
+
+
 def _local_imports(path, tree, root):
-    """The project's module files that the module at ``path`` imports."""
-    package = next((name for name, folder in _PACKAGES.items() if path.parent == root / folder), None)
+    """The project's module files that the module at ``path`` imports, in packages nested to any depth."""
+    module, is_package = _module_name(path, root)
     for node in ast.walk(tree):
         if isinstance(node, ast.ImportFrom):
-            if node.level:  # relative: within the module's own package
-                names = [f"{package}.{node.module}"] if node.module else [f"{package}.{a.name}" for a in node.names]
-            else:
-                names = [node.module, *(f"{node.module}.{a.name}" for a in node.names)]
+            base = node.module
+            if node.level:  # relative: from the module's own package, node.level - 1 packages up
+                if module is None:
+                    continue
+                package = module.split(".") if is_package else module.split(".")[:-1]
+                parent = package[: len(package) - (node.level - 1)]
+                base = ".".join(parent + ([node.module] if node.module else []))
+            names = [base, *(f"{base}.{a.name}" for a in node.names)]
         elif isinstance(node, ast.Import):
             names = [a.name for a in node.names]
         else:
             continue
         for name in names:
-            top, _, rest = name.partition(".")
-            if top in _PACKAGES:  # the package's __init__ runs too
-                folder = root / _PACKAGES[top]
-                for candidate in (folder / "__init__.py", folder / f"{rest.replace('.', '/')}.py"):
-                    if candidate.is_file():
-                        yield candidate
+            yield from (candidate for candidate in _files_of(name, root) if candidate.is_file())
 
 
 def code_version(script, root):
