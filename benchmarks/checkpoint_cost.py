@@ -1,5 +1,5 @@
 """What a checkpoint costs: one cooling run of N = 10^4 (delta = 0.1, phi = 0.05) cut into a given number
-of segments, each ending with a LIGGGHTS restart file (hcs_pipeline.cooling.run_hcs).
+of segments, each ending with a LIGGGHTS restart file (hcs_pipeline.engine.hcs_run.run_hcs).
 
     python benchmarks/checkpoint_cost.py prepare DIR          # the initial state, once
     python benchmarks/checkpoint_cost.py run DIR SEGMENTS     # one run; prints wall time and restart size
@@ -16,11 +16,12 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT), str(ROOT / "workflow")]
 
-from hcs_pipeline import checkpoint  # noqa: E402
-from hcs_pipeline.config import case_setup  # noqa: E402
-from hcs_pipeline.cooling import make_initial_state, run_hcs  # noqa: E402
-from hcs_pipeline.cost_model import liggghts_seconds  # noqa: E402
-from hcs_pipeline.validation import validate_config  # noqa: E402
+from hcs_pipeline.config.cost_model import liggghts_seconds  # noqa: E402
+from hcs_pipeline.config.settings import case_setup  # noqa: E402
+from hcs_pipeline.config.validation import validate_config  # noqa: E402
+from hcs_pipeline.engine import checkpoint  # noqa: E402
+from hcs_pipeline.engine.hcs_run import run_hcs  # noqa: E402
+from hcs_pipeline.engine.initial_state import make_initial_state  # noqa: E402
 
 CONFIG = {
     "material": {"youngs_modulus": 1.0e9, "poisson_ratio": 0.3, "density": 2500.0, "diameter": 1.0e-3},

@@ -22,12 +22,19 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT), str(ROOT / "workflow")]
 
-from hcs_pipeline.collisions import ContactForce, collisions, read_contact_dump, step_lengths, step_times  # noqa: E402
-from hcs_pipeline.config import case_setup  # noqa: E402
-from hcs_pipeline.cooling import make_initial_state, run_variables  # noqa: E402
-from hcs_pipeline.liggghts import liggghts_command, loop_timing  # noqa: E402
-from hcs_pipeline.run_data import read_moments  # noqa: E402
-from hcs_pipeline.validation import validate_config  # noqa: E402
+from hcs_pipeline.config.settings import case_setup  # noqa: E402
+from hcs_pipeline.config.validation import validate_config  # noqa: E402
+from hcs_pipeline.engine.hcs_run import run_variables  # noqa: E402
+from hcs_pipeline.engine.initial_state import make_initial_state  # noqa: E402
+from hcs_pipeline.engine.liggghts import liggghts_command, loop_timing  # noqa: E402
+from hcs_pipeline.rundata.moments import read_moments  # noqa: E402
+from hcs_pipeline.rundata.rebuilt_collisions import (  # noqa: E402
+    ContactForce,
+    collisions,
+    read_contact_dump,
+    step_lengths,
+    step_times,
+)
 
 
 def main():

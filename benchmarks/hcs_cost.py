@@ -33,10 +33,10 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT), str(ROOT / "workflow")]
 
-from hcs_pipeline.config import case_setup  # noqa: E402
-from hcs_pipeline.cooling import run_variables  # noqa: E402
-from hcs_pipeline.liggghts import liggghts_command, loop_timing  # noqa: E402
-from hcs_pipeline.validation import validate_config  # noqa: E402
+from hcs_pipeline.config.settings import case_setup  # noqa: E402
+from hcs_pipeline.config.validation import validate_config  # noqa: E402
+from hcs_pipeline.engine.hcs_run import run_variables  # noqa: E402
+from hcs_pipeline.engine.liggghts import liggghts_command, loop_timing  # noqa: E402
 
 MODES = ("bare", "fixed", "adaptive")
 

@@ -20,7 +20,7 @@ import pandas as pd
 ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT), str(ROOT / "workflow")]
 
-from hcs_pipeline.attribution import attribution_times  # noqa: E402
+from hcs_pipeline.analysis.attribution import attribution_times  # noqa: E402
 
 
 def _same_start(adaptive, fixed, seeds):

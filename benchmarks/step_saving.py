@@ -21,7 +21,7 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT), str(ROOT / "workflow")]
 
-from hcs_pipeline.validation import validate_config  # noqa: E402
+from hcs_pipeline.config.validation import validate_config  # noqa: E402
 
 
 def main(argv=None):

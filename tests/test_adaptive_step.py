@@ -12,9 +12,11 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from hcs_pipeline.config import case_setup
-from hcs_pipeline.cooling import make_initial_state, run_hcs
-from hcs_pipeline.run_data import read_moments, steps_per_sample, timeseries
+from hcs_pipeline.analysis.timeseries import timeseries
+from hcs_pipeline.config.settings import case_setup
+from hcs_pipeline.engine.hcs_run import run_hcs
+from hcs_pipeline.engine.initial_state import make_initial_state
+from hcs_pipeline.rundata.moments import read_moments, steps_per_sample
 
 from paths import IN_HCS
 from test_config import valid_config

@@ -4,8 +4,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from hcs_pipeline.attribution import FAMILY_PARTS, PARTS, attribution, attribution_times, summary_sentence
-from hcs_pipeline.compare import compare, with_dsmc
+from hcs_pipeline.analysis.attribution import FAMILY_PARTS, PARTS, attribution, attribution_times, summary_sentence
+from hcs_pipeline.analysis.compare import compare, with_dsmc
 
 S = np.linspace(0.0, 30.0, 121)
 

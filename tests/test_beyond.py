@@ -4,7 +4,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from hcs_pipeline.beyond import SHARES, beyond_boltzmann
+from hcs_pipeline.analysis.beyond import SHARES, beyond_boltzmann
 
 TIMES = np.array([0.0, 5.0, 10.0, 20.0])
 DEM_SHARES = {

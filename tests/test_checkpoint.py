@@ -11,12 +11,14 @@ import time
 
 import pytest
 
-from hcs_pipeline.checkpoint import KEEP, CheckpointFolder
-from hcs_pipeline.config import case_setup
-from hcs_pipeline.cooling import make_initial_state, run_hcs, segment_samples
-from hcs_pipeline.cost_model import PARTICLE_STEPS_PER_CORE_SECOND
-from hcs_pipeline.interrupts import _stat, descendants
-from hcs_pipeline.run_data import MOMENT_COLUMNS, MomentError, read_moments, timeseries
+from hcs_pipeline.analysis.timeseries import timeseries
+from hcs_pipeline.config.cost_model import PARTICLE_STEPS_PER_CORE_SECOND
+from hcs_pipeline.config.settings import case_setup
+from hcs_pipeline.engine.checkpoint import KEEP, CheckpointFolder
+from hcs_pipeline.engine.hcs_run import run_hcs, segment_samples
+from hcs_pipeline.engine.initial_state import make_initial_state
+from hcs_pipeline.engine.interrupts import _stat, descendants
+from hcs_pipeline.rundata.moments import MOMENT_COLUMNS, MomentError, read_moments
 
 from paths import IN_HCS, ROOT
 from test_config import valid_config
@@ -139,7 +141,7 @@ def test_an_orphaned_owner_is_stopped_before_the_folder_is_taken(tmp_path):
             sys.executable,
             "-c",
             "import io, sys, time; sys.path[:0] = sys.argv[2:]\n"
-            "from hcs_pipeline.checkpoint import CheckpointFolder\n"
+            "from hcs_pipeline.engine.checkpoint import CheckpointFolder\n"
             "with CheckpointFolder(sys.argv[1], 'k', 'h', io.StringIO()).owned():\n"
             "    print('owned', flush=True); time.sleep(600)",
             str(tmp_path / "ck"),
@@ -169,8 +171,8 @@ import json, sys
 sys.path[:0] = [sys.argv[1], sys.argv[1] + '/workflow']
 import dataclasses
 from pathlib import Path
-from hcs_pipeline.config import case_setup
-from hcs_pipeline.cooling import run_hcs
+from hcs_pipeline.config.settings import case_setup
+from hcs_pipeline.engine.hcs_run import run_hcs
 setup = case_setup(*json.loads(sys.argv[3]))
 tmp = Path(sys.argv[2])
 initial = json.loads((tmp / 'initial.json').read_text())
@@ -282,7 +284,7 @@ def test_a_run_killed_with_sigkill_resumes_and_matches_an_uninterrupted_run(tmp_
 def test_a_finished_run_that_fails_its_check_loses_its_checkpoints(tmp_path, monkeypatch):
     # kept, a finished run's checkpoint that fails the final check would be resumed into the same failure
     # on every attempt ("resuming after sample 12", then the error): it is removed, with a message
-    import hcs_pipeline.cooling as cooling
+    import hcs_pipeline.engine.hcs_run as cooling
 
     config = valid_config()
     case = {**config["cases"][0], "particles": 200, "t_max": 3}

@@ -3,7 +3,7 @@
 import numpy as np
 import pandas as pd
 
-from hcs_pipeline.claims import CLAIMS, evaluate_claims
+from hcs_pipeline.analysis.claims import CLAIMS, evaluate_claims
 
 S = np.linspace(0.0, 40.0, 161)
 

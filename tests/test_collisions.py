@@ -11,13 +11,26 @@ import pandas as pd
 import pytest
 from scipy.integrate import solve_ivp
 
-from hcs_pipeline.collision_statistics import chaos_ratios, cooling_rate, dsmc_diagnostics, propagate, run_diagnostics
-from hcs_pipeline.collisions import ContactForce, collisions, contact_stride, read_collisions, sample_sums
-from hcs_pipeline.config import case_setup
-from hcs_pipeline.contact import elastic_energy
-from hcs_pipeline.cooling import make_initial_state, run_hcs
-from hcs_pipeline.restitution import Restitution
-from hcs_pipeline.run_data import read_moments
+from hcs_pipeline.analysis.molecular_chaos import (
+    chaos_ratios,
+    cooling_rate,
+    dsmc_diagnostics,
+    propagate,
+    run_diagnostics,
+)
+from hcs_pipeline.config.contact import elastic_energy
+from hcs_pipeline.config.restitution import Restitution
+from hcs_pipeline.config.settings import case_setup
+from hcs_pipeline.engine.hcs_run import run_hcs
+from hcs_pipeline.engine.initial_state import make_initial_state
+from hcs_pipeline.rundata.moments import read_moments
+from hcs_pipeline.rundata.rebuilt_collisions import (
+    ContactForce,
+    collisions,
+    contact_stride,
+    read_collisions,
+    sample_sums,
+)
 from theory import dsmc
 from theory.collision_quadrature import impact_statistics
 from theory.laws import ConstantLaw, ExactLaw

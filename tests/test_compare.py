@@ -4,7 +4,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from hcs_pipeline.compare import LIMIT_WINDOW, compare, compare_limit, predict
+from hcs_pipeline.analysis.compare import LIMIT_WINDOW, compare, compare_limit, predict
 from theory.hcs import VARIANTS
 
 

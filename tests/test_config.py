@@ -7,11 +7,11 @@ import pytest
 import yaml
 from snakemake.utils import update_config, validate
 
-from hcs_pipeline.config import CASE_KEYS, RUN_KEYS, ConfigError, case_settings, case_setup, run_settings
-from hcs_pipeline.cost_model import DSMC_COLLISIONS_PER_CORE_SECOND, PARTICLE_STEPS_PER_CORE_SECOND
-from hcs_pipeline.restitution import VISCOELASTIC, Restitution
-from hcs_pipeline.run_data import steps_per_sample
-from hcs_pipeline.validation import SCHEMA, check_config
+from hcs_pipeline.config.cost_model import DSMC_COLLISIONS_PER_CORE_SECOND, PARTICLE_STEPS_PER_CORE_SECOND
+from hcs_pipeline.config.restitution import VISCOELASTIC, Restitution
+from hcs_pipeline.config.settings import CASE_KEYS, RUN_KEYS, ConfigError, case_settings, case_setup, run_settings
+from hcs_pipeline.config.validation import SCHEMA, check_config
+from hcs_pipeline.rundata.moments import steps_per_sample
 from theory.laws import ConstantLaw, ExactLaw
 
 from paths import ROOT

@@ -7,11 +7,13 @@ import json
 import numpy as np
 import pytest
 
-from hcs_pipeline.config import case_setup
-from hcs_pipeline.contact import elastic_energy, head_on_overlap
-from hcs_pipeline.cooling import OVERLAP_RANGE_SPEEDS, make_initial_state, run_variables
-from hcs_pipeline.liggghts import run_liggghts
-from hcs_pipeline.run_data import read_moments, timeseries
+from hcs_pipeline.analysis.timeseries import timeseries
+from hcs_pipeline.config.contact import elastic_energy, head_on_overlap
+from hcs_pipeline.config.settings import case_setup
+from hcs_pipeline.engine.hcs_run import OVERLAP_RANGE_SPEEDS, run_variables
+from hcs_pipeline.engine.initial_state import make_initial_state
+from hcs_pipeline.engine.liggghts import run_liggghts
+from hcs_pipeline.rundata.moments import read_moments
 
 from paths import IN_HCS
 from test_config import valid_config

@@ -5,12 +5,12 @@ import pandas as pd
 import pytest
 import yaml
 
-from hcs_pipeline.attribution import FAMILY_PARTS
-from hcs_pipeline.compare import LIMIT_WINDOW
-from hcs_pipeline.config import case_setup
-from hcs_pipeline.extrapolation import expand_families, extrapolate, fit_family, values_at
-from hcs_pipeline.family_axes import FAMILY_AXES, FIT_AXES
-from hcs_pipeline.validation import SCHEMA, ConfigError, validate_config
+from hcs_pipeline.analysis.attribution import FAMILY_PARTS
+from hcs_pipeline.analysis.compare import LIMIT_WINDOW
+from hcs_pipeline.analysis.extrapolation import extrapolate, fit_family, values_at
+from hcs_pipeline.config.families import FAMILY_AXES, FIT_AXES, expand_families
+from hcs_pipeline.config.settings import ConfigError, case_setup
+from hcs_pipeline.config.validation import SCHEMA, validate_config
 
 from test_config import valid_config
 from tiny_run import TINY_COOLING, snakemake_run
@@ -153,7 +153,7 @@ def test_a_family_runs_end_to_end_and_its_limit_is_the_refit_intercept(tmp_path)
 
 
 def test_the_report_quotes_the_last_time_at_which_every_member_was_homogeneous():
-    from hcs_pipeline.report import _extrapolation_context
+    from hcs_pipeline.report.builder import _extrapolation_context
 
     row = {"family": "f", "quantity": "T_over_T0", "base": 0.5, "base_err": 0.01, "limit": 0.49, "limit_err": 0.01,
            "boltzmann": 0.48, "limit_minus_boltzmann": 0.01, "limit_minus_boltzmann_err": 0.01}  # fmt: skip

@@ -10,11 +10,12 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from hcs_pipeline.config import case_setup
-from hcs_pipeline.cooling import make_initial_state, run_variables
-from hcs_pipeline.fourier_shells import SHELLS, excess_fraction, include_file, modes, shell_columns, shell_sums
-from hcs_pipeline.liggghts import run_liggghts
-from hcs_pipeline.run_data import MOMENT_COLUMNS
+from hcs_pipeline.config.settings import case_setup
+from hcs_pipeline.engine.hcs_run import run_variables
+from hcs_pipeline.engine.initial_state import make_initial_state
+from hcs_pipeline.engine.liggghts import run_liggghts
+from hcs_pipeline.rundata.fourier_shells import SHELLS, excess_fraction, include_file, modes, shell_columns, shell_sums
+from hcs_pipeline.rundata.moments import MOMENT_COLUMNS
 
 from paths import IN_HCS, ROOT
 from test_config import valid_config

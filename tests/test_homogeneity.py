@@ -6,12 +6,15 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from hcs_pipeline.compare import compare
-from hcs_pipeline.config import case_setup
-from hcs_pipeline.cooling import make_initial_state, run_hcs
-from hcs_pipeline.homogeneity import FALSE_ALARM, homogeneous_until, limits, mode_sums, signals
-from hcs_pipeline.run_data import TIMESERIES_COLUMNS, ensemble, read_moments, timeseries
-from hcs_pipeline.validation import validate_config
+from hcs_pipeline.analysis.compare import compare
+from hcs_pipeline.analysis.timeseries import ensemble, timeseries
+from hcs_pipeline.config.settings import case_setup
+from hcs_pipeline.config.validation import validate_config
+from hcs_pipeline.engine.hcs_run import run_hcs
+from hcs_pipeline.engine.initial_state import make_initial_state
+from hcs_pipeline.rundata.homogeneity import FALSE_ALARM, homogeneous_until, limits, mode_sums, signals
+from hcs_pipeline.rundata.moments import read_moments
+from hcs_pipeline.rundata.tables import TIMESERIES_COLUMNS
 
 from paths import IN_HCS
 from test_config import valid_config

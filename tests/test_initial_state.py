@@ -6,9 +6,9 @@ import math
 import numpy as np
 import pytest
 
-from hcs_pipeline.initial_state import (
+from hcs_pipeline.config.box import box_length
+from hcs_pipeline.engine.initial_state import (
     a2_standard_error,
-    box_length,
     random_positions,
     sample_sonine,
     velocities,
@@ -88,8 +88,8 @@ def test_same_seed_same_file(tmp_path):
 def test_two_dimensional_initial_state(tmp_path):
     # spheres confined to a plane: positions and velocities in 2D, zero momentum, T = m <v^2> / 2 exactly,
     # no overlaps (periodic images included), the requested area fraction, and the sphere's mass in the data file
-    from hcs_pipeline.config import case_setup
-    from hcs_pipeline.cooling import make_initial_state
+    from hcs_pipeline.config.settings import case_setup
+    from hcs_pipeline.engine.initial_state import make_initial_state
 
     from test_config import valid_config
 

@@ -8,9 +8,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hcs_pipeline.binary import RESTITUTION_TOLERANCE, restitution_from_final_state, run_binary, sweep
-from hcs_pipeline.contact import contact_parameters, time_step
-from hcs_pipeline.liggghts import LiggghtsError, check_log, liggghts_command, require_liggghts, run_liggghts
+from hcs_pipeline.config.contact import time_step
+from hcs_pipeline.engine.liggghts import LiggghtsError, check_log, liggghts_command, require_liggghts, run_liggghts
+from hcs_pipeline.engine.liggghts_contact import contact_parameters
+from hcs_pipeline.engine.restitution_sweep import RESTITUTION_TOLERANCE, restitution_from_final_state, run_binary, sweep
 from theory import Material, dissipation_for_delta, hertz_contact_time, temperature_from_thermal_speed
 
 from paths import IN_BINARY
@@ -137,7 +138,7 @@ def test_an_mpi_launch_failure_quotes_mpirun(tmp_path):
 def test_constant_restitution_contact_is_constant(tmp_path):
     # LIGGGHTS model hertz with coefficientRestitution: one epsilon at every impact speed (to the 1e-3 of
     # the viscoelastic check), close to the requested value (it realises slightly more, measured 6e-4)
-    from hcs_pipeline.binary import constant_restitution_sweep
+    from hcs_pipeline.engine.restitution_sweep import constant_restitution_sweep
 
     m = Material(1e9, 0.3, 2500.0, 1e-3)
     df = constant_restitution_sweep(IN_BINARY, m, 0.9, [0.05, 0.5, 5.0], tmp_path)

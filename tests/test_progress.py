@@ -5,8 +5,8 @@ import io
 
 import pytest
 
-from hcs_pipeline.config import case_setup
-from hcs_pipeline.progress import Progress
+from hcs_pipeline.config.settings import case_setup
+from hcs_pipeline.engine.progress import Progress
 
 from test_config import valid_config
 
@@ -48,7 +48,8 @@ def test_progress_arrives_while_the_run_goes(tmp_path):
     # during the run (several in a run of a few seconds) and the rate is LIGGGHTS's own, not inflated
     import json
 
-    from hcs_pipeline.cooling import make_initial_state, run_hcs
+    from hcs_pipeline.engine.hcs_run import run_hcs
+    from hcs_pipeline.engine.initial_state import make_initial_state
 
     from paths import IN_HCS
 

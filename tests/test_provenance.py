@@ -7,8 +7,8 @@ import shutil
 
 import pytest
 
-from hcs_pipeline.config import case_origin, case_settings
-from hcs_pipeline.provenance import (
+from hcs_pipeline.config.settings import case_settings
+from hcs_pipeline.rundata.provenance import (
     RUN_FILES,
     ProvenanceError,
     code_version,
@@ -18,6 +18,7 @@ from hcs_pipeline.provenance import (
     verify,
     verify_run,
 )
+from hcs_pipeline.rundata.tables import case_origin
 
 from test_config import valid_config
 
@@ -143,7 +144,9 @@ def test_the_code_version_follows_relative_imports_through_nested_packages(tmp_p
         "workflow/scripts/run.py": "from hcs_pipeline.analysis.fit import run\nrun()\n",
         "workflow/hcs_pipeline/__init__.py": "",
         "workflow/hcs_pipeline/analysis/__init__.py": "",
-        "workflow/hcs_pipeline/analysis/fit.py": "from ..config.settings import N\nfrom . import helpers\n\ndef run():\n    return helpers.f(N)\n",
+        "workflow/hcs_pipeline/analysis/fit.py": (
+            "from ..config.settings import N\nfrom . import helpers\n\ndef run():\n    return helpers.f(N)\n"
+        ),
         "workflow/hcs_pipeline/analysis/helpers.py": "def f(x):\n    return x\n",
         "workflow/hcs_pipeline/config/__init__.py": "",
         "workflow/hcs_pipeline/config/settings.py": "from ..other import M\nN = 1\n",

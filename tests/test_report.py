@@ -4,8 +4,8 @@ import json
 
 import pytest
 
-from hcs_pipeline.provenance import RUN_FILES, seal_run
-from hcs_pipeline.report import errata_table, liggghts_version, run_statistics, theory_table
+from hcs_pipeline.report.builder import errata_table, liggghts_version, run_statistics, theory_table
+from hcs_pipeline.rundata.provenance import RUN_FILES, seal_run
 
 
 def test_errata_table_lists_every_erratum():

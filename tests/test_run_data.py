@@ -11,19 +11,13 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from hcs_pipeline import cooling
-from hcs_pipeline.config import case_setup
-from hcs_pipeline.cooling import make_initial_state, run_hcs, state_sums
-from hcs_pipeline.run_data import (
-    MOMENT_COLUMNS,
-    MomentError,
-    ensemble,
-    read_ensemble,
-    read_moments,
-    read_timeseries,
-    steps_per_sample,
-    timeseries,
-)
+from hcs_pipeline.analysis.timeseries import ensemble, timeseries
+from hcs_pipeline.config.settings import case_setup
+from hcs_pipeline.engine import hcs_run as cooling
+from hcs_pipeline.engine.hcs_run import run_hcs
+from hcs_pipeline.engine.initial_state import make_initial_state, state_sums
+from hcs_pipeline.rundata.moments import MOMENT_COLUMNS, MomentError, read_moments, steps_per_sample
+from hcs_pipeline.rundata.tables import read_ensemble, read_timeseries
 from theory.laws import ExactLaw
 
 from paths import IN_HCS

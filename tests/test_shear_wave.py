@@ -7,8 +7,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from hcs_pipeline.shear_wave import _initial_state, decay_fit, read_runs, read_wave, run_wave, shear_wave
-from hcs_pipeline.transport_study import dem_rows
+from hcs_pipeline.config.wave_box import shear_wave
+from hcs_pipeline.engine.shear_wave_run import _initial_state, read_runs, read_wave, run_wave
+from hcs_pipeline.transport.shear_wave_fit import decay_fit
+from hcs_pipeline.transport.study import dem_rows
 from theory.coefficients import C1
 from theory.collision import delta_prime
 from theory.dsmc_space import mean_free_path

@@ -6,9 +6,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from hcs_pipeline.config import case_setup
-from hcs_pipeline.cooling import state_sums
-from hcs_pipeline.run_data import TIMESERIES_COLUMNS, ensemble, timeseries
+from hcs_pipeline.analysis.timeseries import ensemble, timeseries
+from hcs_pipeline.config.settings import case_setup
+from hcs_pipeline.engine.initial_state import state_sums
+from hcs_pipeline.rundata.tables import TIMESERIES_COLUMNS
 from theory.sonine import sonine_coefficient
 
 from test_config import valid_config

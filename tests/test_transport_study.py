@@ -5,7 +5,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from hcs_pipeline.transport_study import EXACT_ELASTIC, coefficients, run_set, run_sets
+from hcs_pipeline.transport.study import EXACT_ELASTIC, coefficients, run_set, run_sets
 from theory.collision import delta_prime_reduced
 from theory.dsmc_space import elastic_units, mean_free_path
 from theory.laws import ExactLaw

@@ -13,12 +13,14 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from hcs_pipeline.attribution import PARTS
-from hcs_pipeline.binary import RESTITUTION_TOLERANCE
-from hcs_pipeline.config import case_setup
-from hcs_pipeline.cooling import make_initial_state, run_hcs
-from hcs_pipeline.liggghts import LiggghtsError
-from hcs_pipeline.run_data import read_moments, timeseries
+from hcs_pipeline.analysis.attribution import PARTS
+from hcs_pipeline.analysis.timeseries import timeseries
+from hcs_pipeline.config.settings import case_setup
+from hcs_pipeline.engine.hcs_run import run_hcs
+from hcs_pipeline.engine.initial_state import make_initial_state
+from hcs_pipeline.engine.liggghts import LiggghtsError
+from hcs_pipeline.engine.restitution_sweep import RESTITUTION_TOLERANCE
+from hcs_pipeline.rundata.moments import read_moments
 from theory.hcs import VARIANTS, hcs_reduced
 
 from paths import IN_HCS, ROOT

@@ -13,7 +13,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "workflow"))
 
-from hcs_pipeline.fourier_shells import include_file  # noqa: E402
+from hcs_pipeline.rundata.fourier_shells import include_file  # noqa: E402
 
 if __name__ == "__main__":
     for dim in (2, 3):

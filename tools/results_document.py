@@ -25,10 +25,10 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT), str(ROOT / "workflow")]
 
-from hcs_pipeline.beyond import SHARES  # noqa: E402
-from hcs_pipeline.columns import column  # noqa: E402
-from hcs_pipeline.report import _beyond_context, summary_table, table  # noqa: E402
-from hcs_pipeline.validation import validate_config  # noqa: E402
+from hcs_pipeline.analysis.beyond import SHARES  # noqa: E402
+from hcs_pipeline.config.validation import validate_config  # noqa: E402
+from hcs_pipeline.report.builder import _beyond_context, summary_table, table  # noqa: E402
+from hcs_pipeline.rundata.columns import column  # noqa: E402
 
 _ELAPSED = re.compile(r"Elapsed time: (\d+):(\d\d):(\d\d)")
 _DONE = re.compile(r"(\d+) of (\d+) steps \(100%\) done")

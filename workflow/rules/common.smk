@@ -13,20 +13,20 @@ os.environ.update(PYTHONPATH=os.pathsep.join(_OWN_CODE + _INHERITED))
 
 from snakemake.exceptions import WorkflowError
 
-from hcs_pipeline.dsmc_reference import size_reference
-from hcs_pipeline.config import ConfigError, base_material, binary_material, binary_speeds, case_setup
-from hcs_pipeline.config import case_settings as settings_of_case
-from hcs_pipeline.config import run_settings as settings_of_run
-from hcs_pipeline.config_checks import check_config_file
-from hcs_pipeline.cooling import SUMMARY_FORMAT
-from hcs_pipeline.interrupts import forward_interrupt_to_jobs
-from hcs_pipeline.liggghts import INPUT_FILES
-from hcs_pipeline.cost_model import liggghts_bytes, runtime_minutes
-from hcs_pipeline.duplicate_keys import duplicate_keys
-from hcs_pipeline.preflight import preflight
-from hcs_pipeline.provenance import code_version
-from hcs_pipeline.restitution import Restitution
-from hcs_pipeline.validation import validate_config
+from hcs_pipeline.analysis.dsmc_reference import size_reference
+from hcs_pipeline.config.settings import ConfigError, base_material, binary_material, binary_speeds, case_setup
+from hcs_pipeline.config.settings import case_settings as settings_of_case
+from hcs_pipeline.config.settings import run_settings as settings_of_run
+from hcs_pipeline.config.config_file import check_config_file
+from hcs_pipeline.engine.initial_state import SUMMARY_FORMAT
+from hcs_pipeline.engine.interrupts import forward_interrupt_to_jobs
+from hcs_pipeline.engine.liggghts import INPUT_FILES
+from hcs_pipeline.config.cost_model import liggghts_bytes, runtime_minutes
+from hcs_pipeline.config.config_file import duplicate_keys
+from hcs_pipeline.config.preflight import preflight
+from hcs_pipeline.rundata.provenance import code_version
+from hcs_pipeline.config.restitution import Restitution
+from hcs_pipeline.config.validation import validate_config
 
 for _path in workflow.configfiles:
     try:

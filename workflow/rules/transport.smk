@@ -1,7 +1,7 @@
 # The transport study (config key transport, config/transport.yaml): decaying modes in the space-resolved
 # DSMC (theory.dsmc_space), the coefficients along the cooling against Table I.
-from hcs_pipeline.shear_wave import dem_settings
-from hcs_pipeline.transport_study import dem_run_name, dem_run_sets, dem_seeds, run_set_name, run_sets
+from hcs_pipeline.config.wave_box import dem_settings
+from hcs_pipeline.transport.study import dem_run_name, dem_run_sets, dem_seeds, run_set_name, run_sets
 
 TRANSPORT = config.get("transport")
 TRANSPORT_SETS = {run_set_name(*s): s for s in run_sets(TRANSPORT)} if TRANSPORT else {}

@@ -198,7 +198,7 @@ properties:
         additionalProperties: false
         required: [gases]
         description: >
-          The shear wave in LIGGGHTS (workflow/hcs_pipeline/shear_wave.py; absent: none): eta of the DEM gas
+          The shear wave in LIGGGHTS (workflow/hcs_pipeline/engine/shear_wave_run.py; absent: none): eta of the DEM gas
           from the decay of u_y = U sin(kx), the main configuration's material at packing_fraction in an
           elongated periodic box one wavelength long, against the DSMC at the same k lambda and Table I
         properties:

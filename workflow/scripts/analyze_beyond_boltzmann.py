@@ -4,9 +4,10 @@ import sys
 
 import pandas as pd
 
-from hcs_pipeline.attribution import attribution_times
-from hcs_pipeline.beyond import beyond_boltzmann
-from hcs_pipeline.config import case_ensemble, case_input
+from hcs_pipeline.analysis.attribution import attribution_times
+from hcs_pipeline.analysis.beyond import beyond_boltzmann
+from hcs_pipeline.config.settings import case_input
+from hcs_pipeline.rundata.tables import case_ensemble
 
 sys.stderr = open(snakemake.log[0], "w")
 inp = snakemake.input

@@ -4,8 +4,9 @@ import sys
 
 import pandas as pd
 
-from hcs_pipeline.attribution import attribution
-from hcs_pipeline.config import case_ensemble, case_input
+from hcs_pipeline.analysis.attribution import attribution
+from hcs_pipeline.config.settings import case_input
+from hcs_pipeline.rundata.tables import case_ensemble
 
 sys.stderr = open(snakemake.log[0], "w")
 inp, params = snakemake.input, snakemake.params

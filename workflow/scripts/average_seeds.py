@@ -3,9 +3,9 @@ say they are this case's seeds, and no two alike."""
 
 import sys
 
-from hcs_pipeline.config import case_origin, case_timeseries
-from hcs_pipeline.provenance import refuse_identical, stamp
-from hcs_pipeline.run_data import ensemble
+from hcs_pipeline.analysis.timeseries import ensemble
+from hcs_pipeline.rundata.provenance import refuse_identical, stamp
+from hcs_pipeline.rundata.tables import case_origin, case_timeseries
 
 sys.stderr = open(snakemake.log[0], "w")
 settings = snakemake.params.settings

@@ -5,8 +5,8 @@ import sys
 import numpy as np
 import pandas as pd
 
-from hcs_pipeline.claims import evaluate_claims
-from hcs_pipeline.config import case_input, setup_of
+from hcs_pipeline.analysis.claims import evaluate_claims
+from hcs_pipeline.config.settings import case_input, setup_of
 
 sys.stderr = open(snakemake.log[0], "w")
 inp = snakemake.input

@@ -4,9 +4,10 @@ import sys
 
 import pandas as pd
 
-from hcs_pipeline.compare import compare, compare_limit, with_dsmc
-from hcs_pipeline.config import case_ensemble, case_input
-from hcs_pipeline.homogeneity import homogeneous_until
+from hcs_pipeline.analysis.compare import compare, compare_limit, with_dsmc
+from hcs_pipeline.config.settings import case_input
+from hcs_pipeline.rundata.homogeneity import homogeneous_until
+from hcs_pipeline.rundata.tables import case_ensemble
 
 sys.stderr = open(snakemake.log[0], "w")
 inp, params = snakemake.input, snakemake.params

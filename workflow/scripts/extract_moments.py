@@ -5,11 +5,13 @@ import json
 import sys
 from pathlib import Path
 
-from hcs_pipeline.binary import realised_epsilon
-from hcs_pipeline.collisions import read_collisions
-from hcs_pipeline.config import case_origin, setup_of
-from hcs_pipeline.provenance import stamp, verify_run
-from hcs_pipeline.run_data import read_moments, timeseries
+from hcs_pipeline.analysis.timeseries import timeseries
+from hcs_pipeline.config.settings import setup_of
+from hcs_pipeline.engine.restitution_sweep import realised_epsilon
+from hcs_pipeline.rundata.moments import read_moments
+from hcs_pipeline.rundata.provenance import stamp, verify_run
+from hcs_pipeline.rundata.rebuilt_collisions import read_collisions
+from hcs_pipeline.rundata.tables import case_origin
 
 sys.stderr = open(snakemake.log[0], "w")
 settings = snakemake.params.settings

@@ -5,13 +5,14 @@ import sys
 
 import pandas as pd
 
-from hcs_pipeline.attribution import attribution_times
-from hcs_pipeline.config import case_timeseries, setup_of, steps_per_collision
-from hcs_pipeline.extrapolation import extrapolate, member_table
-from hcs_pipeline.family_axes import FIT_AXES
-from hcs_pipeline.homogeneity import homogeneous_until
-from hcs_pipeline.plots import plot_extrapolation
-from hcs_pipeline.run_data import ensemble
+from hcs_pipeline.analysis.attribution import attribution_times
+from hcs_pipeline.analysis.extrapolation import extrapolate, member_table
+from hcs_pipeline.analysis.timeseries import ensemble
+from hcs_pipeline.config.families import FIT_AXES
+from hcs_pipeline.config.settings import setup_of, steps_per_collision
+from hcs_pipeline.report.plots import plot_extrapolation
+from hcs_pipeline.rundata.homogeneity import homogeneous_until
+from hcs_pipeline.rundata.tables import case_timeseries
 
 sys.stderr = open(snakemake.log[0], "w")
 settings = snakemake.params.settings  # {member: case_settings}, the base first

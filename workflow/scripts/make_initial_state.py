@@ -2,8 +2,8 @@
 
 import sys
 
-from hcs_pipeline.config import setup_of
-from hcs_pipeline.cooling import make_initial_state
+from hcs_pipeline.config.settings import setup_of
+from hcs_pipeline.engine.initial_state import make_initial_state
 
 sys.stderr = open(snakemake.log[0], "w")
 setup = setup_of(snakemake.params.settings)

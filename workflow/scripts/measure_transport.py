@@ -4,8 +4,9 @@ import sys
 
 import pandas as pd
 
-from hcs_pipeline.shear_wave import read_runs, shear_wave
-from hcs_pipeline.transport_study import coefficients, dem_rows, dem_seeds
+from hcs_pipeline.config.wave_box import shear_wave
+from hcs_pipeline.engine.shear_wave_run import read_runs
+from hcs_pipeline.transport.study import coefficients, dem_rows, dem_seeds
 
 sys.stderr = open(snakemake.log[0], "w")
 transport = snakemake.params.transport

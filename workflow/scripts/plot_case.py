@@ -4,8 +4,9 @@ import sys
 
 import pandas as pd
 
-from hcs_pipeline.config import case_ensemble, setup_of
-from hcs_pipeline.plots import plot_case
+from hcs_pipeline.config.settings import setup_of
+from hcs_pipeline.report.plots import plot_case
+from hcs_pipeline.rundata.tables import case_ensemble
 
 sys.stderr = open(snakemake.log[0], "w")
 setup = setup_of(snakemake.params.settings)

@@ -2,8 +2,9 @@
 
 import sys
 
-from hcs_pipeline.config import case_ensemble, setup_of
-from hcs_pipeline.plots import plot_collisions
+from hcs_pipeline.config.settings import setup_of
+from hcs_pipeline.report.plots import plot_collisions
+from hcs_pipeline.rundata.tables import case_ensemble
 
 sys.stderr = open(snakemake.log[0], "w")
 settings = snakemake.params.settings

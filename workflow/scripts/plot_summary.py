@@ -4,9 +4,9 @@ import sys
 
 import pandas as pd
 
-from hcs_pipeline.attribution import PARTS
-from hcs_pipeline.beyond import SHARES
-from hcs_pipeline.plots import plot_summary
+from hcs_pipeline.analysis.attribution import PARTS
+from hcs_pipeline.analysis.beyond import SHARES
+from hcs_pipeline.report.plots import plot_summary
 
 sys.stderr = open(snakemake.log[0], "w")
 plot_summary(

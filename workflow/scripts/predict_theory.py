@@ -2,9 +2,10 @@
 
 import sys
 
-from hcs_pipeline.binary import realised_epsilon
-from hcs_pipeline.compare import predict
-from hcs_pipeline.config import case_ensemble, setup_of
+from hcs_pipeline.analysis.compare import predict
+from hcs_pipeline.config.settings import setup_of
+from hcs_pipeline.engine.restitution_sweep import realised_epsilon
+from hcs_pipeline.rundata.tables import case_ensemble
 from theory.hcs import constant_restitution_variants
 
 sys.stderr = open(snakemake.log[0], "w")

@@ -5,8 +5,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from hcs_pipeline.config import case_ensemble, case_input, case_origin
-from hcs_pipeline.report import (
+from hcs_pipeline.config.settings import case_input
+from hcs_pipeline.report.builder import (
     build_report,
     case_table,
     contact_energy_table,
@@ -14,6 +14,7 @@ from hcs_pipeline.report import (
     liggghts_version,
     run_statistics,
 )
+from hcs_pipeline.rundata.tables import case_ensemble, case_origin
 
 sys.stderr = open(snakemake.log[0], "w")
 config = snakemake.params.config

@@ -3,9 +3,9 @@ law (theory.dsmc), at the reference N or at the case's own."""
 
 import sys
 
-from hcs_pipeline.binary import realised_epsilon
-from hcs_pipeline.config import setup_of
-from hcs_pipeline.dsmc_reference import run_dsmc
+from hcs_pipeline.analysis.dsmc_reference import run_dsmc
+from hcs_pipeline.config.settings import setup_of
+from hcs_pipeline.engine.restitution_sweep import realised_epsilon
 
 sys.stderr = open(snakemake.log[0], "w")
 settings = snakemake.params.settings

@@ -4,10 +4,11 @@ import json
 import sys
 from pathlib import Path
 
-from hcs_pipeline.config import case_origin, setup_of
-from hcs_pipeline.cooling import run_hcs
-from hcs_pipeline.interrupts import exit_on_sigterm, stop_when_orphaned
-from hcs_pipeline.provenance import seal_run
+from hcs_pipeline.config.settings import setup_of
+from hcs_pipeline.engine.hcs_run import run_hcs
+from hcs_pipeline.engine.interrupts import exit_on_sigterm, stop_when_orphaned
+from hcs_pipeline.rundata.provenance import seal_run
+from hcs_pipeline.rundata.tables import case_origin
 
 sys.stderr = open(snakemake.log[0], "w")
 exit_on_sigterm()

@@ -2,8 +2,9 @@
 
 import sys
 
-from hcs_pipeline.interrupts import exit_on_sigterm, stop_when_orphaned
-from hcs_pipeline.shear_wave import run_wave, shear_wave
+from hcs_pipeline.config.wave_box import shear_wave
+from hcs_pipeline.engine.interrupts import exit_on_sigterm, stop_when_orphaned
+from hcs_pipeline.engine.shear_wave_run import run_wave
 
 sys.stderr = open(snakemake.log[0], "w")
 exit_on_sigterm()

@@ -2,7 +2,7 @@
 
 import sys
 
-from hcs_pipeline.transport_study import run_set
+from hcs_pipeline.transport.study import run_set
 
 sys.stderr = open(snakemake.log[0], "w")
 wc = snakemake.wildcards

@@ -4,8 +4,8 @@ import sys
 
 import pandas as pd
 
-from hcs_pipeline.binary import timestep_summary
-from hcs_pipeline.plots import plot_restitution
+from hcs_pipeline.engine.restitution_sweep import timestep_summary
+from hcs_pipeline.report.plots import plot_restitution
 
 sys.stderr = open(snakemake.log[0], "w")
 default = pd.read_csv(snakemake.input.default)

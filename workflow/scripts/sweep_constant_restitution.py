@@ -4,7 +4,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from hcs_pipeline.binary import constant_restitution_sweep
+from hcs_pipeline.engine.restitution_sweep import constant_restitution_sweep
 
 sys.stderr = open(snakemake.log[0], "w")
 output = Path(snakemake.output[0])

@@ -4,7 +4,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from hcs_pipeline.binary import sweep
+from hcs_pipeline.engine.restitution_sweep import sweep
 
 sys.stderr = open(snakemake.log[0], "w")
 ndt, dim = float(snakemake.wildcards.ndt), int(snakemake.wildcards.dim)

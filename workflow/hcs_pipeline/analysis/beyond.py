@@ -1,0 +1,133 @@
+"""Part (iv), DEM - Boltzmann, split into measured shares, per case and time (results/hcs/beyond.csv).
+
+(iv) = T_DEM / T_B - 1, T_B the exact Boltzmann-Enskog solution (DSMC, exact or constant law, large N).
+Its shares, each a relative change of T with the standard error over seeds, propagated through the
+cooling (collision_statistics.run_diagnostics):
+
+    collision_rate     the counted collision frequency against Enskog's (g2 of Carnahan-Starling or
+                       Henderson), beyond what a Boltzmann gas of the same N shows
+    impact_speeds      impacts harder or softer than molecular chaos gives for the sample's T, a2, a3,
+                       beyond what a Boltzmann gas of the same N shows
+    contact_loss       a contact's loss against an isolated head-on collision at the same speed
+                       (oblique contacts of finite duration, three spheres in contact)
+    uncounted_loss     the energy balance's loss against the counted collisions' (the closure check)
+    stored_energy      the elastic energy in contacts: missing from T (-U / E_kin), and not dissipated
+    flow               the kinetic energy of the coarse-grained velocity field beyond equipartition
+                       (Fourier shells |n|^2 <= 4): in T, but not dissipated, so the gas cools slower
+    finite_n           DSMC of the DEM's N against the large-N DSMC: the N-particle master equation
+
+    remainder          (iv) - sum of the shares = T_rebuilt / T_rebuilt(N) - 1: the DEM seeds' T with
+                       the measured defects removed over the DSMC's of the DEM's N with its own
+                       diagnosed shares removed (the same estimator on both sides)
+
+The shares are first order in the defects; the remainder holds their second order, the difference
+of the DEM's a2 from the Boltzmann one (which changes the cooling rate through the predictor), and
+whatever the diagnostics do not see.  Its standard error is that of the two rebuilt T, far below
+(iv)'s, because each seed's shares follow that seed's fluctuations.
+"""
+
+import numpy as np
+import pandas as pd
+
+from ..rundata.columns import DSMC_SHARE_COLUMNS, err
+
+__all__ = ["SHARES", "beyond_boltzmann", "hard_sphere_dilute_limit", "softness", "LIMIT_AXES"]
+
+#: Column stem and meaning of each share of (iv).
+SHARES = {
+    "collision_rate": "collision frequency against Enskog's, beyond a Boltzmann gas of the same N",
+    "impact_speeds": "impact speeds against molecular chaos, beyond a Boltzmann gas of the same N",
+    "contact_loss": "loss per contact against an isolated head-on collision",
+    "uncounted_loss": "energy lost beyond the counted collisions' losses",
+    "stored_energy": "elastic energy stored in contacts, not dissipated",
+    "flow": "kinetic energy of the flow beyond equipartition, not dissipated",
+    "finite_n": "finite N (DSMC at the DEM's N)",
+}
+_FROM_ENSEMBLE = {
+    "collision_rate": "share_rate",
+    "impact_speeds": "share_impact",
+    "contact_loss": "share_realised",
+    "uncounted_loss": "share_uncounted",
+    "stored_energy": "share_stored",
+    "flow": "share_flow",
+}
+#: The shares the DSMC of the DEM's N has too: the DEM's are measured against its.
+_AGAINST_SIZE = tuple(stem for stem, column in _FROM_ENSEMBLE.items() if column in DSMC_SHARE_COLUMNS)
+
+
+def _at(df, column, times):
+    return np.interp(times, df["t_over_tauc0"].to_numpy(), df[column].to_numpy())
+
+
+def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times):
+    """One row per time: (iv) and its shares (:data:`SHARES`) with standard errors, the remainder, and
+    the diagnostics' ratios over the interval up to it (collision rate over Enskog's, impact moments
+    over molecular chaos, loss per contact over a head-on collision's).
+
+    ``ensemble``: the case's ensemble.csv; ``dsmc``: the large-N DSMC; ``dsmc_size``: DSMC at the DEM's N
+    with its diagnosed shares and rebuilt T (dsmc_reference.run_dsmc, ``diagnosed``).
+    """
+    times = np.asarray(times, dtype=float)
+    dem, dem_err = _at(ensemble, "T_over_T0", times), _at(ensemble, "T_over_T0_err", times)
+    boltz, boltz_err = _at(dsmc, "T_over_T0", times), _at(dsmc, "T_over_T0_err", times)
+    sized, sized_err = _at(dsmc_size, "T_over_T0", times), _at(dsmc_size, "T_over_T0_err", times)
+    out = {"case": case, "t_over_tauc0": times}
+    out["beyond"] = dem / boltz - 1
+    out["beyond_err"] = dem / boltz * np.hypot(dem_err / dem, boltz_err / boltz)
+    for stem, column in _FROM_ENSEMBLE.items():
+        out[stem], out[err(stem)] = _at(ensemble, column, times), _at(ensemble, err(column), times)
+        if stem in _AGAINST_SIZE:
+            out[stem] = out[stem] - _at(dsmc_size, column, times)
+            out[err(stem)] = np.hypot(out[err(stem)], _at(dsmc_size, err(column), times))
+    out["finite_n"] = sized / boltz - 1
+    out["finite_n_err"] = sized / boltz * np.hypot(sized_err / sized, boltz_err / boltz)
+    rebuilt, rebuilt_err = _at(ensemble, "T_rebuilt_over_T0", times), _at(ensemble, "T_rebuilt_over_T0_err", times)
+    baseline = _at(dsmc_size, "T_rebuilt_over_T0", times)
+    baseline_err = _at(dsmc_size, "T_rebuilt_over_T0_err", times)
+    out["remainder"] = rebuilt / baseline - 1
+    out["remainder_err"] = rebuilt / baseline * np.hypot(rebuilt_err / rebuilt, baseline_err / baseline)
+    out["sum_of_shares"] = sum(out[s] for s in SHARES)
+    for ratio in ("rate_ratio", "g1_ratio", "g2_ratio", "g3_ratio", "realised_ratio"):
+        out[ratio] = _window_mean(ensemble, ratio, times)
+    return pd.DataFrame(out)
+
+
+def _window_mean(ensemble, column, times):
+    """The mean of a per-sample ratio over the interval from the time before (0 for the first) to each time."""
+    t = ensemble["t_over_tauc0"].to_numpy()
+    values = ensemble[column].to_numpy()
+    edges = np.concatenate([[0.0], times])
+    return np.array([np.nanmean(values[(t > lo) & (t <= hi)]) for lo, hi in zip(edges[:-1], edges[1:], strict=True)])
+
+
+#: The axes of the limit: the packing fraction (what the density does: the collision frequency beyond
+#: Enskog, the flow) and the contact's softness (what a contact of finite duration does to each
+#: collision, independent of how often collisions happen).
+LIMIT_AXES = ("packing_fraction", "softness")
+
+
+def softness(setup):
+    """A contact's duration at the thermal speed over the time to fly one diameter at it, t_col v_T / sigma:
+    the size of what a soft contact does to one collision (the turning of an oblique pair's normal during
+    the contact, the stored energy per contact); 0 for hard spheres.  Scales as Y^(-2/5), not with phi."""
+    v_T = (2 * setup.T0 / setup.material.mass) ** 0.5
+    return setup.collision_to_free_time * setup.tauc0 * v_T / setup.material.diameter
+
+
+def hard_sphere_dilute_limit(table, axes, column):
+    """Weighted least-squares fit of ``column`` (errors: ``<column>_err``) over cases at one time, linear in
+    each axis of ``axes`` ({name: values per row}; only the axes with at least two values are fitted):
+    {"limit": intercept, "limit_err", and "<axis>", "<axis>_err" for each fitted axis's slope}.  The
+    intercept is the value at phi -> 0 and softness -> 0: the hard-sphere, dilute limit."""
+    y = table[column].to_numpy(dtype=float)
+    w = 1 / table[err(column)].to_numpy(dtype=float) ** 2
+    fitted = {name: np.asarray(v, dtype=float) for name, v in axes.items() if len(set(v)) > 1}
+    X = np.column_stack([np.ones_like(y), *fitted.values()])
+    if len(y) <= X.shape[1] - 1 or not np.all(np.isfinite(w)):
+        raise ValueError(f"{len(y)} cases cannot fit {list(fitted)} and an intercept")
+    cov = np.linalg.inv(X.T @ (w[:, None] * X))
+    coef = cov @ X.T @ (w * y)
+    out = {"limit": float(coef[0]), "limit_err": float(np.sqrt(cov[0, 0]))}
+    for k, name in enumerate(fitted, start=1):
+        out[name], out[err(name)] = float(coef[k]), float(np.sqrt(cov[k, k]))
+    return out

@@ -1,0 +1,188 @@
+"""Counted collisions against molecular chaos, and what each difference does to the cooling.
+
+The Boltzmann-Enskog equation predicts, from a sample's temperature and Sonine coefficients a2, a3,
+the collision frequency (Enskog's, with the g2 of tau_c(0)), the collision averages of the normal
+impact speed g and the energy a collision removes
+(``theory.collision_quadrature.impact_statistics``).  :func:`chaos_ratios` compares the counts of
+each sample interval with those predictions.  The same function serves the DSMC, which counts its
+collisions exactly and must give ratios of 1 (the zero check), and the DEM (collisions.py).
+
+The DEM's dissipated power over its thermal kinetic energy is the Boltzmann cooling rate times
+
+    (1 + rate) (1 + impact) (1 + realised),
+
+rate = counted collisions / Enskog's - 1; impact = the loss binary collisions at the DEM's impact speeds
+would give, per collision, over molecular chaos's - 1 (harder or softer impacts); realised = the
+energy the DEM collisions removed over what isolated head-on binary collisions at the same speeds
+remove - 1 (oblique contacts of finite duration, contacts of three spheres).  Each relative excess
+D acts on ln T like a change of the cooling rate; to first order y = ln T_DEM - ln T_Boltzmann obeys
+
+    dy/dt = -zeta(t) (D(t) + beta y),    beta = d ln zeta / d ln T,
+
+where the beta term is the feedback (a hotter gas collides more often).  :func:`propagate` integrates
+it for each D on the run's time grid; the shares add up to the whole to first order.  Energy held
+outside the thermal motion (in flow, in contacts) enters the same way (:func:`run_diagnostics`).
+"""
+
+import numpy as np
+import pandas as pd
+
+from theory import delta_prime_reduced
+from theory.collision_quadrature import impact_statistics
+
+from ..rundata.columns import DEFECTS, DSMC_SHARE_COLUMNS, RATIO_COLUMNS, SHARE_COLUMNS
+
+__all__ = ["chaos_ratios", "cooling_rate", "propagate", "run_diagnostics", "dsmc_diagnostics"]
+
+_DELTA_T = 1e-4  # relative step in T of beta's finite difference
+
+
+def _predictions(T, a2, a3, dim, law, delta):
+    """Per state: rate (collisions per particle per tau_c(0)), <g^k> in v_T(0)^k, loss per collision in
+    m v_T(0)^2, at T = T/T0."""
+    rows = []
+    for T_k, a2_k, a3_k in zip(T, a2, a3, strict=True):
+        dp = float(delta_prime_reduced(delta, T_k)) if law.depends_on_delta else 0.0
+        s = impact_statistics(a2_k, a3_k, dim, law=law, delta_prime=dp)
+        rows.append(
+            {
+                "rate": s["rate"] * np.sqrt(T_k),
+                **{f"g{k}": s[f"g{k}"] * T_k ** (k / 2) for k in (1, 2, 3)},
+                "loss": 0.25 * T_k * s["loss"],
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def _interval_mean(values):
+    """Trapezoid mean over each interval (rows 1..): the mean of the values at its two ends."""
+    values = np.asarray(values)
+    return 0.5 * (values[1:] + values[:-1])
+
+
+def chaos_ratios(samples, particles, dim, law, delta):
+    """The counts of each sample interval over molecular chaos's prediction.
+
+    ``samples``: rows 0..S in the reduced units of ``theory.dsmc`` (t in tau_c(0)): ``t_over_tauc0``,
+    ``T_over_T0``, ``a2``, ``a3`` (the state at the row's time) and, for the interval that ends at
+    the row, ``collisions``, ``sum_g1``, ``sum_g2``, ``sum_g3``, ``energy_removed`` and optionally
+    ``binary_loss`` (collisions.SUM_COLUMNS).  ``law``: the restitution law (theory.laws) at
+    dissipative parameter ``delta``.
+
+    Returns rows 1..S with ``t_over_tauc0`` (the interval's end), ``predicted`` collisions and
+    :data:`RATIO_COLUMNS` (the last two NaN without ``binary_loss``).
+    """
+    states = _predictions(
+        samples["T_over_T0"].to_numpy(), samples["a2"].to_numpy(), samples["a3"].to_numpy(), dim, law, delta
+    )
+    pred = pd.DataFrame(_interval_mean(states.to_numpy()), columns=states.columns)
+    counts = samples.iloc[1:].reset_index(drop=True)
+    dt = np.diff(samples["t_over_tauc0"].to_numpy())
+    predicted = 0.5 * particles * pred["rate"].to_numpy() * dt
+    n = counts["collisions"].to_numpy(dtype=float)
+    per = np.where(n > 0, n, np.nan)
+    out = {
+        "t_over_tauc0": samples["t_over_tauc0"].to_numpy()[1:],
+        "predicted": predicted,
+        "rate_ratio": n / predicted,
+        **{f"g{k}_ratio": counts[f"sum_g{k}"].to_numpy() / per / pred[f"g{k}"].to_numpy() for k in (1, 2, 3)},
+        "loss_ratio": counts["energy_removed"].to_numpy() / per / pred["loss"].to_numpy(),
+    }
+    if "binary_loss" in counts:
+        out["impact_ratio"] = counts["binary_loss"].to_numpy() / per / pred["loss"].to_numpy()
+        out["realised_ratio"] = (
+            counts["energy_removed"].to_numpy() / counts["binary_loss"].replace(0, np.nan).to_numpy()
+        )
+    else:
+        out["impact_ratio"] = out["realised_ratio"] = np.full(len(n), np.nan)
+    return pd.DataFrame(out)
+
+
+def cooling_rate(T, a2, a3, dim, law, delta):
+    """Molecular chaos's cooling rate zeta = -d ln T/dt [1/tau_c(0)] and beta = d ln zeta / d ln T at
+    each state (T = T/T0): zeta = nu <(1 - eps^2) g^2> / (2 d), nu the collision frequency."""
+
+    def zeta(T_values):
+        p = _predictions(T_values, a2, a3, dim, law, delta)
+        return (p["rate"] * p["loss"] * 4 / T_values / (2 * dim)).to_numpy()
+
+    T = np.asarray(T, dtype=float)
+    z = zeta(T)
+    beta = np.log(zeta(T * (1 + _DELTA_T)) / zeta(T * (1 - _DELTA_T))) / np.log((1 + _DELTA_T) / (1 - _DELTA_T))
+    return z, beta
+
+
+def propagate(t, zeta, beta, defect):
+    """y(t) of dy/dt = -zeta (D + beta y), y(0) = 0, on the grid ``t`` (rows 0..S); ``defect`` D holds the
+    S interval values (rows 1..S), ``zeta`` and ``beta`` the S + 1 states.  Exact for D, zeta and
+    beta constant within an interval (their interval means)."""
+    t = np.asarray(t, dtype=float)
+    z, b = _interval_mean(zeta), _interval_mean(beta)
+    y = np.zeros(len(t))
+    for k, (dt, z_k, b_k, d_k) in enumerate(zip(np.diff(t), z, b, np.nan_to_num(defect), strict=True)):
+        decay = np.exp(-z_k * b_k * dt)
+        y[k + 1] = y[k] * decay - d_k / b_k * (1 - decay)
+    return y
+
+
+def run_diagnostics(ts, particles, dim, law, delta):
+    """One run's collisions against molecular chaos, and the shares of ln(T_DEM / T_Boltzmann).
+
+    ``ts``: the run's timeseries (rows 0..S) with T_over_T0, a2, a3, the per-sample sums of
+    collisions.SUM_COLUMNS, ``flow`` f (the collective share of the kinetic energy, fourier_shells) and
+    ``contact_energy_fraction`` u (elastic energy in contacts over the kinetic).  The predictions use
+    the thermal temperature T (1 - f): the collective motion is measured in T but not in the
+    relative speeds of neighbours.  The counted losses Q = (1 + D) zeta(T (1 - f)) E (1 - f) then
+    remove energy from E (1 + u), E the kinetic energy, so to first order
+
+        d ln T / dt = -zeta(T) (1 + D - (1 + beta) (f + u)) - du/dt:
+
+    energy held in flow or in contacts is not dissipated at the thermal rate, and the gas cools more
+    slowly than its T says, an effect that accumulates (for Haff's law a constant f gives
+    (1 + beta) f / beta, three times f).  Shares: ``share_rate``, ``share_impact``,
+    ``share_realised`` (:func:`propagate` of each D), ``share_uncounted`` (of the energy balance's
+    loss, the drop of E (1 + u), over the counted losses - 1: what the collision count misses, e.g.
+    contacts that touched a third sphere, counted with their two-body loss), ``share_flow`` (of
+    -(1 + beta) f) and ``share_stored`` (of -(1 + beta) u, and -u: T misses the energy in contacts).
+    ``T_rebuilt_over_T0`` = T exp(-sum of the shares): the temperature the run would have had without
+    the measured defects, i.e. its estimate of the Boltzmann gas's; its seed-to-seed scatter is far
+    below T's, because the shares follow each seed's own fluctuations (a control variate).  Row 0 of
+    the ratios is NaN.
+    """
+    flow, stored = ts["flow"].to_numpy(), ts["contact_energy_fraction"].to_numpy()
+    thermal = ts["T_over_T0"].to_numpy() * (1 - flow)
+    states = ts.assign(T_over_T0=thermal)
+    ratios = chaos_ratios(states, particles, dim, law, delta)
+    zeta, beta = cooling_rate(thermal, ts["a2"].to_numpy(), ts["a3"].to_numpy(), dim, law, delta)
+    t = ts["t_over_tauc0"].to_numpy()
+    out = {c: np.concatenate([[np.nan], ratios[c].to_numpy()]) for c in RATIO_COLUMNS}
+    out["zeta_chaos"] = zeta
+    for d in DEFECTS:
+        out[f"share_{d}"] = propagate(t, zeta, beta, ratios[f"{d}_ratio"].to_numpy() - 1)
+    out["share_uncounted"] = propagate(t, zeta, beta, _uncounted(ts, particles, dim))
+    undissipated = -(1 + _interval_mean(beta))
+    out["share_flow"] = propagate(t, zeta, beta, undissipated * _interval_mean(flow))
+    out["share_stored"] = propagate(t, zeta, beta, undissipated * _interval_mean(stored)) - stored
+    out["T_rebuilt_over_T0"] = ts["T_over_T0"].to_numpy() * np.exp(-sum(out[c] for c in SHARE_COLUMNS))
+    return pd.DataFrame(out)
+
+
+def _uncounted(ts, particles, dim):
+    """Per interval: the energy the gas lost (kinetic plus stored, dim N T / 4 in m v_T(0)^2) over the
+    losses of the collisions counted in it, - 1; 0 for an interval without collisions.  A contact in
+    progress at an interval's end is counted whole in the interval of its onset; that telescopes."""
+    energy = dim * particles / 4 * ts["T_over_T0"].to_numpy() * (1 + ts["contact_energy_fraction"].to_numpy())
+    counted = ts["energy_removed"].to_numpy()[1:]
+    lost = -np.diff(energy)
+    return np.divide(lost, counted, out=np.ones_like(lost), where=counted > 0) - 1
+
+
+def dsmc_diagnostics(samples, particles, dim, law, delta):
+    """:func:`run_diagnostics` of a DSMC run (``theory.dsmc.run``'s samples): {column: values} of
+    :data:`DSMC_SHARE_COLUMNS` and ``T_rebuilt_over_T0``.  A Boltzmann gas of N particles is not
+    molecular chaos's: in a gas of zero total momentum a particle's partners move against it on average
+    (<v_1.v_2> = -<v^2>/(N - 1)), which the counts see as more and harder collisions than T, a2, a3
+    predict, a 1/N effect.  Its diagnosed shares are what the DEM's are measured against."""
+    gas = samples.assign(flow=0.0, contact_energy_fraction=0.0, binary_loss=samples["energy_removed"])
+    out = run_diagnostics(gas, particles, dim, law, delta)
+    return {c: out[c].to_numpy() for c in (*DSMC_SHARE_COLUMNS, "T_rebuilt_over_T0")}

@@ -1,0 +1,64 @@
+"""The DEM shear wave's set-up (the transport study's ``transport.dem``): the gas in an elongated periodic box
+one wavelength long, its wave number and amplitude."""
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from theory.collision import delta_prime
+from theory.dsmc_space import mean_free_path
+from theory.transport import cooling_equivalent_restitution, enskog_viscosity_factor
+
+from .settings import CASE_KEYS, CaseSetup, case_setup
+
+
+@dataclass(frozen=True)
+class ShearWave:
+    """One run set of the DEM shear wave: the gas (a :class:`CaseSetup` of the elongated box), k lambda, U."""
+
+    case: CaseSetup
+    k_lambda: float
+    amplitude: float  # U [v_T(0)]
+    lengths: tuple  # the box's edges (x, y, z) [m]
+
+    @property
+    def k(self):
+        return 2 * math.pi / self.lengths[0]
+
+    @property
+    def thermal_speed(self):
+        return math.sqrt(2 * self.case.T0 / self.case.material.mass)
+
+    def restitution(self, T_over_T0):
+        """The cooling-equivalent constant restitution at each T (theory.transport)."""
+        dp = delta_prime(self.case.material, np.atleast_1d(np.asarray(T_over_T0, dtype=float)) * self.case.T0)
+        return np.atleast_1d(cooling_equivalent_restitution(dp))
+
+    def enskog_factor(self, T_over_T0):
+        """Enskog's factor E(phi, alpha) at each T, alpha the cooling-equivalent restitution there."""
+        return enskog_viscosity_factor(self.case.packing_fraction, self.case.g2, self.restitution(T_over_T0))
+
+
+def dem_settings(config):
+    """What a DEM shear-wave run depends on: the main configuration's material and contact keys
+    (config.CASE_KEYS) and ``transport.dem``; a rule's params."""
+    return {**{key: config[key] for key in CASE_KEYS}, "dem": config["transport"]["dem"]}
+
+
+def shear_wave(settings, gas, delta, k_lambda, amplitude):
+    """The :class:`ShearWave` of gas ``gas`` (its delta at T0; 0: elastic Hertz spheres, A = 0)."""
+    dem = settings["dem"]
+    case = {
+        "name": gas,
+        "packing_fraction": dem["packing_fraction"],
+        "particles": dem["particles"],
+        "t_max": dem["t_max"],
+        **({"delta": delta} if delta > 0 else {"A": 0.0}),
+    }
+    setup = case_setup({**settings, "adaptive_time_step": False}, case)  # the gas only cools: dt stays safe
+    v_T = math.sqrt(2 * setup.T0 / setup.material.mass)
+    length = 2 * math.pi * mean_free_path(3) * v_T * setup.tauc0 / k_lambda
+    volume = setup.particles * math.pi * setup.material.diameter**3 / 6 / setup.packing_fraction
+    width = math.sqrt(volume / length)
+    return ShearWave(setup, float(k_lambda), float(amplitude), (length, width, width))

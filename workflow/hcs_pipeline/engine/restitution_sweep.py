@@ -1,0 +1,140 @@
+"""Binary collisions in LIGGGHTS: set-up, restitution from the final state, and the sweep table."""
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from theory import Material, collision_duration_exact, epsilon_exact, epsilon_series
+
+from ..config.contact import time_step
+from ..config.restitution import Restitution
+from .liggghts import LiggghtsError, loop_timing, run_liggghts
+from .liggghts_contact import contact_variables, liggghts_density
+
+__all__ = [
+    "binary_variables",
+    "restitution_from_final_state",
+    "run_binary",
+    "sweep",
+    "timestep_summary",
+    "constant_restitution_sweep",
+    "realised_epsilon",
+    "RESTITUTION_TOLERANCE",
+]
+
+#: LIGGGHTS's restitution must match the exact force law to this relative error over the speed range.
+RESTITUTION_TOLERANCE = 1e-3
+
+_GAP_STEPS = 5  # steps of free flight before contact
+_AFTER_CONTACT = 2.0  # run this many collision durations past first contact
+
+
+def binary_variables(material: Material, g, offset=0.0, steps_per_collision=50, dim=3, epsilon=None):
+    """-var values of in.binary for normal impact speed g [m/s] at lateral offset (fraction of the diameter).
+
+    ``dim`` = 2: the same spheres confined to a plane (quasi-2D, as in the paper's Section VI);
+    ``epsilon``: the constant-restitution contact instead of the viscoelastic one.
+    """
+    if not 0.0 <= offset < 0.9:
+        raise ValueError(f"offset must lie in [0, 0.9), got {offset!r}")
+    dt = time_step(material, g, steps_per_collision)
+    speed = g / math.sqrt(1 - offset**2)
+    gap = _GAP_STEPS * speed * dt
+    steps = _GAP_STEPS + math.ceil(_AFTER_CONTACT * collision_duration_exact(g, material) / dt) + 10
+    return {
+        **contact_variables(material, dim, Restitution(epsilon)),
+        "diameter": material.diameter,
+        "density": liggghts_density(material, dim),
+        "speed": speed,
+        "offset": float(offset),
+        "gap": gap,
+        "dt": dt,
+        "steps": steps,
+    }
+
+
+def restitution_from_final_state(values, diameter, g):
+    """Normal restitution from the final positions and velocities of the two spheres.
+
+    The spheres fly freely after they separate, so the contact normal at separation is found by
+    tracing them back to distance = diameter.  Raises LiggghtsError if they have not separated.
+    """
+    r1, r2, v1, v2 = (np.asarray(values[i : i + 3], dtype=float) for i in (0, 3, 6, 9))
+    r, v = r2 - r1, v2 - v1
+    distance = np.linalg.norm(r)
+    if not (distance > diameter and r @ v > 0):
+        raise LiggghtsError(
+            f"the pair did not separate within the run (distance {distance:.6g} m, "
+            f"diameter {diameter:.6g} m, r.v = {r @ v:.3g})"
+        )
+    a, b, c = v @ v, 2 * r @ v, r @ r - diameter**2
+    tau = (-b + math.sqrt(b * b - 4 * a * c)) / (2 * a)  # latest time at contact distance (<= 0)
+    normal = (r + v * tau) / diameter
+    return float(v @ normal) / g
+
+
+def run_binary(script, material, g, workdir, offset=0.0, steps_per_collision=50, log=None, dim=3, epsilon=None):
+    """Run one collision with the input ``script`` (in.binary); returns (epsilon, LIGGGHTS wall time [s])."""
+    variables = binary_variables(material, g, offset, steps_per_collision, dim, epsilon)
+    workdir = Path(workdir)
+    (workdir / "binary_result.txt").unlink(missing_ok=True)
+    text = run_liggghts(script, variables, workdir, log=log)
+    values = (workdir / "binary_result.txt").read_text().split()
+    if len(values) != 12:
+        raise LiggghtsError(f"binary_result.txt has {len(values)} values, expected 12")
+    return restitution_from_final_state(values, material.diameter, g), loop_timing(text)[0]
+
+
+def sweep(script, material, speeds, workdir, steps_per_collision=50, log=None, dim=3):
+    """Restitution over impact speeds: columns g, eps_liggghts, eps_exact, eps_series, rel_err, wall_s."""
+    rows = []
+    for i, g in enumerate(speeds):
+        folder = Path(workdir) / f"g{i:02d}"
+        eps, wall = run_binary(script, material, float(g), folder, 0.0, steps_per_collision, log, dim)
+        rows.append({"g": float(g), "eps_liggghts": eps, "wall_s": wall})
+    df = pd.DataFrame(rows)
+    df["eps_exact"] = epsilon_exact(df["g"].to_numpy(), material)
+    df["eps_series"] = epsilon_series(df["g"].to_numpy(), material)
+    df["rel_err"] = df["eps_liggghts"] / df["eps_exact"] - 1
+    return df[["g", "eps_liggghts", "eps_exact", "eps_series", "rel_err", "wall_s"]]
+
+
+def timestep_summary(sweeps):
+    """Per dimension and n_dt: the largest |rel_err| over the speeds, the LIGGGHTS wall time, the runs."""
+    study = pd.concat(sweeps)
+    return (
+        study.assign(abs_rel_err=study["rel_err"].abs())
+        .groupby(["dimension", "steps_per_collision"], as_index=False)
+        .agg(max_abs_rel_err=("abs_rel_err", "max"), liggghts_wall_s=("wall_s", "sum"), runs=("g", "size"))
+    )
+
+
+def constant_restitution_sweep(script, material, epsilon, speeds, workdir, steps_per_collision=50, log=None):
+    """The control contact over impact speeds: g, eps_liggghts, eps_requested, spread, wall_s.
+
+    ``spread`` is eps(g) / mean - 1: the contact must give one restitution coefficient at every speed, to
+    :data:`RESTITUTION_TOLERANCE`.  The mean is the value LIGGGHTS realises (not exactly the requested
+    one, see liggghts_inputs/contact_constant.in); the theory of the control case uses it.  Raises
+    LiggghtsError when the spread exceeds the tolerance.
+    """
+    rows = []
+    for i, g in enumerate(speeds):
+        folder = Path(workdir) / f"g{i:02d}"
+        eps, wall = run_binary(script, material, float(g), folder, 0.0, steps_per_collision, log, 3, epsilon)
+        rows.append({"g": float(g), "eps_liggghts": eps, "eps_requested": float(epsilon), "wall_s": wall})
+    df = pd.DataFrame(rows)
+    df["spread"] = df["eps_liggghts"] / df["eps_liggghts"].mean() - 1
+    worst = float(df["spread"].abs().max())
+    if worst > RESTITUTION_TOLERANCE:
+        raise LiggghtsError(
+            f"the constant-restitution contact (epsilon = {epsilon}) varies by {worst:.2e} over the "
+            f"impact speeds, more than {RESTITUTION_TOLERANCE}"
+        )
+    return df[["g", "eps_liggghts", "eps_requested", "spread", "wall_s"]]
+
+
+def realised_epsilon(path):
+    """The restitution coefficient the control contact realises: the mean of its sweep (read from ``path``)."""
+    return float(pd.read_csv(path)["eps_liggghts"].mean())

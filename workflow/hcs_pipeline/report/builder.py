@@ -1,0 +1,625 @@
+"""The self-contained HTML report (figures embedded as base64, no network needed): data -> context.
+
+The prose and the layout are in workflow/templates/report.html.j2 (Jinja2); this module turns the
+pipeline's tables into what the template shows: formatted tables (:func:`table`), embedded figures,
+and the sentences whose numbers it computes.  The first screen is the summary (:func:`summary_table`):
+per case, DEM and the Boltzmann solution against the paper's ODE, and what accounts for the gap.
+"""
+
+import base64
+import math
+import subprocess
+from datetime import UTC, datetime
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import yaml
+from jinja2 import Environment, FileSystemLoader, StrictUndefined
+
+import theory
+from theory.coefficients import label
+from theory.coefficients import table as coefficient_table
+from theory.printed import compare_with_print
+
+from ..analysis.attribution import FAMILY_PARTS, PARTS, attribution_times, summary_sentence
+from ..analysis.beyond import LIMIT_AXES, SHARES, hard_sphere_dilute_limit, softness
+from ..analysis.compare import A2_Z_LIMIT, LIMIT_WINDOW, T_Z_LIMIT
+from ..config.settings import case_setup
+from ..engine.restitution_sweep import RESTITUTION_TOLERANCE
+from ..rundata.columns import column, err
+from ..rundata.homogeneity import FALSE_ALARM, homogeneous_until, limits
+from ..rundata.provenance import verify_run
+
+__all__ = [
+    "liggghts_version",
+    "git_commit",
+    "run_statistics",
+    "case_table",
+    "contact_energy_table",
+    "theory_table",
+    "errata_table",
+    "table",
+    "summary_table",
+    "build_report",
+    "TEMPLATES",
+]
+
+#: The report's Jinja2 templates.
+TEMPLATES = Path(__file__).resolve().parents[2] / "templates"
+_TOC = {
+    "answer": "The answer",
+    "figures": "Each case",
+    "why": "Why theory and simulation differ",
+    "beyond": "Beyond Boltzmann",
+    "control": "Control",
+    "limit": "Hard-sphere limit",
+    "claims": "The paper's claims",
+    "contacts": "Energy in contacts",
+    "transport": "Transport coefficients",
+    "details": "Details",
+}
+
+
+def liggghts_version(log_text):
+    first = log_text.splitlines()[0] if log_text else ""
+    return first.strip() or "unknown"
+
+
+def git_commit(folder):
+    try:
+        out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=folder, capture_output=True, text=True, check=True)
+        dirty = subprocess.run(
+            ["git", "status", "--porcelain", "--untracked-files=no"], cwd=folder, capture_output=True, text=True
+        ).stdout.strip()
+        return out.stdout.strip() + (" (with uncommitted changes)" if dirty else "")
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown (not a git checkout)"
+
+
+def run_statistics(stats_paths, benchmark_paths, origins):
+    """One row per run: steps (and the share the adaptive step saved), LIGGGHTS loop time, Snakemake job
+    time, overhead, particle-steps per second; each run.json checked against its seal and its run's
+    ``origins`` (``provenance.verify_run``)."""
+    rows = []
+    for stats_path, bench_path, run_origin in zip(stats_paths, benchmark_paths, origins, strict=True):
+        stats = verify_run(stats_path, run_origin)
+        job_s = float(pd.read_csv(bench_path, sep="\t")["s"].iloc[0])
+        rows.append(
+            {
+                "case": stats["case"],
+                "seed": stats["seed"],
+                "atoms": stats["atoms"],
+                "steps": stats["steps"],
+                "steps_fixed_dt": stats["steps_fixed_dt"],  # at the time step of t = 0
+                "steps_saved": 1 - stats["steps"] / stats["steps_fixed_dt"],  # by the adaptive time step
+                "ranks": stats["procs"],
+                "liggghts_s": stats["wall_s"],
+                "job_s": job_s,
+                "overhead_s": job_s - stats["wall_s"],
+                "particle_steps_per_s": stats["particle_steps_per_s"],
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def case_table(config, ensembles):
+    """One row per case: its set-up and what was measured (``ensembles``: verified ensemble.csv frames)."""
+    rows = []
+    for case, ensemble in zip(config["cases"], ensembles, strict=True):
+        setup = case_setup(config, case)
+        rows.append(
+            {
+                "case": setup.name,
+                "dimension": setup.dimension,
+                "delta": setup.delta,
+                "A [s]": setup.material.A,
+                "packing fraction": setup.packing_fraction,
+                "g2": setup.g2,
+                "N": setup.particles,
+                "seeds": len(case["seeds"]),
+                "t_max [tau_c(0)]": case["t_max"],
+                "dt(0) [s]": setup.dt,
+                "steps at dt(0)": setup.steps,
+                "adaptive dt": setup.adaptive,
+                "eps(v_T(0))": setup.initial_restitution,
+                "collision / free time": setup.collision_to_free_time,
+                "contact fraction": ensemble["contact_fraction"].mean(),
+                "a2(0) measured": ensemble["a2"].iloc[0],
+                "a3(0) measured": ensemble["a3"].iloc[0],
+                "T/T0 at end": ensemble["T_over_T0"].iloc[-1],
+                "max shear signal": ensemble["shear_signal_max"].max(),
+                "max density signal": ensemble["density_signal_max"].max(),
+                "homogeneous until [tau_c(0)]": homogeneous_until(ensemble, setup.dimension),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def contact_energy_table(config, ensembles):
+    """Per case, at the attribution times: T/T0 of the kinetic energy and of the kinetic plus the elastic
+    energy in contacts, and the elastic over the kinetic energy (seed means, standard errors)."""
+    rows = []
+    for case, ensemble in zip(config["cases"], ensembles, strict=True):
+        setup = case_setup(config, case)
+        grid = ensemble["t_over_tauc0"].to_numpy()
+        for t in attribution_times(case["t_max"]):
+            at = {c: float(np.interp(t, grid, ensemble[c].to_numpy())) for c in ensemble.columns}
+            rows.append(
+                {
+                    "case": setup.name,
+                    "t [tau_c(0)]": t,
+                    "collision / free time": setup.collision_to_free_time,
+                    "T/T0 kinetic": at["T_over_T0"],
+                    "T/T0 kinetic err": at["T_over_T0_err"],
+                    "T/T0 with contacts": at["T_total_over_T0"],
+                    "contact energy / kinetic [%]": 100 * at["contact_energy_fraction"],
+                    "contact energy / kinetic err [%]": 100 * at["contact_energy_fraction_err"],
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def homogeneity_warnings(cases):
+    """One sentence per case whose gas left the homogeneous state (``cases``: :func:`case_table`)."""
+    left = cases[np.isfinite(cases["homogeneous until [tau_c(0)]"])]
+    return [
+        f"{row['case']}: the gas left the homogeneous state at t = {row['homogeneous until [tau_c(0)]']:.3g} "
+        f"tau_c(0) (a Fourier mode of the box scale above its threshold: shear signal up to "
+        f"{row['max shear signal']:.3g}, density signal up to {row['max density signal']:.3g}); the comparison "
+        "leaves out the rest of the run"
+        for _, row in left.iterrows()
+    ]
+
+
+def theory_table(dim):
+    rows = []
+    for key, value in coefficient_table(dim).items():
+        text, ok = compare_with_print(dim, key, value)
+        rows.append(
+            {
+                "quantity": label(key, dim),
+                "value": f"{value:.6f}",
+                "paper": text or "-",
+                "agrees": {True: "yes", False: "no: erratum", None: "-"}[ok],
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def errata_table():
+    """The table of errata in theory/ERRATA.md as a DataFrame (its header starts '| # ', rows '| E')."""
+    lines = (Path(theory.__file__).parent / "ERRATA.md").read_text().splitlines()
+    split = [
+        [cell.strip() for cell in line.strip().strip("|").split(" | ")]
+        for line in lines
+        if line.startswith(("| # ", "| E"))
+    ]
+    return pd.DataFrame(split[1:], columns=split[0])
+
+
+def _cell(value, digits):
+    if isinstance(value, (bool, np.bool_)):
+        return "yes" if value else "no"
+    if isinstance(value, (int, np.integer)):
+        return str(int(value))
+    if isinstance(value, (float, np.floating)):
+        if math.isnan(value):
+            return "–"
+        if math.isinf(value):
+            return "∞" if value > 0 else "−∞"
+        if float(value).is_integer() and abs(value) < 1e6:
+            return str(int(value))
+        return f"{value:.{digits}g}"
+    return str(value)
+
+
+def table(df, digits=4):
+    """A DataFrame as the template's table: its column names and its cells formatted (``digits``
+    significant digits, NaN as a dash)."""
+    return {
+        "columns": [str(c) for c in df.columns],
+        "rows": [[_cell(v, digits) for v in row] for row in df.itertuples(index=False, name=None)],
+    }
+
+
+def _figure(path, caption=None):
+    data = base64.b64encode(Path(path).read_bytes()).decode()
+    return {"data": data, "name": Path(path).name, "caption": caption}
+
+
+def _points(value, err=None, digits=2):
+    text = f"{100 * value:+.{digits}f}"
+    return text if err is None or not np.isfinite(err) else f"{text} ± {100 * err:.{digits}f}"
+
+
+_PART_NAMES = {
+    "eps_series": "(i) the ε(g) series",
+    "delta_expansion": "(ii) the δ′ expansion",
+    "sonine_truncation": "(iii) the Sonine truncation",
+    "beyond_boltzmann": "(iv) DEM beyond Boltzmann",
+}
+
+
+def _largest_part(row):
+    """The part of (i)-(iv) with the largest |T share|, flagged when the agreement is a cancellation."""
+    largest = max(PARTS, key=lambda p: abs(row[column("T_over_T0", p)]))
+    values = [row[column("T_over_T0", p)] for p in PARTS]
+    cancel = abs(row["T_over_T0_total"]) < 0.5 * max(map(abs, values)) and min(values) < 0 < max(values)
+    return f"{_PART_NAMES[largest]} ({_points(row[f'T_over_T0_{largest}'])})" + ("; parts cancel" if cancel else "")
+
+
+def _largest_share(row):
+    largest = max([*SHARES, "remainder"], key=lambda s: abs(row[s]))
+    return f"{SHARES.get(largest, 'the remainder')} ({_points(row[largest], row[f'{largest}_err'])})"
+
+
+def _mark(value, err):
+    ok = np.isfinite(err) and err > 0 and abs(value) <= 2 * err
+    return ("✓ agrees", "ok") if ok else ("✗ differs", "fail")
+
+
+def summary_table(names, attribution, beyond, controls):
+    """The first screen: one row per case at its last attribution time.  Viscoelastic cases from
+    attribution.csv (DEM and DSMC against the paper's ODE, the largest part); the controls from
+    ``controls`` = {case: (ensemble, theory)} against Haff's law; every case's (iv) and its largest
+    measured share from beyond.csv.  In % of the theory's T."""
+    rows = []
+    for case in names:
+        b = beyond[beyond["case"] == case].iloc[-1]
+        a = attribution[attribution["case"] == case]
+        if len(a):
+            r = a.iloc[-1]
+            dem, err = r["T_over_T0_total"], r["T_over_T0_total_err"]
+            boltzmann = r["T_over_T0_dsmc_exact"] / r["T_over_T0_paper"] - 1
+            gas, theory_name, cause = "viscoelastic", "paper's ODE", _largest_part(r)
+        else:
+            ensemble, theory_frame = controls[case]
+            t = b["t_over_tauc0"]
+            at = {c: float(np.interp(t, ensemble["t_over_tauc0"], ensemble[c])) for c in ("T_over_T0", "T_over_T0_err")}
+            haff = float(np.interp(t, theory_frame["t_over_tauc0"], theory_frame["T_over_T0_haff"]))
+            dem, err = at["T_over_T0"] / haff - 1, at["T_over_T0_err"] / haff
+            boltzmann = (1 + b["beyond"]) ** -1 * (1 + dem) - 1
+            gas, theory_name, cause = "constant ε", "Haff's law", "(iv): DEM beyond Boltzmann"
+        mark, _ = _mark(dem, err)
+        rows.append(
+            {
+                "case": case,
+                "gas": gas,
+                "t [τc(0)]": _cell(b["t_over_tauc0"], 3),
+                "theory": theory_name,
+                "DEM vs theory [%]": _points(dem, err),
+                "theory vs DEM": mark,
+                "Boltzmann vs theory [%]": _points(boltzmann),
+                "DEM vs Boltzmann [%]": _points(b["beyond"], b["beyond_err"]),
+                "largest cause of DEM vs theory": cause,
+                "largest measured share of DEM vs Boltzmann": _largest_share(b),
+            }
+        )
+    return table(pd.DataFrame(rows))
+
+
+def _beyond_context(beyond, config):
+    """Sentences, the hard-sphere dilute limits and the shares table of beyond.csv.  The limit is fitted
+    over the cases that differ only in packing fraction and stiffness (beyond.hard_sphere_dilute_limit)."""
+    sentences = []
+    for _, r in beyond.groupby("case", sort=False).tail(1).iterrows():
+        largest = max(SHARES, key=lambda s: abs(r[s]))
+        z = r["remainder"] / r["remainder_err"] if r["remainder_err"] > 0 else float("nan")
+        sentences.append(
+            {
+                "case": r["case"],
+                "t": _cell(r["t_over_tauc0"], 3),
+                "beyond": _points(r["beyond"], r["beyond_err"]),
+                "largest_name": SHARES[largest],
+                "largest": _points(r[largest], r[err(largest)]),
+                "rate": _points(r["rate_ratio"] - 1),
+                "remainder": _points(r["remainder"], r["remainder_err"]),
+                "remainder_z": f"{z:+.1f}",
+            }
+        )
+    limits = []
+    last = beyond.groupby("case", sort=False).tail(1).set_index("case")
+    groups, axes = {}, {}
+    for case in config["cases"]:
+        setup = case_setup(config, case)
+        key = tuple(case.get(k) for k in ("restitution", "delta", "A", "epsilon", "particles", "dimension", "t_max"))
+        groups.setdefault(key, []).append(case["name"])
+        axes[case["name"]] = {"packing_fraction": setup.packing_fraction, "softness": softness(setup)}
+    for cases in groups.values():
+        fitted = [a for a in LIMIT_AXES if len({axes[c][a] for c in cases}) > 1]
+        if not fitted or len(cases) <= len(fitted) + 1 or not set(cases) <= set(last.index):
+            continue  # nothing varied, or no degree of freedom left to estimate the scatter
+        rows = last.loc[cases]
+        for name in ("beyond", *SHARES, "remainder"):
+            fit = hard_sphere_dilute_limit(rows, {a: [axes[c][a] for c in cases] for a in LIMIT_AXES}, name)
+            limits.append(
+                {
+                    "cases": ", ".join(cases),
+                    "quantity": name.replace("_", " "),
+                    "hard-sphere dilute limit [%]": _points(fit["limit"], fit["limit_err"]),
+                    "slope in phi [% per 0.01]": _slope(fit, "packing_fraction", 0.01),
+                    "slope in softness [% per 0.01]": _slope(fit, "softness", 0.01),
+                }
+            )
+    columns = ["case", "t_over_tauc0", "beyond", "beyond_err"]
+    columns += [c for s in SHARES for c in (s, err(s))] + ["sum_of_shares", "remainder", "remainder_err"]
+    shown = beyond[columns].copy()
+    shown[columns[2:]] = 100 * shown[columns[2:]]
+    return {"sentences": sentences, "limits": table(pd.DataFrame(limits)) if limits else None, "table": table(shown, 3)}
+
+
+def _slope(fit, axis, unit):
+    if axis not in fit:
+        return "–"
+    return f"{100 * unit * fit[axis]:+.3g} ± {100 * unit * fit[err(axis)]:.2g}"
+
+
+def _with_errors(quantity, sources):
+    """The columns of ``quantity`` from each source, each followed by its error."""
+    return [c for source in sources for c in (column(quantity, source), err(column(quantity, source)))]
+
+
+def _why_context(attribution, deltas):
+    stems = ["total", *PARTS, "residual"]
+    columns = ["case", "t_over_tauc0"]
+    for q in ("T_over_T0", "a2"):
+        columns += [column(q, source) for source in ("dem", "dsmc_exact", "paper")] + _with_errors(q, stems)
+    shown = attribution[columns]
+    split = attribution[attribution["T_over_T0_beyond_limit"].notna()]
+    family = None
+    if len(split):
+        stems = ["beyond_boltzmann", *FAMILY_PARTS]
+        family = table(
+            split[["case", "t_over_tauc0"] + _with_errors("T_over_T0", stems) + _with_errors("a2", stems)], 3
+        )
+    return {
+        "sentences": [
+            (case, summary_sentence(rows.iloc[-1], deltas[case]))
+            for case, rows in attribution.groupby("case", sort=False)
+        ],
+        "table": table(shown, 3),
+        "family": family,
+    }
+
+
+def _extrapolation_context(extrapolation, figures):
+    if extrapolation is None or extrapolation.empty:
+        return None
+    sentences = []
+    for family, rows in extrapolation.groupby("family", sort=False):
+        T = rows[rows["quantity"] == "T_over_T0"]
+        clean = T[T["homogeneous"]]
+        last = (clean if len(clean) else T).iloc[-1]
+        z = last["limit_minus_boltzmann"] / last["limit_minus_boltzmann_err"]
+        caveat = "" if len(clean) == len(T) else (
+            " Later times (homogeneous = False) include a member that had left the homogeneous state."
+            if len(clean) else " Every time includes a member that had left the homogeneous state."
+        )  # fmt: skip
+        sentences.append(
+            f"{family} at t = {last['t_over_tauc0']:g} tau_c(0): DEM base T/T0 = {last['base']:.4f} ± "
+            f"{last['base_err']:.4f}, hard-sphere dilute limit {last['limit']:.4f} ± {last['limit_err']:.4f}, DSMC "
+            f"{last['boltzmann']:.4f}: the limit differs from the Boltzmann solution by "
+            f"{100 * last['limit_minus_boltzmann'] / last['boltzmann']:+.2f} % ({z:+.1f} standard errors)."
+            + caveat
+            + _timestep_sentence(T)
+        )
+    return {"sentences": sentences, "table": table(extrapolation), "figures": [_figure(f) for f in figures.values()]}
+
+
+def _timestep_sentence(T):
+    """The family's member at another n_dt against the base, if it has one (extrapolation.timestep_effect)."""
+    if "timestep_effect" not in T or T["timestep_effect"].isna().all():
+        return ""
+    effects = ", ".join(
+        f"{100 * r['timestep_effect'] / r['base']:+.3f} ± {100 * r['timestep_effect_err'] / r['base']:.3f} % "
+        f"at {r['t_over_tauc0']:g}"
+        for _, r in T.iterrows()
+    )
+    return (
+        f" The time step: the member at n_dt = {T['timestep_member_n_dt'].iloc[0]:g}, from the same states, "
+        f"differs from the base in T/T0 by {effects} tau_c(0) (paired over the seeds; not in the fit)."
+    )
+
+
+def _control_context(comparison, sweeps):
+    if not sweeps:
+        return None
+    rows = [
+        {
+            "case": case,
+            "epsilon requested": sweep["eps_requested"].iloc[0],
+            "epsilon realised (mean)": sweep["eps_liggghts"].mean(),
+            "max |eps(g)/mean - 1|": sweep["spread"].abs().max(),
+            "speeds": len(sweep),
+        }
+        for case, sweep in sweeps.items()
+    ]
+    shown = comparison[comparison["case"].isin(list(sweeps))]
+    columns = ["case", "variant", "window", "T_max_rel_dev", "T_max_z", "a2_mean_dev", "a2_rms_z", "verdict"]
+    return {"sweeps": table(pd.DataFrame(rows), 6), "comparison": table(shown[columns], 3)}
+
+
+def _contact_energy_context(contact_energy):
+    share = contact_energy["contact energy / kinetic [%]"]
+    top = contact_energy.loc[share.idxmax()]
+    return {
+        "low": f"{share.min():.3g}",
+        "high": f"{share.max():.3g}",
+        "case": top["case"],
+        "t": _cell(top["t [tau_c(0)]"], 3),
+        "table": table(contact_energy, 3),
+    }
+
+
+def _transport_context(coefficients, figure):
+    """The transport section: one sentence per k -> 0 value (coefficients.csv's rows with k_lambda 0), the
+    figure, and the tables; None without a transport study."""
+    if coefficients is None:
+        return None
+    limits = coefficients[coefficients["k_lambda"] == 0]
+    dem = coefficients[coefficients["method"] == "LIGGGHTS"]
+    sentences = []
+    for _, row in limits.iterrows():
+        measured = f"{row['measured']:.4f} ± {row['measured_err']:.4f}"
+        gas = f"{row['method']}, {row['gas']}"
+        if row["delta"] == 0:
+            sentences.append(
+                f"{gas}, {row['coefficient']}: {measured} (exact Boltzmann {row['exact_elastic']:.4f}, "
+                f"first Sonine 1; {(row['measured'] - row['exact_elastic']) / row['measured_err']:+.1f} σ from exact)"
+            )
+        else:
+            sentences.append(
+                f"{gas}, {row['coefficient']} at δ′ = {row['delta_prime']:.4f} "
+                f"(t = {row['t_start']:g}–{row['t_end']:g} τc(0)): {measured}; Table I "
+                f"{row['table_I']:.4f} ({row['z']:+.1f} σ); first Sonine without the δ′ expansion "
+                f"{row['first_sonine']:.4f} ({row['first_sonine_z']:+.1f} σ), so Table I's δ′ truncation is "
+                f"{row['delta_truncation']:+.4f}"
+            )
+    columns = ["method", "gas", "coefficient", "t_start", "t_end", "delta_prime", "measured", "measured_err"]
+    columns += ["table_I", "z", "first_sonine", "first_sonine_z", "delta_truncation"]
+    return {
+        "figure": _figure(figure),
+        "sentences": sentences,
+        "dem": [_dem_sentence(row, dem) for _, row in dem.iterrows() if row["amplitude"] == dem["amplitude"].max()],
+        "limits": table(limits[[*columns, "chi2_per_dof"]], 4),
+        "table": table(coefficients, 4),
+    }
+
+
+def _dem_sentence(row, dem):
+    """One LIGGGHTS row at the main amplitude: against the DSMC at its k lambda, Table I, and its U/2 run."""
+    half = dem[
+        (dem["gas"] == row["gas"]) & (dem["k_lambda"] == row["k_lambda"]) & (dem["amplitude"] < row["amplitude"])
+    ]
+    half = half[half["t_start"] == row["t_start"]]
+    text = (
+        f"{row['gas']} at φ = {row['packing_fraction']:g}, kλ = {row['k_lambda']:g}, δ′ = {row['delta_prime']:.4f} "
+        f"(t = {row['t_start']:g}–{row['t_end']:g} τc(0), {row['seeds']:.0f} seeds): η/(E η0) = "
+        f"{row['measured']:.4f} ± {row['measured_err']:.4f} with Enskog's E = {row['enskog_factor']:.4f} "
+        f"(restitution {row['restitution']:.4f}); "
+    )
+    if np.isfinite(row["dsmc_same_k"]):
+        text += (
+            f"the DSMC at the same kλ {row['dsmc_same_k']:.4f} ± {row['dsmc_same_k_err']:.4f}, so beyond "
+            f"Boltzmann–Enskog {row['dem_minus_dsmc']:+.4f} ({row['dem_minus_dsmc_z']:+.1f} σ); "
+        )
+    text += f"Table I (k → 0) {row['table_I']:.4f}"
+    for _, other in half.iterrows():
+        text += f"; at U/2: {other['measured']:.4f} ± {other['measured_err']:.4f}"
+    return text
+
+
+def _provenance(runs, adaptive):
+    totals = runs[["liggghts_s", "job_s"]].sum()
+    fixed = runs["steps_fixed_dt"].sum()
+    return {
+        "runs": len(runs),
+        "liggghts_s": f"{totals['liggghts_s']:.1f}",
+        "job_s": f"{totals['job_s']:.1f}",
+        "overhead_s": f"{totals['job_s'] - totals['liggghts_s']:.1f}",
+        "overhead_pct": f"{100 * (totals['job_s'] / totals['liggghts_s'] - 1):.0f}",
+        "adaptive": adaptive,
+        "steps": f"{runs['steps'].sum():.4g}",
+        "fixed": f"{fixed:.4g}",
+        "saved_pct": f"{100 * (1 - runs['steps'].sum() / fixed):.1f}",
+        "table": table(runs),
+    }
+
+
+def build_report(
+    *,
+    config,
+    warnings,
+    cases,
+    comparison,
+    case_figures,
+    summary_figure,
+    restitution,
+    restitution_png,
+    timestep,
+    runs,
+    liggghts,
+    commit,
+    attribution,
+    beyond,
+    controls,
+    claims,
+    contact_energy,
+    control_sweeps=None,
+    extrapolation=None,
+    extrapolation_figures=None,
+    transport=None,
+    transport_figure=None,
+    tolerance=RESTITUTION_TOLERANCE,
+):
+    """HTML text of the report (workflow/templates/report.html.j2).
+
+    ``cases``: :func:`case_table`; ``case_figures``: {case: [(png path, caption), ...]}; ``runs``:
+    :func:`run_statistics`; ``attribution``, ``beyond``, ``claims``, ``comparison``: the pipeline's CSVs;
+    ``controls``: {control case: (ensemble, theory)}; ``contact_energy``: :func:`contact_energy_table`;
+    ``transport``: results/transport/coefficients.csv and ``transport_figure`` its figure, if the study ran.
+    """
+    names = cases["case"].tolist()
+    deltas = dict(zip(names, cases["delta"], strict=True))
+    max_err = float(restitution["rel_err"].abs().max())
+    two_d = timestep[timestep["dimension"] == 2]
+    extrapolation_context = _extrapolation_context(extrapolation, extrapolation_figures or {})
+    control = _control_context(comparison, control_sweeps or {})
+    transport_context = _transport_context(transport, transport_figure)
+    optional = {"control": control, "limit": extrapolation_context, "transport": transport_context}
+    toc = [(k, v) for k, v in _TOC.items() if optional.get(k, True)]
+    context = {
+        "toc": toc,
+        "generated": f"{datetime.now(UTC):%Y-%m-%d %H:%M UTC}",
+        "commit": commit,
+        "liggghts": liggghts,
+        "warnings": [*warnings, *homogeneity_warnings(cases)],
+        "summary": summary_table(names, attribution, beyond, controls),
+        "summary_figure": _figure(summary_figure),
+        "case_figures": [
+            {"name": case, "figures": [_figure(path, caption) for path, caption in figures]}
+            for case, figures in case_figures.items()
+        ],
+        "why": _why_context(attribution, deltas),
+        "beyond": _beyond_context(beyond, config),
+        "control": control,
+        "extrapolation": extrapolation_context,
+        "claims": table(claims, 3),
+        "contact_energy": _contact_energy_context(contact_energy),
+        "transport": transport_context,
+        "verdict": {
+            "early": config["comparison"]["early_window"],
+            "late": config["comparison"]["late_window_start"],
+            "t_z": f"{T_Z_LIMIT:g}",
+            "a2_z": f"{A2_Z_LIMIT:g}",
+            "limit_window": LIMIT_WINDOW,
+            "table": table(comparison, 3),
+        },
+        "cases": {
+            "shear3": f"{limits(3)[0]:.2f}",
+            "density3": f"{limits(3)[1]:.2f}",
+            "shear2": f"{limits(2)[0]:.2f}",
+            "density2": f"{limits(2)[1]:.2f}",
+            "false_alarm": f"{FALSE_ALARM:g}",
+            "table": table(cases),
+        },
+        "contact": {
+            "max_err": f"{max_err:.2e}",
+            "within": "within" if max_err <= tolerance else "ABOVE",
+            "tolerance": f"{tolerance:g}",
+            "two_d": f"{float(two_d['max_abs_rel_err'].max()):.2e}" if len(two_d) else None,
+            "figure": _figure(restitution_png),
+            "restitution": table(restitution, 6),
+            "timestep": table(timestep),
+        },
+        "coefficients": {
+            "three": table(theory_table(3)),
+            "two": table(theory_table(2)),
+            "errata": table(errata_table()),
+        },
+        "provenance": _provenance(runs, config["adaptive_time_step"]),
+        "config_yaml": yaml.safe_dump(config, sort_keys=False),
+    }
+    environment = Environment(loader=FileSystemLoader(TEMPLATES), autoescape=True, undefined=StrictUndefined)
+    return environment.get_template("report.html.j2").render(context)

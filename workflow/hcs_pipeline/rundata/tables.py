@@ -1,0 +1,112 @@
+"""The tables a rule made (timeseries.csv, ensemble.csv), read back verified: their stamp (provenance) and
+their content (columns, rows, finite values, the time axis)."""
+
+import numpy as np
+import pandas as pd
+
+from ..config.settings import case_settings, case_setup
+from .columns import DIAGNOSTIC_COLUMNS, RATIO_COLUMNS, err
+from .moments import MomentError
+from .provenance import origin, verify
+from .rebuilt_collisions import SUM_COLUMNS as COLLISION_SUMS
+
+
+def case_origin(config, case, seed=None):
+    """The origin (``provenance.origin``) of the case's files, or of one of its runs."""
+    return origin(case_settings(config, case), seed)
+
+
+def case_timeseries(path, config, case, seed):
+    """timeseries.csv of one run of ``case``, its stamp checked and its content verified; and its SHA-256."""
+    digest = verify(path, case_origin(config, case, seed))
+    return read_timeseries(path, case_setup(config, case)), digest
+
+
+def case_ensemble(path, config, case):
+    """ensemble.csv of ``case`` (a config entry or a case_settings dict), its stamp checked
+    (``provenance.verify``) and its content verified (``run_data.read_ensemble``)."""
+    verify(path, case_origin(config, case))
+    return read_ensemble(path, case_setup(config, case), len(case["seeds"]))
+
+
+SIGNALS = ("shear_signal", "density_signal")
+
+_CONTACT_COLUMNS = ("contact_fraction", "contact_energy_fraction", "T_total_over_T0")
+
+_FLOW_COLUMNS = ("flow", "flow_transverse")
+
+#: The columns of timeseries.csv (collision sums and diagnostics: collisions.py, collision_statistics.py).
+TIMESERIES_COLUMNS = (
+    "t",
+    "t_over_tauc0",
+    "T_over_T0",
+    "a2",
+    "a3",
+    *_CONTACT_COLUMNS,
+    *SIGNALS,
+    *_FLOW_COLUMNS,
+    *COLLISION_SUMS,
+    *DIAGNOSTIC_COLUMNS,
+)
+
+QUANTITIES = ("T_over_T0", "a2", "a3", *_CONTACT_COLUMNS, *_FLOW_COLUMNS, *DIAGNOSTIC_COLUMNS)
+
+#: Ratios to molecular chaos are undefined for a sample without collisions (the first row, t = 0, has none).
+_UNDEFINED_WITHOUT_COLLISIONS = RATIO_COLUMNS
+
+_ENSEMBLE_COLUMNS = (
+    "t",
+    "t_over_tauc0",
+    *(c for q in QUANTITIES for c in (q, err(q))),
+    *(f"{q}_max" for q in SIGNALS),
+    "n_seeds",
+)
+
+
+def _read_table(path, columns, rows, allow_nan=()):
+    """A CSV the pipeline wrote: the columns, ``rows`` rows, finite values, times from 0 increasing."""
+    try:
+        df = pd.read_csv(path)
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as err:
+        raise MomentError(f"{path}: unreadable ({err}) (check: CSV)") from None
+    if list(df.columns) != list(columns):
+        raise MomentError(f"{path}, line 1: columns: expected {','.join(columns)}, got {','.join(df.columns)}")
+    if len(df) != rows:
+        raise MomentError(f"{path}, line {len(df) + 1}: number of samples: {len(df)} rows, expected {rows}")
+    for col in columns:
+        values = pd.to_numeric(df[col], errors="coerce").to_numpy(dtype=float)
+        bad = ~np.isfinite(values) if col not in allow_nan else np.isinf(values)
+        if bad.any():
+            raise MomentError(
+                f"{path}, line {int(np.argmax(bad)) + 2}: finite values: column {col} is "
+                f"{df[col].iloc[int(np.argmax(bad))]!r}"
+            )
+        df[col] = values
+    s = df["t_over_tauc0"].to_numpy()
+    if s[0] != 0 or np.any(np.diff(s) <= 0):
+        i = 0 if s[0] != 0 else int(np.argmax(np.diff(s) <= 0)) + 1
+        raise MomentError(f"{path}, line {i + 2}: time axis: t_over_tauc0 must start at 0 and increase")
+    return df
+
+
+def read_timeseries(path, setup):
+    """timeseries.csv of one run, verified (columns, steps/sample_every + 1 rows, finite, time axis)."""
+    return _read_table(
+        path, TIMESERIES_COLUMNS, setup.steps // setup.sample_every + 1, allow_nan=_UNDEFINED_WITHOUT_COLLISIONS
+    )
+
+
+def read_ensemble(path, setup, n_seeds):
+    """ensemble.csv of one case, verified like :func:`read_timeseries`, with ``n_seeds`` seeds."""
+    df = _read_table(
+        path,
+        _ENSEMBLE_COLUMNS,
+        setup.steps // setup.sample_every + 1,
+        allow_nan=[
+            *(err(q) for q in QUANTITIES if n_seeds == 1 or q in _UNDEFINED_WITHOUT_COLLISIONS),
+            *_UNDEFINED_WITHOUT_COLLISIONS,
+        ],
+    )
+    if not (df["n_seeds"] == n_seeds).all():
+        raise MomentError(f"{path}, line 2: seeds: n_seeds {df['n_seeds'].iloc[0]:g}, expected {n_seeds}")
+    return df
