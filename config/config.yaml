@@ -15,7 +15,7 @@ cases:
   - {name: constant09, restitution: constant, epsilon: 0.9, packing_fraction: 0.05, particles: 2000, seeds: [1, 2, 3, 4], t_max: 60}
   # quasi-2D: the same spheres confined to a plane (paper, Section VI); area fraction 0.03 and N = 600
   # keep the box within 75 % of the critical size (2000 at 0.1, 239 % of it, left the homogeneous state
-  # at 19 tau_c(0); tests/test_homogeneity.py keeps an unstable case)
+  # at 19 tau_c(0); tests/pipeline/rundata/test_homogeneity.py keeps an unstable case)
   - {name: delta01_2d, delta: 0.1, packing_fraction: 0.03, particles: 600, seeds: [1, 2, 3, 4], t_max: 60, dimension: 2}
 sampling_interval: 0.25     # tau_c(0)
 steps_per_collision: 50

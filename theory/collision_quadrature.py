@@ -34,7 +34,7 @@ exact.  The g integral carries :math:`\varepsilon(\delta' g^{1/5})`; with :math:
 integrand is smooth in u and a Gauss-Legendre rule on :math:`u \in [0, 1.6]` (g up to 10.5, where
 :math:`e^{-g^2/2} < 10^{-23}`) converges to machine precision.
 
-Checks (``tests/test_collision_quadrature.py``): :math:`\mu_2 = \sqrt{2\pi}(1-\varepsilon^2)(1+3a_2/16)`
+Checks (``tests/theory/test_collision_quadrature.py``): :math:`\mu_2 = \sqrt{2\pi}(1-\varepsilon^2)(1+3a_2/16)`
 for constant :math:`\varepsilon` (3D); the van Noije-Ernst adiabatic :math:`a_2`; the paper's
 expansion coefficients (the matrices of Eq. ``eq:A``) as the small-:math:`\delta'` limit of the
 series law; zero in the elastic limit at :math:`a_2 = a_3 = 0`.

@@ -23,7 +23,7 @@ h.  :math:`u_{max}` is the sum of the two largest speeds (a strict bound), renew
 pair found above it (``exceedances``) raises it.  The counters are part of the output.
 
 Finite N: the N-particle process tends to the Boltzmann equation as N grows, with O(1/N)
-corrections (``tests/test_dsmc.py`` shows the convergence in N and in h).
+corrections (``tests/theory/test_dsmc.py`` shows the convergence in N and in h).
 """
 
 from dataclasses import dataclass

@@ -22,7 +22,7 @@ into the coefficient sample by sample, :func:`conduction_fit` the density mode's
 
 The DSMC's own error from the cells is known (Alexander, Garcia & Alder, Phys. Fluids 10, 1540 (1998)):
 collisions between partners at different x add :math:`(16/45\pi)(\Delta x/\lambda)^2` to the viscosity of
-hard spheres.  The kernel counts this collisional transfer (``tests/test_dsmc_space.py`` checks it against
+hard spheres.  The kernel counts this collisional transfer (``tests/theory/test_dsmc_space.py`` checks it against
 the formula); the constitutive ratios use the kinetic fluxes, which do not contain it.
 """
 

@@ -1,5 +1,5 @@
 """Write docs/configuration.md from workflow/schemas/config.schema.yaml, so that the page cannot drift
-from the schema the pipeline validates against (tests/test_config_reference.py compares them).
+from the schema the pipeline validates against (tests/pipeline/config/test_config_reference.py compares them).
 
     python3 tools/config_reference.py
 """

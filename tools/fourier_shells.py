@@ -4,7 +4,7 @@ The shells are the wave vectors k = 2 pi n / L with |n|^2 = 1 .. 4 (hcs_pipeline
 lists them).  For each mode the include file sums v_a cos(k.x) and v_a sin(k.x) over the particles
 inside LIGGGHTS and, per shell, the squared moduli of the momentum amplitudes P_k = sum_i v_i exp(i k.x_i),
 in all and along k (longitudinal).  Run ``python3 tools/fourier_shells.py`` after changing SHELLS;
-tests/test_fourier_shells.py checks that the committed files are what this script writes.
+tests/pipeline/rundata/test_fourier_shells.py checks that the committed files are what this script writes.
 """
 
 import sys

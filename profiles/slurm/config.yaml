@@ -1,6 +1,6 @@
 # snakemake --executor slurm --workflow-profile profiles/slurm [--configfile config/full.yaml]
 # (needs snakemake-executor-plugin-slurm, pinned in pyproject.toml; tested on the one-node cluster of
-# tools/slurm/local-cluster.sh by tests/test_slurm.py). Every rule is a SLURM job.
+# tools/slurm/local-cluster.sh by tests/end_to_end/test_slurm.py). Every rule is a SLURM job.
 executor: slurm
 jobs: 100
 rerun-incomplete: true

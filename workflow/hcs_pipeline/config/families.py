@@ -1,9 +1,9 @@
 """The settings a family varies, one row each: everything the pipeline derives from an axis.
 
-A family (extrapolation.py) runs its base case again with one setting changed at a time.  Adding an axis
-means a row here, its values in the schema's ``family`` object (tests/test_extrapolation.py checks the two
-agree) and a test of its fit; the expansion, the fit, the attribution, the plots and the report read it
-from this table.
+A family (analysis.extrapolation) runs its base case again with one setting changed at a time.  Adding an
+axis means a row here, its values in the schema's ``family`` object (tests/pipeline/analysis/
+test_extrapolation.py checks the two agree) and a test of its fit; the expansion (:func:`expand_families`),
+the fit, the attribution, the plots and the report read it from this table.
 """
 
 from collections.abc import Callable

@@ -8,7 +8,7 @@
    function in a list: :data:`REFUSALS` (names, speeds, windows, the LIGGGHTS time-step guard), per case
    :data:`CASE_REFUSALS_BEFORE_SET_UP` and :data:`CASE_REFUSALS` (delta also when given as A, the box,
    step counts, output sizes, memory) and :data:`CASE_WARNINGS`, and the core-hours against the budget.
-   A new check is a function in the list it belongs to, and a case in tests/test_bad_config.py.
+   A new check is a function in the list it belongs to, and a case in tests/pipeline/config/test_bad_config.py.
 
 Every refusal is a :class:`ConfigError` naming the key and the value.  The cost model is in
 :mod:`.cost_model`; :mod:`.preflight` checks the machine just before the first job runs.

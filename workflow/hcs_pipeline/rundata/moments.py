@@ -27,7 +27,7 @@ MOMENTUM_TOLERANCE = 1e-8
 #: energy only falls, so the kinetic T can exceed T0 only by the integrator's energy error, which
 #: is O((dt/t_col)^2) per collision: 4e-4 of a collision's energy at n_dt = 50.
 TEMPERATURE_RISE_TOLERANCE = 1e-3
-#: The columns of moments.txt, as in.hcs prints them (its fix print title; tests/test_moments.py
+#: The columns of moments.txt, as in.hcs prints them (its fix print title; tests/pipeline/rundata/test_moments.py
 #: checks in.hcs against this tuple).
 MOMENT_COLUMNS = (
     "sample",

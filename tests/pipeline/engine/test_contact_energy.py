@@ -15,8 +15,8 @@ from hcs_pipeline.engine.initial_state import make_initial_state
 from hcs_pipeline.engine.liggghts import run_liggghts
 from hcs_pipeline.rundata.moments import read_moments
 
+from factories import valid_config
 from paths import IN_HCS
-from test_config import valid_config
 
 BINS = 100  # in.hcs
 

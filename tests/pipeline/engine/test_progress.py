@@ -8,7 +8,7 @@ import pytest
 from hcs_pipeline.config.settings import case_setup
 from hcs_pipeline.engine.progress import Progress
 
-from test_config import valid_config
+from factories import valid_config
 
 
 def test_progress_lines_are_rate_limited_and_say_what_is_left():

@@ -20,8 +20,8 @@ from hcs_pipeline.rundata.moments import MOMENT_COLUMNS, MomentError, read_momen
 from hcs_pipeline.rundata.tables import read_ensemble, read_timeseries
 from theory.laws import ExactLaw
 
+from factories import valid_config
 from paths import IN_HCS
-from test_config import valid_config
 
 
 @pytest.fixture

@@ -16,8 +16,8 @@ from hcs_pipeline.rundata.homogeneity import FALSE_ALARM, homogeneous_until, lim
 from hcs_pipeline.rundata.moments import read_moments
 from hcs_pipeline.rundata.tables import TIMESERIES_COLUMNS
 
+from factories import valid_config
 from paths import IN_HCS
-from test_config import valid_config
 
 
 def test_signals_of_a_homogeneous_gas_are_about_one_and_rarely_cross_the_limits():

@@ -91,7 +91,7 @@ def test_two_dimensional_initial_state(tmp_path):
     from hcs_pipeline.config.settings import case_setup
     from hcs_pipeline.engine.initial_state import make_initial_state
 
-    from test_config import valid_config
+    from factories import valid_config
 
     config = valid_config()
     case = {**config["cases"][0], "dimension": 2, "particles": 400, "packing_fraction": 0.1}

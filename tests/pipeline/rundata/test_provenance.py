@@ -20,7 +20,7 @@ from hcs_pipeline.rundata.provenance import (
 )
 from hcs_pipeline.rundata.tables import case_origin
 
-from test_config import valid_config
+from factories import valid_config
 
 
 def _run(folder, config, case, seed):

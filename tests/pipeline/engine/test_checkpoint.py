@@ -20,8 +20,8 @@ from hcs_pipeline.engine.initial_state import make_initial_state
 from hcs_pipeline.engine.interrupts import _stat, descendants
 from hcs_pipeline.rundata.moments import MOMENT_COLUMNS, MomentError, read_moments
 
+from factories import valid_config
 from paths import IN_HCS, ROOT
-from test_config import valid_config
 
 HEADER = " ".join(MOMENT_COLUMNS)
 SEGMENTS = 8

@@ -17,8 +17,8 @@ from hcs_pipeline.engine.liggghts import run_liggghts
 from hcs_pipeline.rundata.fourier_shells import SHELLS, excess_fraction, include_file, modes, shell_columns, shell_sums
 from hcs_pipeline.rundata.moments import MOMENT_COLUMNS
 
+from factories import valid_config
 from paths import IN_HCS, ROOT
-from test_config import valid_config
 
 
 @pytest.mark.parametrize("dim", [2, 3])

@@ -12,7 +12,7 @@ from hcs_pipeline.engine.initial_state import state_sums
 from hcs_pipeline.rundata.tables import TIMESERIES_COLUMNS
 from theory.sonine import sonine_coefficient
 
-from test_config import valid_config
+from factories import valid_config
 
 
 def _setup():

@@ -35,8 +35,8 @@ from theory import dsmc
 from theory.collision_quadrature import impact_statistics
 from theory.laws import ConstantLaw, ExactLaw
 
+from factories import valid_config
 from paths import IN_HCS
-from test_config import valid_config
 
 
 def _setup(**case):
@@ -228,6 +228,7 @@ def test_the_energy_balance_of_the_dsmc_closes(dim):
     assert np.abs(out["share_uncounted"]).max() < 1e-12
 
 
+@pytest.mark.slow
 def test_the_diagnostics_see_what_a_small_n_does():
     """The zero check at a DEM's N: a Boltzmann gas of 50 particles cools faster than the large-N gas (its
     partners' velocities are correlated by the zero total momentum), and its collision counts see it:

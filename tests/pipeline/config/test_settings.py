@@ -14,18 +14,10 @@ from hcs_pipeline.config.validation import SCHEMA, check_config
 from hcs_pipeline.rundata.moments import steps_per_sample
 from theory.laws import ConstantLaw, ExactLaw
 
+from factories import valid_config
 from paths import ROOT
 
 SCHEMA = str(SCHEMA)
-
-
-def valid_config():
-    config = {
-        "material": {"youngs_modulus": 1e9, "poisson_ratio": 0.3, "density": 2500.0, "diameter": 1e-3},
-        "cases": [{"name": "a", "delta": 0.1, "packing_fraction": 0.05, "particles": 300, "seeds": [1, 2], "t_max": 5}],
-    }
-    validate(config, SCHEMA)
-    return config
 
 
 def test_defaults_filled_in():

@@ -151,6 +151,7 @@ def _navier_stokes_limit(mode, k_lambda, seeds=5):
     return limit, limit_err, values, errors
 
 
+@pytest.mark.slow
 def test_a_shear_wave_gives_the_exact_boltzmann_viscosity_of_hard_spheres():
     # eta / eta0 from the kinetic stress over the velocity gradient at k lambda = 0.1 and 0.2, as the transport
     # study (8 seeds: 1.0074 +- 0.0059, 1.0108 +- 0.0050, 1.0089 +- 0.0046 at 0.1, 0.15, 0.2). One seed's
@@ -176,6 +177,7 @@ def test_each_mode_starts_with_its_first_sonine_flux(mode):
     assert abs(mean - 1.0) < 4 * err + 0.03, (mean, err)
 
 
+@pytest.mark.slow
 def test_a_heat_wave_gives_the_exact_boltzmann_conductivity_of_hard_spheres():
     # q_k / (k G_k) sample by sample from 5 tau_c on, at k lambda = 0.1 and 0.2, 1e6 particles, 5 seeds each,
     # extrapolated linearly in (k lambda)^2. With 8 seeds at k lambda 0.1, 0.15, 0.2: 1.0170 +- 0.0034,
@@ -241,6 +243,7 @@ def _viscosity_at_step(step, seeds):
     return np.mean(values), np.std(values, ddof=1) / np.sqrt(seeds)
 
 
+@pytest.mark.slow
 def test_the_viscosity_has_converged_in_the_time_step_at_the_studys_step():
     # The study's step is 0.1 tau_c(0). Measured with 8 seeds each (5e5 particles): 1.0022 +- 0.0063 at 0.05,
     # 0.9955 +- 0.0054 at 0.1, 1.0060 +- 0.0053 at 1/6, 1.0037 +- 0.0051 at 0.25; with 4 seeds 1.0298 +- 0.0035

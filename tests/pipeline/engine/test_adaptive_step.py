@@ -18,8 +18,8 @@ from hcs_pipeline.engine.hcs_run import run_hcs
 from hcs_pipeline.engine.initial_state import make_initial_state
 from hcs_pipeline.rundata.moments import read_moments, steps_per_sample
 
+from factories import valid_config
 from paths import IN_HCS
-from test_config import valid_config
 
 SEEDS = range(1, 9)
 

@@ -12,7 +12,7 @@ from hcs_pipeline.config.families import FAMILY_AXES, FIT_AXES, expand_families
 from hcs_pipeline.config.settings import ConfigError, case_setup
 from hcs_pipeline.config.validation import SCHEMA, validate_config
 
-from test_config import valid_config
+from factories import valid_config
 from tiny_run import TINY_COOLING, snakemake_run
 
 

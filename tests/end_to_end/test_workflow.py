@@ -23,8 +23,8 @@ from hcs_pipeline.engine.restitution_sweep import RESTITUTION_TOLERANCE
 from hcs_pipeline.rundata.moments import read_moments
 from theory.hcs import VARIANTS, hcs_reduced
 
+from factories import valid_config
 from paths import IN_HCS, ROOT
-from test_config import valid_config
 from tiny_run import TINY
 from tiny_run import snakemake_run as _snakemake
 
