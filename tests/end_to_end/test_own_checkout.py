@@ -66,7 +66,7 @@ def test_two_checkouts_run_their_own_code(tmp_path):
     a = _copy_checkout(tmp_path / "a")
     b = _copy_checkout(tmp_path / "b")
     # one constant in each layer: the Snakefile's process, a job script's package, a LIGGGHTS input
-    _edit(b / "workflow/hcs_pipeline/config/validation.py", "EPSILON_WARNING = 0.6", "EPSILON_WARNING = 0.99")
+    _edit(b / "workflow/hcs_pipeline/config/checks.py", "EPSILON_WARNING = 0.6", "EPSILON_WARNING = 0.99")
     _edit(b / "workflow/hcs_pipeline/engine/hcs_run.py", '"procs": procs', '"procs": procs + 100')
     _edit(
         b / "liggghts_inputs/in.hcs",

@@ -16,11 +16,12 @@ import yaml
 from snakemake.exceptions import WorkflowError
 
 from hcs_pipeline.config.box import MAX_PACKING_FRACTION
+from hcs_pipeline.config.checks import DELTA_MAX, NAME_PATTERN, min_steps_per_collision
 from hcs_pipeline.config.config_file import MAX_CONFIG_BYTES, check_config_file, duplicate_keys
 from hcs_pipeline.config.contact import MIN_STEPS_PER_COLLISION
 from hcs_pipeline.config.preflight import preflight
 from hcs_pipeline.config.settings import ConfigError
-from hcs_pipeline.config.validation import DELTA_MAX, NAME_PATTERN, SCHEMA, min_steps_per_collision, validate_config
+from hcs_pipeline.config.validation import SCHEMA, validate_config
 from theory.sonine import A2_RANGE
 
 from paths import ROOT

@@ -10,7 +10,7 @@ from snakemake.utils import update_config, validate
 from hcs_pipeline.config.cost_model import DSMC_COLLISIONS_PER_CORE_SECOND, PARTICLE_STEPS_PER_CORE_SECOND
 from hcs_pipeline.config.restitution import VISCOELASTIC, Restitution
 from hcs_pipeline.config.settings import CASE_KEYS, RUN_KEYS, ConfigError, case_settings, case_setup, run_settings
-from hcs_pipeline.config.validation import SCHEMA, check_config
+from hcs_pipeline.config.validation import SCHEMA, validate_config
 from hcs_pipeline.rundata.moments import steps_per_sample
 from theory.laws import ConstantLaw, ExactLaw
 
@@ -26,7 +26,7 @@ def test_defaults_filled_in():
     assert config["comparison"] == {"early_window": 5.0, "late_window_start": 20.0}
     assert config["binary_collisions"]["timestep_study"] == [25, 50, 100]
     assert config["cases"][0]["a2_initial"] == 0.0
-    assert check_config(config) == []
+    assert validate_config(config) == []
 
 
 @pytest.mark.parametrize("shipped", sorted(p.name for p in (ROOT / "config").glob("*.yaml")))
@@ -35,7 +35,7 @@ def test_shipped_configs_are_valid(shipped):
     config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
     update_config(config, yaml.safe_load((ROOT / "config" / shipped).read_text()))
     validate(config, SCHEMA)
-    check_config(config)
+    validate_config(config)
 
 
 def _schema_error(mutate):
@@ -73,27 +73,27 @@ def test_duplicate_case_names():
     config = valid_config()
     config["cases"].append(copy.deepcopy(config["cases"][0]))
     with pytest.raises(ConfigError, match="cases: duplicate name 'a'"):
-        check_config(config)
+        validate_config(config)
 
 
 def test_box_too_small_names_case_and_values():
     config = valid_config()
     config["cases"][0]["particles"] = 2
     with pytest.raises(ConfigError, match=r"cases\[0\] \(a\): particles = 2 at packing_fraction = 0.05"):
-        check_config(config)
+        validate_config(config)
 
 
 def test_binary_speed_range():
     config = valid_config()
     config["binary_collisions"]["speed_min"] = 10.0
     with pytest.raises(ConfigError, match="speed_min"):
-        check_config(config)
+        validate_config(config)
 
 
 def test_warnings_for_doubtful_cases():
     config = valid_config()
     config["cases"][0].update(delta=0.45, seeds=[3])
-    warnings = check_config(config)
+    warnings = validate_config(config)
     assert any("initial restitution coefficient" in w and "< 0.6" in w for w in warnings)
     assert any("one seed gives no error bars" in w for w in warnings)
 
@@ -101,7 +101,7 @@ def test_warnings_for_doubtful_cases():
 def test_the_budget_warning_says_which_speeds_it_assumed():
     config = valid_config()
     config["budget"]["core_hours"] = 1e-4
-    (warning,) = [w for w in check_config(config) if "core-hours" in w]
+    (warning,) = [w for w in validate_config(config) if "core-hours" in w]
     assert "more than budget.core_hours = 0.0001" in warning
     liggghts, dsmc = PARTICLE_STEPS_PER_CORE_SECOND, DSMC_COLLISIONS_PER_CORE_SECOND
     assert f"LIGGGHTS at {liggghts:.2g} particle-steps and the DSMC at {dsmc:.2g} collisions per core-second" in warning
