@@ -38,6 +38,8 @@ which for d = 3 are Eqs. ``dTdt`` and ``eqa2``.  They are the n = 2 member of th
 :math:`B(0)\tau_c(0) = \sqrt{2\pi}/\Omega_d`.
 """
 
+from collections.abc import Callable
+from dataclasses import dataclass
 from math import gamma, pi, sqrt
 
 import numpy as np
@@ -72,12 +74,9 @@ __all__ = [
     "CONSTANT_VARIANTS",
     "applicable_variants",
     "VARIANTS",
+    "REGISTRY",
+    "Variant",
 ]
-
-VARIANTS = ("numerical", "adiabatic", "linear", "sonine_exact", "sonine_series", "sonine3_exact")
-
-#: Quadrature variants: (restitution law, number of Sonine coefficients a2[, a3]).
-_QUADRATURE = {"sonine_exact": ("exact", 1), "sonine_series": ("series", 1), "sonine3_exact": ("exact", 2)}
 
 
 def carnahan_starling(phi):
@@ -305,13 +304,17 @@ def _numerical(delta, s, a2_0, dim):
     return theta, a[0]
 
 
-def _quadrature(variant, delta, s, a2_0, a3_0, dim):
-    law_name, n_a = _QUADRATURE[variant]
-    table = MomentTable(
-        restitution_law(law_name), float(delta_prime_reduced(delta)), orders=(2, 4, 6)[: n_a + 1], dim=dim
-    )
-    a_init = [a2_0, a3_0][:n_a]
-    return _moment_ode(delta, s, a_init, dim, lambda dp, a: table.moments(dp, *a))
+def _quadrature(law_name, n_a):
+    """The moment equations with quadrature moments of ``law_name``, with a2 (n_a = 1) or a2 and a3 (2)."""
+
+    def solve(delta, s, a2_0, a3_0, dim):
+        table = MomentTable(
+            restitution_law(law_name), float(delta_prime_reduced(delta)), orders=(2, 4, 6)[: n_a + 1], dim=dim
+        )
+        theta, a = _moment_ode(delta, s, [a2_0, a3_0][:n_a], dim, lambda dp, a: table.moments(dp, *a))
+        return {"T_over_T0": theta, "a2": a[0], **({"a3": a[1]} if n_a > 1 else {})}
+
+    return solve
 
 
 def _adiabatic(delta, s, dim):
@@ -361,25 +364,15 @@ def hcs_reduced(delta, t_over_tauc0, variant="numerical", a2_0=0.0, dim=3, a3_0=
         raise ValueError(f"t_over_tauc0 must be increasing and >= 0, got {t_over_tauc0!r}")
     grid = s if s[0] == 0 else np.concatenate([[0.0], s])
     keep = slice(grid.size - s.size, None)
-    if variant in _QUADRATURE:
-        theta, a = _quadrature(variant, delta, grid, a2_0, finite("a3_0", a3_0), dim)
-        out = {"t_over_tauc0": s, "T_over_T0": theta[keep], "a2": a[0][keep]}
-        if len(a) > 1:
-            out["a3"] = a[1][keep]
-        return pd.DataFrame(out)
-    if variant == "numerical":
-        theta, a2 = _numerical(delta, grid, a2_0, dim)
-    elif variant == "adiabatic":
-        theta, a2 = _adiabatic(delta, grid, dim)
-    elif variant == "linear":
-        if dim != 3:
-            raise ValueError("variant 'linear' exists in 3D only (Eqs. T(t)del1-eq:defwt), got dim=2")
-        if delta == 0:
-            raise ValueError("variant 'linear' needs delta > 0, got 0")
-        theta, a2 = _linear(delta, grid, a2_0)
-    else:
+    spec = REGISTRY.get(variant)
+    if spec is None or spec.restitution != "viscoelastic":
         raise ValueError(f"variant must be one of {VARIANTS}, got {variant!r}")
-    return pd.DataFrame({"t_over_tauc0": s, "T_over_T0": theta[keep], "a2": a2[keep]})
+    if dim not in spec.dims:
+        raise ValueError(f"variant {variant!r} exists in {'D, '.join(map(str, spec.dims))}D only, got dim={dim}")
+    if spec.needs_dissipation and delta == 0:
+        raise ValueError(f"variant {variant!r} needs delta > 0, got 0")
+    solved = spec.solve(delta, grid, a2_0, finite("a3_0", a3_0), dim)
+    return pd.DataFrame({"t_over_tauc0": s, **{q: values[keep] for q, values in solved.items()}})
 
 
 def homogeneous_cooling(material, n, T0, t, variant="numerical", a2_0=0.0, g2=None, dim=3):
@@ -418,8 +411,8 @@ def homogeneous_cooling(material, n, T0, t, variant="numerical", a2_0=0.0, g2=No
 
 
 def applicable_variants(delta, dim=3):
-    """The variants defined for ``delta`` and ``dim`` ('linear' needs delta > 0 and d = 3)."""
-    return tuple(v for v in VARIANTS if v != "linear" or (dim == 3 and delta > 0))
+    """The variants defined for ``delta`` and ``dim`` (each variant's ``dims`` and ``needs_dissipation``)."""
+    return tuple(v for v in VARIANTS if dim in REGISTRY[v].dims and (delta > 0 or not REGISTRY[v].needs_dissipation))
 
 
 def hcs_variants(delta, t_over_tauc0, a2_0=0.0, dim=3, a3_0=0.0):
@@ -439,11 +432,6 @@ def hcs_variants(delta, t_over_tauc0, a2_0=0.0, dim=3, a3_0=0.0):
             if quantity in df:
                 columns[f"{quantity}_{variant}"] = df[quantity].to_numpy()
     return pd.DataFrame(columns)
-
-
-#: Variants of a gas with constant restitution (the control experiment): Haff's law with the first-Sonine
-#: a2, and the moment equations with quadrature moments of the constant law.
-CONSTANT_VARIANTS = ("haff", "sonine_constant")
 
 
 def van_noije_ernst_a2(epsilon, dim=3):
@@ -501,3 +489,64 @@ def constant_restitution_variants(epsilon, t_over_tauc0, a2_0=0.0, dim=3):
             "a2_sonine_constant": a[0][keep],
         }
     )
+
+
+@dataclass(frozen=True)
+class Variant:
+    """A theory of the homogeneous cooling state: its solver, where it is defined, and how figures draw it.
+
+    ``solve(delta, s, a2_0, a3_0, dim)``: {"T_over_T0", "a2"[, "a3"]: arrays on the grid s (from 0)} for a
+    viscoelastic variant; a constant-restitution variant is solved with its partners by
+    :func:`constant_restitution_variants`.  ``style``: the (matplotlib colour, line style) of its curves;
+    ``evolution_figure``: drawn in the time-evolution figure (the others are in the attribution figure)."""
+
+    label: str
+    style: tuple[str, str]
+    solve: Callable | None = None
+    dims: tuple[int, ...] = (2, 3)
+    needs_dissipation: bool = False
+    restitution: str = "viscoelastic"
+    evolution_figure: bool = False
+
+    def __post_init__(self):
+        if not (isinstance(self.style, tuple) and len(self.style) == 2 and all(self.style)):
+            raise ValueError(f"a variant needs a figure style (colour, line style), got {self.style!r}")
+        if self.restitution == "viscoelastic" and self.solve is None:
+            raise ValueError(f"the viscoelastic variant {self.label!r} needs a solver")
+
+
+def _pair(solver):
+    def solve(delta, s, a2_0, a3_0, dim):
+        theta, a2 = solver(delta, s, a2_0, dim)
+        return {"T_over_T0": theta, "a2": a2}
+
+    return solve
+
+
+#: Every theory variant, the one place a variant is added (tests/theory/test_hcs.py checks each is solved,
+#: styled and listed).  The paper's three descriptions, the moment equations with quadrature moments, and
+#: the constant-restitution gas of the control (Haff's law with the first-Sonine a2; the moment equations
+#: with the constant law's quadrature moments).
+REGISTRY = {
+    "numerical": Variant("ODE (numerical)", ("k", "-"), _pair(_numerical), evolution_figure=True),
+    "adiabatic": Variant(
+        "adiabatic", ("C0", "--"), _pair(lambda delta, s, a2_0, dim: _adiabatic(delta, s, dim)), evolution_figure=True
+    ),
+    "linear": Variant(
+        "linear theory",
+        ("C3", "-."),
+        _pair(lambda delta, s, a2_0, dim: _linear(delta, s, a2_0)),
+        dims=(3,),  # Eqs. T(t)del1-eq:defwt
+        needs_dissipation=True,
+        evolution_figure=True,
+    ),
+    "sonine_exact": Variant("moments by quadrature, exact eps", ("C2", "-"), _quadrature("exact", 1)),
+    "sonine_series": Variant("moments by quadrature, series eps", ("C1", "--"), _quadrature("series", 1)),
+    "sonine3_exact": Variant("quadrature with a2, a3, exact eps", ("C4", ":"), _quadrature("exact", 2)),
+    "haff": Variant("Haff's law, van Noije-Ernst a2", ("C0", "--"), restitution="constant", evolution_figure=True),
+    "sonine_constant": Variant(
+        "moments by quadrature, constant eps", ("k", "-"), restitution="constant", evolution_figure=True
+    ),
+}
+VARIANTS = tuple(name for name, v in REGISTRY.items() if v.restitution == "viscoelastic")
+CONSTANT_VARIANTS = tuple(name for name, v in REGISTRY.items() if v.restitution == "constant")

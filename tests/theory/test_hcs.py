@@ -9,10 +9,16 @@ from scipy.integrate import solve_ivp
 from theory import Material, hcs_reduced, homogeneous_cooling, tau0, temperature_from_thermal_speed
 from theory.coefficients import A21, A22, OMEGA0, Q0
 from theory.hcs import (
+    CONSTANT_VARIANTS,
+    REGISTRY,
+    VARIANTS,
     T_da2_dT,
     T_dzeta_dT,
+    Variant,
     a2_adiabatic,
+    applicable_variants,
     carnahan_starling,
+    constant_restitution_variants,
     contact_value,
     cooling_rate,
     henderson,
@@ -183,3 +189,27 @@ def test_two_dimensional_ode_relaxes_to_two_dimensional_adiabatic_a2():
     late = s >= 50
     assert np.all(gap[late] < 0.1) and np.all(np.diff(gap[late]) < 0)
     assert gap[-1] < 0.6 * gap[np.searchsorted(s, 50)]
+
+
+def test_every_registered_variant_is_solved_where_it_is_defined_and_drawn():
+    s = [0.0, 1.0, 5.0]
+    for name in VARIANTS:
+        spec = REGISTRY[name]
+        for dim in spec.dims:
+            df = hcs_reduced(0.1, s, name, dim=dim)
+            assert {"T_over_T0", "a2"} <= set(df.columns) and df["T_over_T0"].iloc[-1] < 1, (name, dim)
+        assert name in applicable_variants(0.1, spec.dims[0])
+    constant = constant_restitution_variants(0.9, s)
+    assert {c.removeprefix("T_over_T0_") for c in constant.columns if c.startswith("T_over_T0_")} == set(
+        CONSTANT_VARIANTS
+    )
+    assert set(REGISTRY) == {*VARIANTS, *CONSTANT_VARIANTS}
+
+
+def test_a_variant_registered_without_a_figure_style_or_a_solver_is_refused():
+    solve = REGISTRY["numerical"].solve
+    for style in (None, ("C0",), ("", "-")):
+        with pytest.raises(ValueError, match="figure style"):
+            Variant("no style", style, solve)
+    with pytest.raises(ValueError, match="needs a solver"):
+        Variant("no solver", ("C0", "-"))

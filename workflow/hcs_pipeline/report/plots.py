@@ -6,23 +6,19 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from theory.hcs import REGISTRY  # noqa: E402
+
 from ..config.families import axis_of  # noqa: E402
 from ..rundata.columns import column, err
 
 __all__ = ["plot_case", "plot_restitution", "plot_attribution", "plot_collisions", "plot_summary"]
 
-_STYLE = {
-    "numerical": dict(color="k", ls="-", label="ODE (numerical)"),
-    "adiabatic": dict(color="C0", ls="--", label="adiabatic"),
-    "linear": dict(color="C3", ls="-.", label="linear theory"),
-    "sonine_exact": dict(color="C2", ls="-", label="moments by quadrature, exact eps"),
-    "sonine_series": dict(color="C1", ls="--", label="moments by quadrature, series eps"),
-    "sonine3_exact": dict(color="C4", ls=":", label="quadrature with a2, a3, exact eps"),
-    "haff": dict(color="C0", ls="--", label="Haff's law, van Noije-Ernst a2"),
-    "sonine_constant": dict(color="k", ls="-", label="moments by quadrature, constant eps"),
-}
-#: The curves of the time-evolution figure (the quadrature variants are in the attribution figure).
-_EVOLUTION = ("numerical", "adiabatic", "linear", "haff", "sonine_constant")
+
+def _style(variant):
+    """The keyword arguments of a theory variant's curves, from its row of theory.hcs.REGISTRY."""
+    spec = REGISTRY[variant]
+    colour, line = spec.style
+    return dict(color=colour, ls=line, label=spec.label)
 
 
 def plot_case(ensemble, theory, title, short_window, path):
@@ -45,8 +41,9 @@ def plot_case(ensemble, theory, title, short_window, path):
             )
             ts = theory["t_over_tauc0"]
             tsel = (ts >= lo) & (ts <= hi)
-            for variant, style in _STYLE.items():
-                if column(q, variant) in theory and variant in _EVOLUTION:
+            for variant in REGISTRY:
+                if column(q, variant) in theory and REGISTRY[variant].evolution_figure:
+                    style = _style(variant)
                     ax.plot(ts[tsel], theory[column(q, variant)][tsel], lw=1.4, **style)
             ax.set_xlabel("t / tau_c(0)")
             ax.set_ylabel(ylabel)
@@ -104,7 +101,8 @@ def plot_attribution(ensemble, theory, dsmc_exact, dsmc_series, title, path):
         axes[0].plot(df["t_over_tauc0"], df["T_over_T0"] / r, **style)
         for q, ax in zip(("a2", "a3"), axes[1:], strict=True):
             ax.plot(df["t_over_tauc0"], df[q], **style)
-    for variant, style in _STYLE.items():
+    for variant in REGISTRY:
+        style = _style(variant)
         if column("T_over_T0", variant) in theory:
             axes[0].plot(ts, theory[column("T_over_T0", variant)] / ref_theory, lw=1.3, **style)
             axes[1].plot(ts, theory[column("a2", variant)], lw=1.3, **style)
