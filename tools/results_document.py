@@ -27,7 +27,7 @@ sys.path[:0] = [str(ROOT), str(ROOT / "workflow")]
 
 from hcs_pipeline.analysis.beyond import SHARES  # noqa: E402
 from hcs_pipeline.config.validation import validate_config  # noqa: E402
-from hcs_pipeline.report.builder import _beyond_context, summary_table, table  # noqa: E402
+from hcs_pipeline.report.builder import beyond_section, summary_table, table  # noqa: E402
 from hcs_pipeline.rundata.columns import column  # noqa: E402
 
 _ELAPSED = re.compile(r"Elapsed time: (\d+):(\d\d):(\d\d)")
@@ -135,20 +135,14 @@ def _transport_lines(coefficients):
 
 def _cooling_lines(hcs, checked):
     cases = checked["cases"]
-    names = [c["name"] for c in cases]
     attribution, beyond = pd.read_csv(hcs / "attribution.csv"), pd.read_csv(hcs / "beyond.csv")
-    controls = {
-        c["name"]: (pd.read_csv(hcs / c["name"] / "ensemble.csv"), pd.read_csv(hcs / c["name"] / "theory.csv"))
-        for c in cases
-        if c.get("restitution") == "constant"
-    }
     lines = [
         "### The answer",
         "",
         "Per case at its last time, in % of the theory's T (the paper's ODE, or Haff's law for a control); "
         "DEM errors are standard errors over the seeds.",
         "",
-        _markdown(summary_table(names, attribution, beyond, controls)),
+        _markdown(summary_table(pd.read_csv(hcs / "summary.csv"))),
         "",
     ]
     if len(attribution):
@@ -163,7 +157,7 @@ def _cooling_lines(hcs, checked):
             _markdown(table(shown.rename(columns=lambda c: c.replace("T_over_T0_", "")))),
             "",
         ]
-    context = _beyond_context(beyond, checked)
+    context = beyond_section(beyond, pd.read_csv(hcs / "beyond_limits.csv"))
     lines += [
         "### (iv) DEM - Boltzmann, by measured share [% of the Boltzmann T]",
         "",

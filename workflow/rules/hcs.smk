@@ -133,7 +133,8 @@ rule analyze_beyond_boltzmann:
             )
         ),
     output:
-        report("results/hcs/beyond.csv", caption="../report/beyond.rst", category="Comparison"),
+        beyond=report("results/hcs/beyond.csv", caption="../report/beyond.rst", category="Comparison"),
+        limits="results/hcs/beyond_limits.csv",
     params:
         settings=settings_by_case(CASES),
     conda:
@@ -142,6 +143,24 @@ rule analyze_beyond_boltzmann:
         "logs/analyze_beyond_boltzmann/beyond.log",
     script:
         "../scripts/analyze_beyond_boltzmann.py"
+
+
+rule summarize_cases:
+    input:
+        unpack(by_case(CONTROL_CASES, ensemble="results/hcs/{case}/ensemble.csv", theory="results/hcs/{case}/theory.csv")),
+        attribution="results/hcs/attribution.csv",
+        beyond="results/hcs/beyond.csv",
+    output:
+        "results/hcs/summary.csv",
+    params:
+        settings=settings_by_case(CASES),
+        controls=CONTROL_CASES,
+    conda:
+        "../envs/pipeline.yaml"
+    log:
+        "logs/summarize_cases/summary.log",
+    script:
+        "../scripts/summarize_cases.py"
 
 
 rule plot_collisions:

@@ -39,6 +39,8 @@ rule render_report:
         comparison="results/hcs/comparison.csv",
         attribution="results/hcs/attribution.csv",
         beyond="results/hcs/beyond.csv",
+        beyond_limits="results/hcs/beyond_limits.csv",
+        summary="results/hcs/summary.csv",
         summary_figure="results/report/summary.png",
         templates=[str(ROOT / "workflow/templates" / name) for name in ("report.html.j2", "macros.html.j2")],
         claims="results/hcs/claims.csv",

@@ -1,11 +1,12 @@
-"""Rule analyze_beyond_boltzmann: part (iv) of every case split into its measured shares (beyond.csv)."""
+"""Rule analyze_beyond_boltzmann: part (iv) of every case split into its measured shares (beyond.csv), and
+their hard-sphere, dilute limits over the cases that differ only in packing fraction and stiffness."""
 
 import sys
 
 import pandas as pd
 
 from hcs_pipeline.analysis.attribution import attribution_times
-from hcs_pipeline.analysis.beyond import beyond_boltzmann
+from hcs_pipeline.analysis.beyond import beyond_boltzmann, beyond_limits
 from hcs_pipeline.config.settings import case_input
 from hcs_pipeline.rundata.tables import case_ensemble
 
@@ -22,4 +23,6 @@ for name, settings in snakemake.params.settings.items():
             attribution_times(settings["case"]["t_max"]),
         )
     )
-pd.concat(tables, ignore_index=True).to_csv(snakemake.output[0], index=False)
+beyond = pd.concat(tables, ignore_index=True)
+beyond.to_csv(snakemake.output.beyond, index=False)
+beyond_limits(beyond, snakemake.params.settings).to_csv(snakemake.output.limits, index=False)

@@ -29,6 +29,7 @@ whatever the diagnostics do not see.  Its standard error is that of the two rebu
 import numpy as np
 import pandas as pd
 
+from ..config.settings import setup_of
 from ..rundata.columns import DSMC_SHARE_COLUMNS, err
 
 __all__ = ["SHARES", "beyond_boltzmann", "hard_sphere_dilute_limit", "softness", "LIMIT_AXES"]
@@ -131,3 +132,45 @@ def hard_sphere_dilute_limit(table, axes, column):
     for k, name in enumerate(fitted, start=1):
         out[name], out[err(name)] = float(coef[k]), float(np.sqrt(cov[k, k]))
     return out
+
+
+#: The keys of a case that its limit fit varies; cases equal in every other key are fitted together.
+_VARIED_BY_THE_LIMIT = ("name", "packing_fraction", "youngs_modulus")
+#: The columns of results/hcs/beyond_limits.csv: per group of cases and quantity, the intercept and the slopes.
+LIMIT_COLUMNS = ("cases", "quantity", "limit", "limit_err", *(c for a in LIMIT_AXES for c in (a, err(a))))
+
+
+def beyond_limits(beyond, settings_by_case):
+    """The hard-sphere, dilute limit of (iv), each share and the remainder at each case's last time
+    (results/hcs/beyond_limits.csv, :data:`LIMIT_COLUMNS`): fitted over each group of cases that differ only
+    in packing fraction and stiffness (``settings_by_case``: {case: config.settings.case_settings}), where a
+    group varies at least one axis and leaves a degree of freedom for the scatter.  A slope the group does
+    not vary is NaN."""
+    last = beyond.groupby("case", sort=False).tail(1).set_index("case")
+    setups = {name: setup_of(settings) for name, settings in settings_by_case.items()}
+    groups = {}
+    for name, settings in settings_by_case.items():
+        rest = {k: v for k, v in settings["case"].items() if k not in _VARIED_BY_THE_LIMIT}
+        groups.setdefault(repr(sorted(rest.items())), []).append(name)
+    rows = []
+    for cases in groups.values():
+        axes = {
+            a: [setups[c].packing_fraction if a == "packing_fraction" else softness(setups[c]) for c in cases]
+            for a in LIMIT_AXES
+        }
+        fitted = [a for a in LIMIT_AXES if len(set(axes[a])) > 1]
+        if not fitted or len(cases) <= len(fitted) + 1 or not set(cases) <= set(last.index):
+            continue  # nothing varied, or no degree of freedom left to estimate the scatter
+        for quantity in ("beyond", *SHARES, "remainder"):
+            fit = hard_sphere_dilute_limit(last.loc[cases], axes, quantity)
+            slopes = {c: fit.get(c, np.nan) for a in LIMIT_AXES for c in (a, err(a))}
+            rows.append(
+                {
+                    "cases": ", ".join(cases),
+                    "quantity": quantity,
+                    "limit": fit["limit"],
+                    "limit_err": fit["limit_err"],
+                    **slopes,
+                }
+            )
+    return pd.DataFrame(rows, columns=list(LIMIT_COLUMNS))

@@ -23,7 +23,7 @@ from theory.coefficients import table as coefficient_table
 from theory.printed import compare_with_print
 
 from ..analysis.attribution import FAMILY_PARTS, PARTS, attribution_times, summary_sentence
-from ..analysis.beyond import LIMIT_AXES, SHARES, hard_sphere_dilute_limit, softness
+from ..analysis.beyond import SHARES
 from ..analysis.compare import A2_Z_LIMIT, LIMIT_WINDOW, T_Z_LIMIT
 from ..config.settings import case_setup
 from ..engine.restitution_sweep import RESTITUTION_TOLERANCE
@@ -37,28 +37,31 @@ __all__ = [
     "run_statistics",
     "case_table",
     "contact_energy_table",
+    "homogeneity_warnings",
     "theory_table",
     "errata_table",
     "table",
+    "embedded_figure",
     "summary_table",
-    "build_report",
+    "beyond_section",
+    "why_section",
+    "extrapolation_section",
+    "control_section",
+    "contact_energy_section",
+    "transport_section",
+    "provenance_section",
+    "verdict_section",
+    "cases_section",
+    "contact_section",
+    "coefficients_section",
+    "case_figures_section",
+    "config_section",
+    "render",
     "TEMPLATES",
 ]
 
 #: The report's Jinja2 templates.
 TEMPLATES = Path(__file__).resolve().parents[2] / "templates"
-_TOC = {
-    "answer": "The answer",
-    "figures": "Each case",
-    "why": "Why theory and simulation differ",
-    "beyond": "Beyond Boltzmann",
-    "control": "Control",
-    "limit": "Hard-sphere limit",
-    "claims": "The paper's claims",
-    "contacts": "Energy in contacts",
-    "transport": "Transport coefficients",
-    "details": "Details",
-}
 
 
 def liggghts_version(log_text):
@@ -223,7 +226,7 @@ def table(df, digits=4):
     }
 
 
-def _figure(path, caption=None):
+def embedded_figure(path, caption=None):
     data = base64.b64encode(Path(path).read_bytes()).decode()
     return {"data": data, "name": Path(path).name, "caption": caption}
 
@@ -242,16 +245,13 @@ _PART_NAMES = {
 
 
 def _largest_part(row):
-    """The part of (i)-(iv) with the largest |T share|, flagged when the agreement is a cancellation."""
-    largest = max(PARTS, key=lambda p: abs(row[column("T_over_T0", p)]))
-    values = [row[column("T_over_T0", p)] for p in PARTS]
-    cancel = abs(row["T_over_T0_total"]) < 0.5 * max(map(abs, values)) and min(values) < 0 < max(values)
-    return f"{_PART_NAMES[largest]} ({_points(row[f'T_over_T0_{largest}'])})" + ("; parts cancel" if cancel else "")
+    value = "" if np.isnan(row["largest_part_value"]) else f" ({_points(row['largest_part_value'])})"
+    return _PART_NAMES[row["largest_part"]] + value + ("; parts cancel" if row["parts_cancel"] else "")
 
 
 def _largest_share(row):
-    largest = max([*SHARES, "remainder"], key=lambda s: abs(row[s]))
-    return f"{SHARES.get(largest, 'the remainder')} ({_points(row[largest], row[f'{largest}_err'])})"
+    name = SHARES.get(row["largest_share"], "the remainder")
+    return f"{name} ({_points(row['largest_share_value'], row['largest_share_err'])})"
 
 
 def _mark(value, err):
@@ -259,49 +259,33 @@ def _mark(value, err):
     return ("✓ agrees", "ok") if ok else ("✗ differs", "fail")
 
 
-def summary_table(names, attribution, beyond, controls):
-    """The first screen: one row per case at its last attribution time.  Viscoelastic cases from
-    attribution.csv (DEM and DSMC against the paper's ODE, the largest part); the controls from
-    ``controls`` = {case: (ensemble, theory)} against Haff's law; every case's (iv) and its largest
-    measured share from beyond.csv.  In % of the theory's T."""
-    rows = []
-    for case in names:
-        b = beyond[beyond["case"] == case].iloc[-1]
-        a = attribution[attribution["case"] == case]
-        if len(a):
-            r = a.iloc[-1]
-            dem, err = r["T_over_T0_total"], r["T_over_T0_total_err"]
-            boltzmann = r["T_over_T0_dsmc_exact"] / r["T_over_T0_paper"] - 1
-            gas, theory_name, cause = "viscoelastic", "paper's ODE", _largest_part(r)
-        else:
-            ensemble, theory_frame = controls[case]
-            t = b["t_over_tauc0"]
-            at = {c: float(np.interp(t, ensemble["t_over_tauc0"], ensemble[c])) for c in ("T_over_T0", "T_over_T0_err")}
-            haff = float(np.interp(t, theory_frame["t_over_tauc0"], theory_frame["T_over_T0_haff"]))
-            dem, err = at["T_over_T0"] / haff - 1, at["T_over_T0_err"] / haff
-            boltzmann = (1 + b["beyond"]) ** -1 * (1 + dem) - 1
-            gas, theory_name, cause = "constant ε", "Haff's law", "(iv): DEM beyond Boltzmann"
-        mark, _ = _mark(dem, err)
-        rows.append(
-            {
-                "case": case,
-                "gas": gas,
-                "t [τc(0)]": _cell(b["t_over_tauc0"], 3),
-                "theory": theory_name,
-                "DEM vs theory [%]": _points(dem, err),
-                "theory vs DEM": mark,
-                "Boltzmann vs theory [%]": _points(boltzmann),
-                "DEM vs Boltzmann [%]": _points(b["beyond"], b["beyond_err"]),
-                "largest cause of DEM vs theory": cause,
-                "largest measured share of DEM vs Boltzmann": _largest_share(b),
-            }
-        )
+_GAS = {"viscoelastic": "viscoelastic", "constant": "constant ε"}
+
+
+def summary_table(summary):
+    """The first screen, from results/hcs/summary.csv (analysis.summary): one row per case at its last
+    attribution time, in % of the theory's T."""
+    rows = [
+        {
+            "case": r["case"],
+            "gas": _GAS[r["gas"]],
+            "t [τc(0)]": _cell(r["t_over_tauc0"], 3),
+            "theory": r["theory"],
+            "DEM vs theory [%]": _points(r["dem"], r["dem_err"]),
+            "theory vs DEM": _mark(r["dem"], r["dem_err"])[0],
+            "Boltzmann vs theory [%]": _points(r["boltzmann"]),
+            "DEM vs Boltzmann [%]": _points(r["beyond"], r["beyond_err"]),
+            "largest cause of DEM vs theory": _largest_part(r),
+            "largest measured share of DEM vs Boltzmann": _largest_share(r),
+        }
+        for _, r in summary.iterrows()
+    ]
     return table(pd.DataFrame(rows))
 
 
-def _beyond_context(beyond, config):
-    """Sentences, the hard-sphere dilute limits and the shares table of beyond.csv.  The limit is fitted
-    over the cases that differ only in packing fraction and stiffness (beyond.hard_sphere_dilute_limit)."""
+def beyond_section(beyond, limits):
+    """Sentences per case, the shares table of beyond.csv and the hard-sphere dilute limits of
+    beyond_limits.csv (analysis.beyond.beyond_limits)."""
     sentences = []
     for _, r in beyond.groupby("case", sort=False).tail(1).iterrows():
         largest = max(SHARES, key=lambda s: abs(r[s]))
@@ -318,39 +302,25 @@ def _beyond_context(beyond, config):
                 "remainder_z": f"{z:+.1f}",
             }
         )
-    limits = []
-    last = beyond.groupby("case", sort=False).tail(1).set_index("case")
-    groups, axes = {}, {}
-    for case in config["cases"]:
-        setup = case_setup(config, case)
-        key = tuple(case.get(k) for k in ("restitution", "delta", "A", "epsilon", "particles", "dimension", "t_max"))
-        groups.setdefault(key, []).append(case["name"])
-        axes[case["name"]] = {"packing_fraction": setup.packing_fraction, "softness": softness(setup)}
-    for cases in groups.values():
-        fitted = [a for a in LIMIT_AXES if len({axes[c][a] for c in cases}) > 1]
-        if not fitted or len(cases) <= len(fitted) + 1 or not set(cases) <= set(last.index):
-            continue  # nothing varied, or no degree of freedom left to estimate the scatter
-        rows = last.loc[cases]
-        for name in ("beyond", *SHARES, "remainder"):
-            fit = hard_sphere_dilute_limit(rows, {a: [axes[c][a] for c in cases] for a in LIMIT_AXES}, name)
-            limits.append(
-                {
-                    "cases": ", ".join(cases),
-                    "quantity": name.replace("_", " "),
-                    "hard-sphere dilute limit [%]": _points(fit["limit"], fit["limit_err"]),
-                    "slope in phi [% per 0.01]": _slope(fit, "packing_fraction", 0.01),
-                    "slope in softness [% per 0.01]": _slope(fit, "softness", 0.01),
-                }
-            )
+    rows = [
+        {
+            "cases": r["cases"],
+            "quantity": r["quantity"].replace("_", " "),
+            "hard-sphere dilute limit [%]": _points(r["limit"], r["limit_err"]),
+            "slope in phi [% per 0.01]": _slope(r, "packing_fraction", 0.01),
+            "slope in softness [% per 0.01]": _slope(r, "softness", 0.01),
+        }
+        for _, r in limits.iterrows()
+    ]
     columns = ["case", "t_over_tauc0", "beyond", "beyond_err"]
     columns += [c for s in SHARES for c in (s, err(s))] + ["sum_of_shares", "remainder", "remainder_err"]
     shown = beyond[columns].copy()
     shown[columns[2:]] = 100 * shown[columns[2:]]
-    return {"sentences": sentences, "limits": table(pd.DataFrame(limits)) if limits else None, "table": table(shown, 3)}
+    return {"sentences": sentences, "limits": table(pd.DataFrame(rows)) if rows else None, "table": table(shown, 3)}
 
 
 def _slope(fit, axis, unit):
-    if axis not in fit:
+    if not np.isfinite(fit[axis]):
         return "–"
     return f"{100 * unit * fit[axis]:+.3g} ± {100 * unit * fit[err(axis)]:.2g}"
 
@@ -360,7 +330,7 @@ def _with_errors(quantity, sources):
     return [c for source in sources for c in (column(quantity, source), err(column(quantity, source)))]
 
 
-def _why_context(attribution, deltas):
+def why_section(attribution, deltas):
     stems = ["total", *PARTS, "residual"]
     columns = ["case", "t_over_tauc0"]
     for q in ("T_over_T0", "a2"):
@@ -383,7 +353,7 @@ def _why_context(attribution, deltas):
     }
 
 
-def _extrapolation_context(extrapolation, figures):
+def extrapolation_section(extrapolation, figures):
     if extrapolation is None or extrapolation.empty:
         return None
     sentences = []
@@ -404,7 +374,11 @@ def _extrapolation_context(extrapolation, figures):
             + caveat
             + _timestep_sentence(T)
         )
-    return {"sentences": sentences, "table": table(extrapolation), "figures": [_figure(f) for f in figures.values()]}
+    return {
+        "sentences": sentences,
+        "table": table(extrapolation),
+        "figures": [embedded_figure(f) for f in figures.values()],
+    }
 
 
 def _timestep_sentence(T):
@@ -422,7 +396,7 @@ def _timestep_sentence(T):
     )
 
 
-def _control_context(comparison, sweeps):
+def control_section(comparison, sweeps):
     if not sweeps:
         return None
     rows = [
@@ -440,7 +414,7 @@ def _control_context(comparison, sweeps):
     return {"sweeps": table(pd.DataFrame(rows), 6), "comparison": table(shown[columns], 3)}
 
 
-def _contact_energy_context(contact_energy):
+def contact_energy_section(contact_energy):
     share = contact_energy["contact energy / kinetic [%]"]
     top = contact_energy.loc[share.idxmax()]
     return {
@@ -452,7 +426,7 @@ def _contact_energy_context(contact_energy):
     }
 
 
-def _transport_context(coefficients, figure):
+def transport_section(coefficients, figure):
     """The transport section: one sentence per k -> 0 value (coefficients.csv's rows with k_lambda 0), the
     figure, and the tables; None without a transport study."""
     if coefficients is None:
@@ -479,7 +453,7 @@ def _transport_context(coefficients, figure):
     columns = ["method", "gas", "coefficient", "t_start", "t_end", "delta_prime", "measured", "measured_err"]
     columns += ["table_I", "z", "first_sonine", "first_sonine_z", "delta_truncation"]
     return {
-        "figure": _figure(figure),
+        "figure": embedded_figure(figure),
         "sentences": sentences,
         "dem": [_dem_sentence(row, dem) for _, row in dem.iterrows() if row["amplitude"] == dem["amplitude"].max()],
         "limits": table(limits[[*columns, "chi2_per_dof"]], 4),
@@ -510,7 +484,7 @@ def _dem_sentence(row, dem):
     return text
 
 
-def _provenance(runs, adaptive):
+def provenance_section(runs, adaptive):
     totals = runs[["liggghts_s", "job_s"]].sum()
     fixed = runs["steps_fixed_dt"].sum()
     return {
@@ -527,99 +501,84 @@ def _provenance(runs, adaptive):
     }
 
 
-def build_report(
-    *,
-    config,
-    warnings,
-    cases,
-    comparison,
-    case_figures,
-    summary_figure,
-    restitution,
-    restitution_png,
-    timestep,
-    runs,
-    liggghts,
-    commit,
-    attribution,
-    beyond,
-    controls,
-    claims,
-    contact_energy,
-    control_sweeps=None,
-    extrapolation=None,
-    extrapolation_figures=None,
-    transport=None,
-    transport_figure=None,
-    tolerance=RESTITUTION_TOLERANCE,
-):
-    """HTML text of the report (workflow/templates/report.html.j2).
+def verdict_section(comparison_windows, comparison):
+    """The comparison's windows, z limits and table (comparison.csv)."""
+    return {
+        "early": comparison_windows["early_window"],
+        "late": comparison_windows["late_window_start"],
+        "t_z": f"{T_Z_LIMIT:g}",
+        "a2_z": f"{A2_Z_LIMIT:g}",
+        "limit_window": LIMIT_WINDOW,
+        "table": table(comparison, 3),
+    }
 
-    ``cases``: :func:`case_table`; ``case_figures``: {case: [(png path, caption), ...]}; ``runs``:
-    :func:`run_statistics`; ``attribution``, ``beyond``, ``claims``, ``comparison``: the pipeline's CSVs;
-    ``controls``: {control case: (ensemble, theory)}; ``contact_energy``: :func:`contact_energy_table`;
-    ``transport``: results/transport/coefficients.csv and ``transport_figure`` its figure, if the study ran.
-    """
-    names = cases["case"].tolist()
-    deltas = dict(zip(names, cases["delta"], strict=True))
+
+def cases_section(cases):
+    """The cases table (:func:`case_table`) with the homogeneity guard's thresholds."""
+    return {
+        "shear3": f"{limits(3)[0]:.2f}",
+        "density3": f"{limits(3)[1]:.2f}",
+        "shear2": f"{limits(2)[0]:.2f}",
+        "density2": f"{limits(2)[1]:.2f}",
+        "false_alarm": f"{FALSE_ALARM:g}",
+        "table": table(cases),
+    }
+
+
+def contact_section(restitution, restitution_png, timestep, tolerance=RESTITUTION_TOLERANCE):
+    """The binary collisions against the exact epsilon(g): restitution.csv, its figure, timestep.csv."""
     max_err = float(restitution["rel_err"].abs().max())
     two_d = timestep[timestep["dimension"] == 2]
-    extrapolation_context = _extrapolation_context(extrapolation, extrapolation_figures or {})
-    control = _control_context(comparison, control_sweeps or {})
-    transport_context = _transport_context(transport, transport_figure)
-    optional = {"control": control, "limit": extrapolation_context, "transport": transport_context}
-    toc = [(k, v) for k, v in _TOC.items() if optional.get(k, True)]
-    context = {
-        "toc": toc,
-        "generated": f"{datetime.now(UTC):%Y-%m-%d %H:%M UTC}",
-        "commit": commit,
-        "liggghts": liggghts,
-        "warnings": [*warnings, *homogeneity_warnings(cases)],
-        "summary": summary_table(names, attribution, beyond, controls),
-        "summary_figure": _figure(summary_figure),
-        "case_figures": [
-            {"name": case, "figures": [_figure(path, caption) for path, caption in figures]}
-            for case, figures in case_figures.items()
-        ],
-        "why": _why_context(attribution, deltas),
-        "beyond": _beyond_context(beyond, config),
-        "control": control,
-        "extrapolation": extrapolation_context,
-        "claims": table(claims, 3),
-        "contact_energy": _contact_energy_context(contact_energy),
-        "transport": transport_context,
-        "verdict": {
-            "early": config["comparison"]["early_window"],
-            "late": config["comparison"]["late_window_start"],
-            "t_z": f"{T_Z_LIMIT:g}",
-            "a2_z": f"{A2_Z_LIMIT:g}",
-            "limit_window": LIMIT_WINDOW,
-            "table": table(comparison, 3),
-        },
-        "cases": {
-            "shear3": f"{limits(3)[0]:.2f}",
-            "density3": f"{limits(3)[1]:.2f}",
-            "shear2": f"{limits(2)[0]:.2f}",
-            "density2": f"{limits(2)[1]:.2f}",
-            "false_alarm": f"{FALSE_ALARM:g}",
-            "table": table(cases),
-        },
-        "contact": {
-            "max_err": f"{max_err:.2e}",
-            "within": "within" if max_err <= tolerance else "ABOVE",
-            "tolerance": f"{tolerance:g}",
-            "two_d": f"{float(two_d['max_abs_rel_err'].max()):.2e}" if len(two_d) else None,
-            "figure": _figure(restitution_png),
-            "restitution": table(restitution, 6),
-            "timestep": table(timestep),
-        },
-        "coefficients": {
-            "three": table(theory_table(3)),
-            "two": table(theory_table(2)),
-            "errata": table(errata_table()),
-        },
-        "provenance": _provenance(runs, config["adaptive_time_step"]),
-        "config_yaml": yaml.safe_dump(config, sort_keys=False),
+    return {
+        "max_err": f"{max_err:.2e}",
+        "within": "within" if max_err <= tolerance else "ABOVE",
+        "tolerance": f"{tolerance:g}",
+        "two_d": f"{float(two_d['max_abs_rel_err'].max()):.2e}" if len(two_d) else None,
+        "figure": embedded_figure(restitution_png),
+        "restitution": table(restitution, 6),
+        "timestep": table(timestep),
     }
+
+
+def coefficients_section():
+    """Table I and the coefficients against the paper's decimals, and the errata."""
+    return {"three": table(theory_table(3)), "two": table(theory_table(2)), "errata": table(errata_table())}
+
+
+def case_figures_section(case_figures):
+    """``case_figures``: {case: [(png path, caption), ...]}."""
+    return [
+        {"name": case, "figures": [embedded_figure(path, caption) for path, caption in figures]}
+        for case, figures in case_figures.items()
+    ]
+
+
+def config_section(config):
+    """The configuration as the study ran it (defaults filled in, families expanded), as YAML."""
+    return yaml.safe_dump(config, sort_keys=False)
+
+
+#: The page's sections in order, for its table of contents: (anchor, title, the section it shows when that
+#: section is optional, that is None when the study did not make it).
+_TOC = (
+    ("answer", "The answer", None),
+    ("figures", "Each case", None),
+    ("why", "Why theory and simulation differ", None),
+    ("beyond", "Beyond Boltzmann", None),
+    ("control", "Control", "control"),
+    ("limit", "Hard-sphere limit", "extrapolation"),
+    ("claims", "The paper's claims", None),
+    ("contacts", "Energy in contacts", None),
+    ("transport", "Transport coefficients", "transport"),
+    ("details", "Details", None),
+)
+
+
+def render(sections):
+    """HTML text of the report (workflow/templates/report.html.j2) from its sections: {template variable:
+    the value its builder in this module made} (workflow/scripts/render_report.py lists them).  A section
+    that is optional and None is left out of the page and of its table of contents."""
+    toc = [(anchor, title) for anchor, title, optional in _TOC if optional is None or sections.get(optional)]
+    context = {"toc": toc, "generated": f"{datetime.now(UTC):%Y-%m-%d %H:%M UTC}", **sections}
     environment = Environment(loader=FileSystemLoader(TEMPLATES), autoescape=True, undefined=StrictUndefined)
     return environment.get_template("report.html.j2").render(context)

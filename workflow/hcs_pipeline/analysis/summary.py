@@ -1,0 +1,80 @@
+"""The first screen's numbers: per case at its last attribution time, DEM and the Boltzmann solution against
+the case's theory (the paper's ODE, or Haff's law for a constant-restitution control), the largest part of
+DEM - theory and the largest measured share of (iv) (results/hcs/summary.csv).  Fractions of the theory's T.
+"""
+
+import numpy as np
+import pandas as pd
+
+from ..rundata.columns import column, err
+from .attribution import PARTS
+from .beyond import SHARES
+
+__all__ = ["case_summary", "SUMMARY_COLUMNS"]
+
+SUMMARY_COLUMNS = (
+    "case",
+    "gas",
+    "t_over_tauc0",
+    "theory",
+    "dem",
+    "dem_err",
+    "boltzmann",
+    "beyond",
+    "beyond_err",
+    "largest_part",
+    "largest_part_value",
+    "parts_cancel",
+    "largest_share",
+    "largest_share_value",
+    "largest_share_err",
+)
+
+
+def _largest_part(row):
+    """The part of (i)-(iv) with the largest |T share|, and whether the total is a cancellation of parts."""
+    values = {p: row[column("T_over_T0", p)] for p in PARTS}
+    largest = max(values, key=lambda p: abs(values[p]))
+    cancel = abs(row["T_over_T0_total"]) < 0.5 * max(map(abs, values.values())) and min(values.values()) < 0 < max(
+        values.values()
+    )
+    return largest, values[largest], bool(cancel)
+
+
+def _control(ensemble, theory, beyond_row):
+    """DEM against Haff's law at the beyond row's time, and the Boltzmann solution against it."""
+    t = beyond_row["t_over_tauc0"]
+    at = {c: float(np.interp(t, ensemble["t_over_tauc0"], ensemble[c])) for c in ("T_over_T0", "T_over_T0_err")}
+    haff = float(np.interp(t, theory["t_over_tauc0"], theory["T_over_T0_haff"]))
+    dem = at["T_over_T0"] / haff - 1
+    return dem, at["T_over_T0_err"] / haff, (1 + dem) / (1 + beyond_row["beyond"]) - 1
+
+
+def case_summary(names, attribution, beyond, controls):
+    """One row per case (:data:`SUMMARY_COLUMNS`): viscoelastic cases from attribution.csv, the controls
+    from ``controls`` = {case: (ensemble, theory)}; every case's (iv) and largest share from beyond.csv."""
+    rows = []
+    for case in names:
+        b = beyond[beyond["case"] == case].iloc[-1]
+        a = attribution[attribution["case"] == case]
+        if len(a):
+            r = a.iloc[-1]
+            dem, dem_err = r["T_over_T0_total"], r["T_over_T0_total_err"]
+            boltzmann = r["T_over_T0_dsmc_exact"] / r["T_over_T0_paper"] - 1
+            gas, theory, part = "viscoelastic", "paper's ODE", _largest_part(r)
+        else:
+            dem, dem_err, boltzmann = _control(*controls[case], b)
+            gas, theory, part = "constant", "Haff's law", ("beyond_boltzmann", np.nan, False)
+        share = max([*SHARES, "remainder"], key=lambda s: abs(b[s]))
+        rows.append(
+            dict(
+                zip(
+                    SUMMARY_COLUMNS,
+                    (case, gas, b["t_over_tauc0"], theory, dem, dem_err, boltzmann, b["beyond"], b["beyond_err"])
+                    + part
+                    + (share, b[share], b[err(share)]),
+                    strict=True,
+                )
+            )
+        )
+    return pd.DataFrame(rows, columns=list(SUMMARY_COLUMNS))
