@@ -37,6 +37,7 @@ from ._checks import finite, non_negative, positive
 from .collision import delta_prime_reduced, series_epsilon
 from .laws import X_MAX, ConstantLaw, ExactLaw, SeriesLaw
 from .sonine import sonine_coefficient, velocities
+from .statistics import standard_error
 
 __all__ = ["run", "ensemble", "collide", "pair_rate_constant", "DsmcRun", "DEFAULT_STEP"]
 
@@ -381,9 +382,7 @@ def ensemble(
     for col, per_run in columns.items():
         stack = np.stack(per_run)
         out[col] = stack.mean(axis=0)
-        out[f"{col}_err"] = (
-            stack.std(axis=0, ddof=1) / sqrt(len(runs)) if len(runs) > 1 else np.full(stack.shape[1], np.nan)
-        )
+        out[f"{col}_err"] = standard_error(stack, axis=0)
     out["collisions_per_particle"] = np.mean([r.samples["collisions_per_particle"] for r in runs], axis=0)
     df = pd.DataFrame(out)
     df.attrs = {

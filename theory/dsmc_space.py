@@ -38,6 +38,7 @@ from .collision import Material, delta_prime_reduced
 from .dsmc import _candidate, _collide_candidate, _law_arguments, _poisson, _uniform, pair_rate_constant
 from .hcs import mean_free_time
 from .sonine import velocities
+from .statistics import weighted_least_squares
 from .transport import eta0, kappa0
 
 __all__ = [
@@ -509,9 +510,5 @@ def hydrodynamic_limit(k_lambda, value, error, power=2):
     y, err = np.asarray(value, dtype=float), np.asarray(error, dtype=float)
     if x.size < 2 or np.unique(x).size < 2 or np.any(~(err > 0)):
         raise ValueError("need at least two distinct k_lambda with positive errors")
-    design = np.stack([np.ones_like(x), x], axis=1) / err[:, None]
-    coef, *_ = np.linalg.lstsq(design, y / err, rcond=None)
-    cov = np.linalg.inv(design.T @ design)
-    dof = x.size - 2
-    chi2 = float(np.sum(((y - coef[0] - coef[1] * x) / err) ** 2) / dof) if dof else float("nan")
+    coef, cov, chi2 = weighted_least_squares(np.stack([np.ones_like(x), x], axis=1), y, err)
     return float(coef[0]), float(np.sqrt(cov[0, 0])), float(coef[1]), chi2

@@ -153,11 +153,11 @@ def test_a_family_runs_end_to_end_and_its_limit_is_the_refit_intercept(tmp_path)
 
 
 def test_the_report_quotes_the_last_time_at_which_every_member_was_homogeneous():
-    from hcs_pipeline.report.builder import _extrapolation_context
+    from hcs_pipeline.report.builder import extrapolation_section
 
     row = {"family": "f", "quantity": "T_over_T0", "base": 0.5, "base_err": 0.01, "limit": 0.49, "limit_err": 0.01,
            "boltzmann": 0.48, "limit_minus_boltzmann": 0.01, "limit_minus_boltzmann_err": 0.01}  # fmt: skip
     table = pd.DataFrame([{**row, "t_over_tauc0": 10.0, "homogeneous": True},
                           {**row, "t_over_tauc0": 60.0, "homogeneous": False}])  # fmt: skip
-    text = "".join(_extrapolation_context(table, {})["sentences"])
+    text = "".join(extrapolation_section(table, {})["sentences"])
     assert "at t = 10 tau_c(0)" in text and "Later times (homogeneous = False)" in text

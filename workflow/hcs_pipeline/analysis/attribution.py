@@ -34,6 +34,7 @@ import pandas as pd
 
 from ..config.families import FIT_AXES
 from ..rundata.columns import column, err
+from ..rundata.tables import at
 from .beyond import SHARES
 
 __all__ = ["attribution", "attribution_times", "PARTS", "FAMILY_PARTS", "COLLISION_PARTS", "summary_sentence"]
@@ -62,26 +63,23 @@ def attribution_times(t_end):
     return sorted({t for t in _FIXED_TIMES if t < t_end} | {float(t_end)})
 
 
-def _at(df, column, times):
-    return np.interp(times, df["t_over_tauc0"].to_numpy(), df[column].to_numpy())
-
-
 def _family_parts(family, q, times, beyond):
     """The parts of (iv) = ``beyond`` at ``times`` from a family's extrapolation rows: {stem: (value, error)};
     an axis the family does not vary has no share (0 +- 0)."""
     rows = family[family["quantity"] == q].sort_values("t_over_tauc0")
 
-    def at(column):
-        return np.interp(times, rows["t_over_tauc0"], rows[column])
+    def on_times(column):
+        return at(rows, column, times)
 
     parts = {}
     for stem, axis in ((a.part, a.fit_variable) for a in FIT_AXES):
         if f"share_{axis}" in rows and rows[f"share_{axis}"].notna().all():
-            slope, slope_err, share = at(column("slope", axis)), at(err(column("slope", axis))), at(f"share_{axis}")
+            slope, slope_err = on_times(column("slope", axis)), on_times(err(column("slope", axis)))
+            share = on_times(f"share_{axis}")
             parts[stem] = (share, np.abs(share / np.where(slope == 0, 1, slope)) * slope_err)
         else:
             parts[stem] = (np.zeros_like(times), np.zeros_like(times))
-    parts["beyond_limit"] = (at("limit_minus_boltzmann"), at("limit_minus_boltzmann_err"))
+    parts["beyond_limit"] = (on_times("limit_minus_boltzmann"), on_times("limit_minus_boltzmann_err"))
     off = beyond - sum(v for v, _ in parts.values())
     parts["beyond_off_fit"] = (off, np.zeros_like(times))  # the fit's residual at the base: no error of its own
     return parts
@@ -97,10 +95,10 @@ def attribution(case, ensemble, theory, dsmc_exact, dsmc_series, times=None, fam
     times = np.asarray(times, dtype=float)
     out = {"case": case, "t_over_tauc0": times}
     for q in ("T_over_T0", "a2"):
-        dem, dem_err = _at(ensemble, q, times), _at(ensemble, err(q), times)
-        de, de_err = _at(dsmc_exact, q, times), _at(dsmc_exact, err(q), times)
-        ds, ds_err = _at(dsmc_series, q, times), _at(dsmc_series, err(q), times)
-        se, ss, paper = (_at(theory, column(q, v), times) for v in ("sonine_exact", "sonine_series", "numerical"))
+        dem, dem_err = at(ensemble, q, times), at(ensemble, err(q), times)
+        de, de_err = at(dsmc_exact, q, times), at(dsmc_exact, err(q), times)
+        ds, ds_err = at(dsmc_series, q, times), at(dsmc_series, err(q), times)
+        se, ss, paper = (at(theory, column(q, v), times) for v in ("sonine_exact", "sonine_series", "numerical"))
         scale = paper if q == "T_over_T0" else 1.0
         values = {
             "dem": dem,
@@ -139,7 +137,7 @@ def attribution(case, ensemble, theory, dsmc_exact, dsmc_series, times=None, fam
         rows = beyond.sort_values("t_over_tauc0")
         to_points = out["T_over_T0_dsmc_exact"] / out["T_over_T0_paper"]  # beyond.csv: fractions of T_DSMC
         for source, target in ((stem, column("T_over_T0", name)), (err(stem), err(column("T_over_T0", name)))):
-            out[target] = np.interp(times, rows["t_over_tauc0"], rows[source]) * to_points
+            out[target] = at(rows, source, times) * to_points
     return pd.DataFrame(out)
 
 

@@ -29,8 +29,11 @@ whatever the diagnostics do not see.  Its standard error is that of the two rebu
 import numpy as np
 import pandas as pd
 
+from theory.statistics import weighted_least_squares
+
 from ..config.settings import setup_of
 from ..rundata.columns import DSMC_SHARE_COLUMNS, err
+from ..rundata.tables import at
 
 __all__ = ["SHARES", "beyond_boltzmann", "hard_sphere_dilute_limit", "softness", "LIMIT_AXES"]
 
@@ -56,10 +59,6 @@ _FROM_ENSEMBLE = {
 _AGAINST_SIZE = tuple(stem for stem, column in _FROM_ENSEMBLE.items() if column in DSMC_SHARE_COLUMNS)
 
 
-def _at(df, column, times):
-    return np.interp(times, df["t_over_tauc0"].to_numpy(), df[column].to_numpy())
-
-
 def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times):
     """One row per time: (iv) and its shares (:data:`SHARES`) with standard errors, the remainder, and
     the diagnostics' ratios over the interval up to it (collision rate over Enskog's, impact moments
@@ -69,22 +68,22 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times):
     with its diagnosed shares and rebuilt T (dsmc_reference.run_dsmc, ``diagnosed``).
     """
     times = np.asarray(times, dtype=float)
-    dem, dem_err = _at(ensemble, "T_over_T0", times), _at(ensemble, "T_over_T0_err", times)
-    boltz, boltz_err = _at(dsmc, "T_over_T0", times), _at(dsmc, "T_over_T0_err", times)
-    sized, sized_err = _at(dsmc_size, "T_over_T0", times), _at(dsmc_size, "T_over_T0_err", times)
+    dem, dem_err = at(ensemble, "T_over_T0", times), at(ensemble, "T_over_T0_err", times)
+    boltz, boltz_err = at(dsmc, "T_over_T0", times), at(dsmc, "T_over_T0_err", times)
+    sized, sized_err = at(dsmc_size, "T_over_T0", times), at(dsmc_size, "T_over_T0_err", times)
     out = {"case": case, "t_over_tauc0": times}
     out["beyond"] = dem / boltz - 1
     out["beyond_err"] = dem / boltz * np.hypot(dem_err / dem, boltz_err / boltz)
     for stem, column in _FROM_ENSEMBLE.items():
-        out[stem], out[err(stem)] = _at(ensemble, column, times), _at(ensemble, err(column), times)
+        out[stem], out[err(stem)] = at(ensemble, column, times), at(ensemble, err(column), times)
         if stem in _AGAINST_SIZE:
-            out[stem] = out[stem] - _at(dsmc_size, column, times)
-            out[err(stem)] = np.hypot(out[err(stem)], _at(dsmc_size, err(column), times))
+            out[stem] = out[stem] - at(dsmc_size, column, times)
+            out[err(stem)] = np.hypot(out[err(stem)], at(dsmc_size, err(column), times))
     out["finite_n"] = sized / boltz - 1
     out["finite_n_err"] = sized / boltz * np.hypot(sized_err / sized, boltz_err / boltz)
-    rebuilt, rebuilt_err = _at(ensemble, "T_rebuilt_over_T0", times), _at(ensemble, "T_rebuilt_over_T0_err", times)
-    baseline = _at(dsmc_size, "T_rebuilt_over_T0", times)
-    baseline_err = _at(dsmc_size, "T_rebuilt_over_T0_err", times)
+    rebuilt, rebuilt_err = at(ensemble, "T_rebuilt_over_T0", times), at(ensemble, "T_rebuilt_over_T0_err", times)
+    baseline = at(dsmc_size, "T_rebuilt_over_T0", times)
+    baseline_err = at(dsmc_size, "T_rebuilt_over_T0_err", times)
     out["remainder"] = rebuilt / baseline - 1
     out["remainder_err"] = rebuilt / baseline * np.hypot(rebuilt_err / rebuilt, baseline_err / baseline)
     out["sum_of_shares"] = sum(out[s] for s in SHARES)
@@ -121,13 +120,10 @@ def hard_sphere_dilute_limit(table, axes, column):
     {"limit": intercept, "limit_err", and "<axis>", "<axis>_err" for each fitted axis's slope}.  The
     intercept is the value at phi -> 0 and softness -> 0: the hard-sphere, dilute limit."""
     y = table[column].to_numpy(dtype=float)
-    w = 1 / table[err(column)].to_numpy(dtype=float) ** 2
     fitted = {name: np.asarray(v, dtype=float) for name, v in axes.items() if len(set(v)) > 1}
-    X = np.column_stack([np.ones_like(y), *fitted.values()])
-    if len(y) <= X.shape[1] - 1 or not np.all(np.isfinite(w)):
-        raise ValueError(f"{len(y)} cases cannot fit {list(fitted)} and an intercept")
-    cov = np.linalg.inv(X.T @ (w[:, None] * X))
-    coef = cov @ X.T @ (w * y)
+    coef, cov, _ = weighted_least_squares(
+        np.column_stack([np.ones_like(y), *fitted.values()]), y, table[err(column)].to_numpy(dtype=float)
+    )
     out = {"limit": float(coef[0]), "limit_err": float(np.sqrt(cov[0, 0]))}
     for k, name in enumerate(fitted, start=1):
         out[name], out[err(name)] = float(coef[k]), float(np.sqrt(cov[k, k]))

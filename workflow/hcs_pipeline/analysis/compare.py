@@ -8,6 +8,7 @@ import pandas as pd
 from theory.hcs import CONSTANT_VARIANTS, VARIANTS, hcs_variants
 
 from ..rundata.columns import column, dsmc_variant, err, variants_with_errors
+from ..rundata.tables import at
 
 __all__ = ["predict", "with_dsmc", "compare", "compare_limit", "LIMIT_WINDOW", "T_Z_LIMIT", "A2_Z_LIMIT"]
 
@@ -31,8 +32,8 @@ def with_dsmc(theory, dsmc_runs):
     s = out["t_over_tauc0"].to_numpy()
     for law, df in dsmc_runs.items():
         for q in ("T_over_T0", "a2", "a3"):
-            out[column(q, dsmc_variant(law))] = np.interp(s, df["t_over_tauc0"], df[q])
-            out[err(column(q, dsmc_variant(law)))] = np.interp(s, df["t_over_tauc0"], df[err(q)])
+            out[column(q, dsmc_variant(law))] = at(df, q, s)
+            out[err(column(q, dsmc_variant(law)))] = at(df, err(q), s)
     return out
 
 
@@ -124,8 +125,7 @@ def compare_limit(case, extrapolation, theory, n_seeds):
     for q in ("T_over_T0", "a2"):
         sim[q] = by_quantity[q].loc[times, "limit"].to_numpy()
         sim[err(q)] = by_quantity[q].loc[times, "limit_err"].to_numpy()
-    grid = theory["t_over_tauc0"].to_numpy()
-    at = pd.DataFrame({c: np.interp(times, grid, theory[c].to_numpy()) for c in theory.columns if c != "t_over_tauc0"})
+    on_times = pd.DataFrame({c: at(theory, c, times) for c in theory.columns if c != "t_over_tauc0"})
     sel = by_quantity["T_over_T0"].loc[times, "homogeneous"].to_numpy(dtype=bool)
     rows = []
     for variant in _variants(theory):
@@ -142,5 +142,5 @@ def compare_limit(case, extrapolation, theory, n_seeds):
         if not sel.any():
             rows.append({**row, "verdict": "window empty (the gas left the homogeneous state)"})
             continue
-        rows.append(_statistics(row, variant, sim, at, sel))
+        rows.append(_statistics(row, variant, sim, on_times, sel))
     return pd.DataFrame(rows)

@@ -28,7 +28,10 @@ import math
 import numpy as np
 import pandas as pd
 
+from theory.statistics import standard_error
+
 from ..rundata.columns import column, err
+from ..rundata.tables import at
 
 __all__ = ["values_at", "fit_family", "timestep_effect", "extrapolate", "member_table"]
 
@@ -40,7 +43,7 @@ def values_at(runs, times):
     linearly to ``times`` (within the sampled range)."""
     out = {}
     for q in QUANTITIES:
-        out[q] = np.array([np.interp(times, r["t_over_tauc0"], r[q]) for r in runs])
+        out[q] = np.array([at(r, q, times) for r in runs])
     return out
 
 
@@ -52,11 +55,10 @@ def fit_family(x, per_seed):
     x = np.asarray(x, float)
     design = np.column_stack([np.ones(len(x)), x])
     coef = np.linalg.lstsq(design, np.asarray(per_seed, float).T, rcond=None)[0]  # (1 + axes, seeds)
-    seeds = coef.shape[1]
     params = coef.mean(axis=1)
-    params_err = coef.std(axis=1, ddof=1) / np.sqrt(seeds) if seeds > 1 else np.full(len(params), np.nan)
+    params_err = standard_error(coef, axis=1)
     mean = per_seed.mean(axis=0)
-    mean_err = per_seed.std(axis=0, ddof=1) / np.sqrt(seeds) if seeds > 1 else np.full(len(mean), np.nan)
+    mean_err = standard_error(per_seed, axis=0)
     fitted = design @ params
     dof = len(x) - design.shape[1]
     chi2 = np.sum(((mean - fitted) / mean_err) ** 2) / dof if dof > 0 else np.nan
@@ -78,8 +80,7 @@ def timestep_effect(base_runs, member_runs, times):
     out = {}
     for q in QUANTITIES:
         diff = member[q] - base[q]
-        err = diff.std(axis=0, ddof=1) / math.sqrt(len(diff)) if len(diff) > 1 else np.full(len(times), np.nan)
-        out[q] = (diff.mean(axis=0), err)
+        out[q] = (diff.mean(axis=0), standard_error(diff, axis=0))
     return out
 
 
@@ -104,8 +105,7 @@ def extrapolate(family, members, axes, runs, times, boltzmann, homogeneous_until
         for k, t in enumerate(times):
             per_seed = np.column_stack([values[m][q][:, k] for m in members])
             fit = fit_family(x, per_seed)
-            dsmc = np.interp(t, boltzmann["t_over_tauc0"], boltzmann[q])
-            dsmc_err = np.interp(t, boltzmann["t_over_tauc0"], boltzmann[err(q)])
+            dsmc, dsmc_err = at(boltzmann, q, t), at(boltzmann, err(q), t)
             row = {
                 "family": family,
                 "t_over_tauc0": t,
@@ -146,7 +146,7 @@ def member_table(members, settings, runs, times):
     for i, m in enumerate(members):
         for q, v in values_at(runs[m], times).items():
             for k, t in enumerate(times):
-                err = v[:, k].std(ddof=1) / np.sqrt(len(v)) if len(v) > 1 else np.nan
+                err = standard_error(v[:, k])
                 rows.append({"member": m, "t_over_tauc0": t, "quantity": q, "mean": v[:, k].mean(), "err": err,
                              **{name: values[i] for name, values in settings.items()}})  # fmt: skip
     return pd.DataFrame(rows)

@@ -7,6 +7,7 @@ import numpy as np
 import pandas as pd
 
 from ..rundata.columns import column, err
+from ..rundata.tables import at
 from .attribution import PARTS
 from .beyond import SHARES
 
@@ -44,10 +45,9 @@ def _largest_part(row):
 def _control(ensemble, theory, beyond_row):
     """DEM against Haff's law at the beyond row's time, and the Boltzmann solution against it."""
     t = beyond_row["t_over_tauc0"]
-    at = {c: float(np.interp(t, ensemble["t_over_tauc0"], ensemble[c])) for c in ("T_over_T0", "T_over_T0_err")}
-    haff = float(np.interp(t, theory["t_over_tauc0"], theory["T_over_T0_haff"]))
-    dem = at["T_over_T0"] / haff - 1
-    return dem, at["T_over_T0_err"] / haff, (1 + dem) / (1 + beyond_row["beyond"]) - 1
+    haff = float(at(theory, "T_over_T0_haff", t))
+    dem = float(at(ensemble, "T_over_T0", t)) / haff - 1
+    return dem, float(at(ensemble, "T_over_T0_err", t)) / haff, (1 + dem) / (1 + beyond_row["beyond"]) - 1
 
 
 def case_summary(names, attribution, beyond, controls):

@@ -3,12 +3,11 @@
 
 a2 and a3 are the Sonine projections of ``theory.sonine.sonine_coefficient``."""
 
-import math
-
 import numpy as np
 import pandas as pd
 
 from theory.sonine import sonine_coefficient
+from theory.statistics import standard_error
 
 from ..config.contact import elastic_energy
 from ..rundata.columns import DIAGNOSTIC_COLUMNS, err
@@ -89,9 +88,7 @@ def ensemble(runs):
     for col in QUANTITIES:
         stack = np.stack([r[col].to_numpy() for r in runs])
         out[col] = stack.mean(axis=0)
-        out[err(col)] = (
-            stack.std(axis=0, ddof=1) / math.sqrt(len(runs)) if len(runs) > 1 else np.full(len(grid), np.nan)
-        )
+        out[err(col)] = standard_error(stack, axis=0)
     for col in SIGNALS:
         out[f"{col}_max"] = np.max([r[col].to_numpy() for r in runs], axis=0)
     out["n_seeds"] = len(runs)

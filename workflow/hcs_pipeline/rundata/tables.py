@@ -110,3 +110,8 @@ def read_ensemble(path, setup, n_seeds):
     if not (df["n_seeds"] == n_seeds).all():
         raise MomentError(f"{path}, line 2: seeds: n_seeds {df['n_seeds'].iloc[0]:g}, expected {n_seeds}")
     return df
+
+
+def at(table, column, times):
+    """``table``'s ``column`` interpolated linearly onto ``times`` on its t_over_tauc0 axis."""
+    return np.interp(times, table["t_over_tauc0"].to_numpy(), table[column].to_numpy())

@@ -20,6 +20,7 @@ import pandas as pd
 
 from theory import dsmc_space
 from theory.laws import ConstantLaw, ExactLaw
+from theory.statistics import standard_error
 from theory.transport import reduced_coefficient
 from theory.transport_quadrature import first_sonine
 
@@ -193,7 +194,7 @@ def _window_rows(samples, gas, delta, mode, k_lambda, amplitude, transport):
                     "t_end": t_end,
                     "delta_prime": float(window["delta_prime"].mean()),
                     "measured": float(per_seed.mean()),
-                    "measured_err": float(per_seed.std(ddof=1) / np.sqrt(len(per_seed))),
+                    "measured_err": float(standard_error(per_seed)),
                     "seeds": len(per_seed),
                     "packing_fraction": 0.0,  # dilute: g2 = 1, as Table I
                     "restitution": np.nan,
