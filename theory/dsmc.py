@@ -27,15 +27,22 @@ corrections (``tests/theory/test_dsmc.py`` shows the convergence in N and in h).
 """
 
 from dataclasses import dataclass
-from math import gamma, pi, sqrt
 
 import numba
 import numpy as np
 import pandas as pd
 
 from ._checks import finite, non_negative, positive
-from .collision import delta_prime_reduced, series_epsilon
-from .laws import X_MAX, ConstantLaw, ExactLaw, SeriesLaw
+from .collision import delta_prime_reduced
+from .dsmc_kernels import (
+    candidate,
+    collide_candidate,
+    collide_pair,
+    law_arguments,
+    pair_rate_constant,
+    poisson,
+    uniform,
+)
 from .sonine import sonine_coefficient, velocities
 from .statistics import standard_error
 
@@ -43,7 +50,6 @@ __all__ = ["run", "ensemble", "collide", "pair_rate_constant", "DsmcRun", "DEFAU
 
 #: Step h in tau_c(0); the scheme is exact for any h (uniformisation), h only groups candidates.
 DEFAULT_STEP = 0.05
-_LAW_CODE = {"exact": 0, "series": 1, "constant": 2}
 # counters of one run: collisions, candidates, largest acceptance ratio, exceedances, clipped x,
 # the energy the collision rule removed, sum of (1 - eps^2) g^2 / 4 (mass 1), and the sums of the
 # normal impact speed g, g^2, g^3 over the collisions
@@ -51,143 +57,11 @@ _N_COUNTERS = 9
 _IMPACT_SUMS = slice(6, 9)
 
 
-def pair_rate_constant(dim):
-    """R: a pair with relative speed u (in v_T(0)) collides at rate R u / N per tau_c(0)."""
-    k_d = pi if dim == 3 else 2.0
-    return k_d * sqrt(2 * pi) / (2 * pi ** (dim / 2) / gamma(dim / 2))
-
-
-_U = np.uint64
-_series_epsilon = numba.njit(cache=True)(series_epsilon)
-
-
-@numba.njit(cache=True, inline="always")
-def _uniform(s):
-    """xoshiro256+ (Blackman & Vigna 2018): a double in [0, 1); state s, four uint64, never all zero.
-
-    Inline, because numba's np.random.random() costs 8 ns a call against 1 ns here.
-    """
-    result = s[0] + s[3]
-    t = s[1] << _U(17)
-    s[2] ^= s[0]
-    s[3] ^= s[1]
-    s[1] ^= s[2]
-    s[0] ^= s[3]
-    s[2] ^= t
-    s[3] = (s[3] << _U(45)) | (s[3] >> _U(19))
-    return (result >> _U(11)) * (1.0 / 9007199254740992.0)
-
-
-@numba.njit(cache=True)
-def _poisson(mean, s):
-    """Poisson variate: inversion for small means, a rounded normal (Box-Muller) above 500."""
-    if mean > 500.0:
-        r = np.sqrt(-2.0 * np.log(1.0 - _uniform(s))) * np.cos(2.0 * np.pi * _uniform(s))
-        return max(0, int(mean + np.sqrt(mean) * r + 0.5))
-    k, p, target = 0, np.exp(-mean), _uniform(s)
-    cumulative = p
-    while target > cumulative and p > 0.0:
-        k += 1
-        p *= mean / k
-        cumulative += p
-    return k
-
-
-@numba.njit(cache=True)
-def _chebval(t, c):
-    b1, b2 = 0.0, 0.0
-    for k in range(len(c) - 1, 0, -1):
-        b1, b2 = 2.0 * t * b1 - b2 + c[k], b1
-    return t * b1 - b2 + c[0]
-
-
-@numba.njit(cache=True)
-def _restitution(g, law, eps_const, dp0, cheb, counters):
-    """epsilon at normal impact speed g (in v_T(0)): x = delta'(0) g^(1/5) (theory.laws)."""
-    if law == 2:
-        return eps_const
-    x = dp0 * g**0.2
-    if x > X_MAX:
-        counters[4] += 1
-        x = X_MAX
-    if law == 0:
-        return _chebval(2.0 * x / X_MAX - 1.0, cheb)
-    return _series_epsilon(x)
-
-
-@numba.njit(cache=True)
-def _collide_pair(v, i, j, e, eps, g):
-    """Collision rule, Eq. eq:v1v2prime: the normal relative speed g reverses with factor eps."""
-    f = 0.5 * (1.0 + eps) * g
-    for k in range(v.shape[1]):
-        v[i, k] += f * e[k]
-        v[j, k] -= f * e[k]
-
-
-@numba.njit(cache=True)
-def _scattering_direction(w, u, e, s):
-    """Unit vector e with density ~ |w.e| over the half-space w.e < 0 (w = v_i - v_j, |w| = u).
-
-    Returns mu = |w.e|/u.  In 3D mu = sqrt(U) (the density of mu is 2 mu) and the azimuth comes
-    from a uniform point (p, q) in the unit disk, in an orthonormal frame (a, b) normal to w.
-    """
-    d = w.shape[0]
-    if d == 3:
-        mu = np.sqrt(_uniform(s))
-        w0, w1, w2 = w[0] / u, w[1] / u, w[2] / u
-        if abs(w0) < 0.6:  # a = unit(w x x-hat) or unit(w x y-hat), whichever is better conditioned
-            a0, a1, a2 = 0.0, w2, -w1
-        else:
-            a0, a1, a2 = -w2, 0.0, w0
-        norm = np.sqrt(a0 * a0 + a1 * a1 + a2 * a2)
-        a0, a1, a2 = a0 / norm, a1 / norm, a2 / norm
-        b0, b1, b2 = w1 * a2 - w2 * a1, w2 * a0 - w0 * a2, w0 * a1 - w1 * a0
-        while True:
-            p, q = 2.0 * _uniform(s) - 1.0, 2.0 * _uniform(s) - 1.0
-            r2 = p * p + q * q
-            if 0.0 < r2 <= 1.0:
-                break
-        scale = np.sqrt((1.0 - mu * mu) / r2)
-        e[0] = -mu * w0 + scale * (p * a0 + q * b0)
-        e[1] = -mu * w1 + scale * (p * a1 + q * b1)
-        e[2] = -mu * w2 + scale * (p * a2 + q * b2)
-    else:
-        sin = 2.0 * _uniform(s) - 1.0  # sine of the angle between -w and e, density ~ cos
-        mu = np.sqrt(1.0 - sin * sin)
-        e[0] = (-mu * w[0] - sin * w[1]) / u
-        e[1] = (-mu * w[1] + sin * w[0]) / u
-    return mu
-
-
-@numba.njit(cache=True, inline="always")
-def _candidate(v, i, j, u_max2, w, s):
-    """The no-time-counter test of the candidate pair (i, j): its u^2 (w = v_i - v_j is filled in) and whether
-    it collides, with probability u / u_max, or always when above the bound (the caller raises the bound)."""
-    u2 = 0.0
-    for k in range(v.shape[1]):
-        w[k] = v[i, k] - v[j, k]
-        u2 += w[k] * w[k]
-    if u2 > u_max2:
-        return u2, True
-    r = _uniform(s)
-    return u2, r * r * u_max2 < u2
-
-
-@numba.njit(cache=True, inline="always")
-def _collide_candidate(v, i, j, w, u2, law, eps_const, dp0, cheb, counters, e, s):
-    """Collide an accepted pair: hard-sphere scattering, epsilon at its normal impact speed g; returns g, eps."""
-    u = np.sqrt(u2)
-    g = u * _scattering_direction(w, u, e, s)
-    eps = _restitution(g, law, eps_const, dp0, cheb, counters)
-    _collide_pair(v, i, j, e, eps, g)
-    return g, eps
-
-
 @numba.njit(cache=True)
 def _advance(v, duration, step, rate, u_max, law, eps_const, dp0, cheb, counters, s):
     """Collision kernel: all collisions in ``duration`` (tau_c(0)); returns the (possibly raised) u_max.
 
-    ``s`` is the generator state (:func:`_uniform`), carried from call to call.
+    ``s`` is the generator state (:func:`uniform`), carried from call to call.
     """
     n, d = v.shape
     n_steps = max(1, int(np.ceil(duration / step - 1e-9)))
@@ -196,22 +70,22 @@ def _advance(v, duration, step, rate, u_max, law, eps_const, dp0, cheb, counters
     e = np.empty(d)
     u_bound, largest_u2 = u_max, 0.0
     for _ in range(n_steps):
-        n_candidates = _poisson(0.5 * n * rate * u_max * h, s)
+        n_candidates = poisson(0.5 * n * rate * u_max * h, s)
         counters[1] += n_candidates
         u_max2 = u_max * u_max
         for _ in range(n_candidates):
-            i = int(_uniform(s) * n)
-            j = int(_uniform(s) * (n - 1))
+            i = int(uniform(s) * n)
+            j = int(uniform(s) * (n - 1))
             if j >= i:
                 j += 1
-            u2, collides = _candidate(v, i, j, u_max2, w, s)
+            u2, collides = candidate(v, i, j, u_max2, w, s)
             largest_u2 = max(largest_u2, u2)
             if not collides:
                 continue
             if u2 > u_max2:  # above the bound: it collided; raise the bound
                 counters[3] += 1
                 u_max, u_max2 = np.sqrt(u2), u2
-            g, eps = _collide_candidate(v, i, j, w, u2, law, eps_const, dp0, cheb, counters, e, s)
+            g, eps = collide_candidate(v, i, j, w, u2, law, eps_const, dp0, cheb, counters, e, s)
             counters[0] += 1
             counters[5] += 0.25 * (1.0 - eps * eps) * g * g
             counters[6] += g
@@ -228,18 +102,8 @@ def collide(v1, v2, e, epsilon):
     g = -float((v[0] - v[1]) @ e)
     if g <= 0:
         raise ValueError("the pair is not approaching along e (need (v1 - v2).e < 0)")
-    _collide_pair(v, 0, 1, e, float(epsilon), g)
+    collide_pair(v, 0, 1, e, float(epsilon), g)
     return v[0], v[1]
-
-
-def _law_arguments(law):
-    if isinstance(law, ConstantLaw):
-        return _LAW_CODE["constant"], float(law.value), np.zeros(1)
-    if isinstance(law, ExactLaw):
-        return _LAW_CODE["exact"], 0.0, law.chebyshev_coefficients()
-    if isinstance(law, SeriesLaw):
-        return _LAW_CODE["series"], 0.0, np.zeros(1)
-    raise ValueError(f"law must be a theory.laws law, got {law!r}")
 
 
 @numba.njit(cache=True)
@@ -316,7 +180,7 @@ def run(delta, t_max, particles, seed, law, a2_0=0.0, dim=3, sample_interval=0.2
     finite("a2_0", a2_0)
     if dim not in (2, 3):
         raise ValueError(f"dim must be 2 or 3, got {dim!r}")
-    code, eps_const, cheb = _law_arguments(law)
+    code, eps_const, cheb = law_arguments(law)
     rng = np.random.default_rng(seed)
     v = velocities(int(particles), 1.0, 0.5, rng, a2_0, dim)  # T0 = m v_T(0)^2 / 2 with m = v_T(0) = 1
     state = rng.integers(1, 2**63, size=4, dtype=np.uint64)

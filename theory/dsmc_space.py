@@ -35,7 +35,7 @@ import pandas as pd
 
 from ._checks import dimension, finite, non_negative, positive
 from .collision import Material, delta_prime_reduced
-from .dsmc import _candidate, _collide_candidate, _law_arguments, _poisson, _uniform, pair_rate_constant
+from .dsmc_kernels import candidate, collide_candidate, law_arguments, pair_rate_constant, poisson, uniform
 from .hcs import mean_free_time
 from .sonine import velocities
 from .statistics import weighted_least_squares
@@ -116,7 +116,7 @@ def _stream_and_sort(x, v, h, length, cells, x_out, v_out, starts):
 @numba.njit(cache=True)
 def _collide_cell(x, v, k, first, n_c, rate_per_pair, h, law, counters, s, w, e):
     """Collisions over h among the particles first .. first + n_c - 1 (one cell); ``law`` is the tuple
-    (code, constant epsilon, delta'(0), Chebyshev coefficients) of :func:`theory.dsmc._law_arguments`.
+    (code, constant epsilon, delta'(0), Chebyshev coefficients) of :func:`theory.dsmc.law_arguments`.
 
     counters: collisions, candidates, energy removed, and what the collisions, between partners at
     different x, change in the sums of v_y sin kx and of v^2/2 cos kx: the collisional transfer of the
@@ -137,22 +137,22 @@ def _collide_cell(x, v, k, first, n_c, rate_per_pair, h, law, counters, s, w, e)
     u_max = np.sqrt(top1) + np.sqrt(top2)  # |v_i - v_j| <= |v_i| + |v_j|: a strict bound in the cell
     if u_max == 0.0:
         return
-    n_candidates = _poisson(0.5 * n_c * (n_c - 1) * rate_per_pair * u_max * h, s)
+    n_candidates = poisson(0.5 * n_c * (n_c - 1) * rate_per_pair * u_max * h, s)
     counters[1] += n_candidates
     u_max2 = u_max * u_max
     for _ in range(n_candidates):
-        a = int(_uniform(s) * n_c)
-        b = int(_uniform(s) * (n_c - 1))
+        a = int(uniform(s) * n_c)
+        b = int(uniform(s) * (n_c - 1))
         if b >= a:
             b += 1
         i, j = first + a, first + b
-        u2, collides = _candidate(v, i, j, u_max2, w, s)
+        u2, collides = candidate(v, i, j, u_max2, w, s)
         if not collides:
             continue
         energy_i = 0.0
         for c in range(d):
             energy_i += v[i, c] * v[i, c]
-        g, eps = _collide_candidate(v, i, j, w, u2, code, eps_const, dp0, cheb, counters, e, s)
+        g, eps = collide_candidate(v, i, j, w, u2, code, eps_const, dp0, cheb, counters, e, s)
         loss = 0.25 * (1.0 - eps * eps) * g * g
         gain_i = -energy_i
         for c in range(d):
@@ -416,7 +416,7 @@ def run(
     cells = max(1, int(round(length / lam * cells_per_mfp)))
     if isinstance(particles, bool) or not isinstance(particles, (int, np.integer)) or particles < 20 * cells:
         raise ValueError(f"particles must be an integer >= 20 per cell ({20 * cells}), got {particles!r}")
-    code, eps_const, cheb = _law_arguments(law)
+    code, eps_const, cheb = law_arguments(law)
     law_args = (code, eps_const, float(delta_prime_reduced(delta)), cheb)
     rng = np.random.default_rng(seed)
     x, v = _initial_state(mode, int(particles), length, amplitude, dim, rng)

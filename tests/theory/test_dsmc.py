@@ -2,11 +2,13 @@
 
 import math
 
+import numba
 import numpy as np
 import pytest
 
 from theory import dsmc
 from theory.collision_quadrature import MomentTable
+from theory.dsmc_kernels import poisson
 from theory.hcs import _moment_ode
 from theory.laws import ConstantLaw, ExactLaw, SeriesLaw
 
@@ -130,3 +132,26 @@ def test_bad_arguments(kwargs, message):
     args.update(kwargs)
     with pytest.raises(ValueError, match=message):
         dsmc.run(**args)
+
+
+def _poisson_cumulants_hold(k, mean):
+    """The first three cumulants of the samples ``k`` against Poisson's, all equal to ``mean``, within 4
+    sigma (the third central moment's spread over n samples is sqrt((mean + 15 mean^3) / n))."""
+    n = len(k)
+    c1, c2, c3 = k.mean(), k.var(), np.mean((k - k.mean()) ** 3)
+    return (
+        abs(c1 - mean) < 4 * math.sqrt(mean / n)
+        and abs(c2 / mean - 1) < 4 * math.sqrt(2 / n)
+        and abs(c3 - mean) < 4 * math.sqrt((mean + 15 * mean**3) / n)
+    )
+
+
+@pytest.mark.parametrize("mean", [3.0, 500.0, 1234.5])
+def test_the_number_of_candidates_is_poisson_at_every_mean(mean):
+    # 4e5 draws resolve the third cumulant at these means: a rounded normal (what the sampler was above a
+    # mean of 500), whose third cumulant is 0, fails the same check
+    draw = numba.njit(lambda m, s, n: [poisson(m, s) for _ in range(n)])
+    k = np.array(draw(mean, np.array([1, 2, 3, 4], dtype=np.uint64), 400_000), dtype=float)
+    assert _poisson_cumulants_hold(k, mean)
+    rounded_normal = np.rint(np.random.default_rng(1).normal(mean, math.sqrt(mean), 400_000))
+    assert mean < 500 or not _poisson_cumulants_hold(rounded_normal, mean)
