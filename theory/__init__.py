@@ -17,7 +17,8 @@ Modules
 collision     material constants, restitution coefficient, collision times, delta
 coefficients  C1, omega0, omega1, omega2, q0, a21, a22 and Table I, from closed forms
 moments       collision moments mu2, mu4 (Eqs. mu2A, eq:A)
-hcs           homogeneous cooling state T(t), a2(t) (and a3), every variant
+structure     contact value of the pair correlation, packing fraction, mean free time
+hcs           homogeneous cooling state T(t), a2(t) (and a3), every variant (REGISTRY)
 transport     eta, kappa, mu, zeta; Enskog's viscosity factor of a dense gas
 printed       the paper's printed decimals, for comparison
 derivation    every coefficient re-derived from its defining integrals (needs sympy)
@@ -26,7 +27,9 @@ collision_quadrature  mu2, mu4, mu6 by quadrature, without the delta' expansion
 transport_quadrature  first-Sonine eta, kappa, mu for any restitution law, without the delta' expansion
 sonine        Sonine coefficients from moments, velocity samples with a given a2
 dsmc          DSMC of the homogeneous Boltzmann-Enskog equation
+dsmc_kernels  the numba kernels both DSMCs share (random stream, candidates, collisions)
 dsmc_space    DSMC resolved in one space dimension: transport coefficients from decaying modes
+statistics    standard error of a seed mean, weighted least squares
 
 The discrepancies found in the paper are listed in ``theory/ERRATA.md``.
 All quantities are SI; temperature is an energy (k_B = 1).
@@ -46,8 +49,9 @@ from .collision import (
     temperature_from_thermal_speed,
     thermal_speed,
 )
-from .hcs import a2_adiabatic, contact_value, hcs_reduced, homogeneous_cooling, mean_free_time, tau0
+from .hcs import a2_adiabatic, hcs_reduced, homogeneous_cooling, tau0
 from .moments import mu2, mu4
+from .structure import contact_value, mean_free_time
 from .transport import cooling_coefficient, eta0, kappa0, mu_coefficient, thermal_conductivity, viscosity
 
 __all__ = [

@@ -36,9 +36,9 @@ import pandas as pd
 from ._checks import dimension, finite, non_negative, positive
 from .collision import Material, delta_prime_reduced
 from .dsmc_kernels import candidate, collide_candidate, law_arguments, pair_rate_constant, poisson, uniform
-from .hcs import mean_free_time
 from .sonine import velocities
 from .statistics import weighted_least_squares
+from .structure import mean_free_time
 from .transport import eta0, kappa0
 
 __all__ = [
@@ -71,7 +71,7 @@ def elastic_units(dim=3):
     r"""The elastic first-Sonine :math:`\eta_0` (Eq. ``etaelastic``) and :math:`\kappa_0` (Eq. ``kapelastic``;
     2D: ``eq:eta012_2D_visco``, ``eq:kappa012_2D_visco``) in the units of this module, at :math:`T_0`.
 
-    Computed from :mod:`theory.transport` for a gas whose :math:`\tau_c(0)` (:func:`theory.hcs.mean_free_time`,
+    Computed from :mod:`theory.transport` for a gas whose :math:`\tau_c(0)` (:func:`theory.structure.mean_free_time`,
     :math:`g_2 = 1`) is 1 s: :math:`\eta_0/(n m v_T(0)^2\tau_c(0))` and :math:`\kappa_0/(n v_T(0)^2\tau_c(0))`
     (dimensionless, the same for any material).
 

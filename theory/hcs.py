@@ -40,7 +40,6 @@ which for d = 3 are Eqs. ``dTdt`` and ``eqa2``.  They are the n = 2 member of th
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from math import gamma, pi, sqrt
 
 import numpy as np
 import pandas as pd
@@ -50,17 +49,13 @@ from scipy.special import expi
 from ._checks import dimension, finite, non_negative, open_interval, positive
 from .coefficients import A21, A21_2D, A22, A22_2D, OMEGA2, OMEGA2_2D, Q0
 from .collision import delta as delta_of
-from .collision import delta_prime_reduced, thermal_speed
+from .collision import delta_prime_reduced
 from .collision_quadrature import MomentTable, sonine_moment_matrix
 from .laws import ConstantLaw, restitution_law
 from .moments import moment_matrices, mu2, mu4
+from .structure import collision_units, mean_free_time
 
 __all__ = [
-    "carnahan_starling",
-    "henderson",
-    "contact_value",
-    "packing_fraction",
-    "mean_free_time",
     "tau0",
     "a2_adiabatic",
     "T_da2_dT",
@@ -77,82 +72,6 @@ __all__ = [
     "REGISTRY",
     "Variant",
 ]
-
-
-def carnahan_starling(phi):
-    r"""Contact value :math:`g_2(\sigma) = (1-\phi/2)/(1-\phi)^3` of hard spheres (3D).
-
-    Parameters
-    ----------
-    phi : float or array
-        Packing fraction, in [0, 1).
-    """
-    phi = _packing("phi", phi)
-    return (1 - phi / 2) / (1 - phi) ** 3
-
-
-def henderson(phi):
-    r"""Contact value :math:`g_2(\sigma) = (1-7\phi/16)/(1-\phi)^2` of hard disks (2D, Henderson 1975).
-
-    Parameters
-    ----------
-    phi : float or array
-        Area fraction, in [0, 1).
-    """
-    phi = _packing("phi", phi)
-    return (1 - 7 * phi / 16) / (1 - phi) ** 2
-
-
-def _packing(name, phi):
-    phi = non_negative(name, phi)
-    if np.any(np.asarray(phi) >= 1):
-        raise ValueError(f"{name} must be < 1, got {phi!r}")
-    return phi
-
-
-def packing_fraction(n, diameter, dim=3):
-    r"""Packing fraction :math:`\phi = n\pi\sigma^3/6` (3D) or :math:`n\pi\sigma^2/4` (2D)."""
-    n, diameter, dim = positive("n", n), positive("diameter", diameter), dimension(dim)
-    return n * pi * diameter**3 / 6 if dim == 3 else n * pi * diameter**2 / 4
-
-
-def contact_value(n, diameter, dim=3):
-    """Default :math:`g_2(\\sigma)`: Carnahan-Starling in 3D, Henderson in 2D."""
-    phi = packing_fraction(n, diameter, dim)
-    return carnahan_starling(phi) if dim == 3 else henderson(phi)
-
-
-def _surface(dim):
-    return 2 * pi ** (dim / 2) / gamma(dim / 2)
-
-
-def _collision_units(dim):
-    """B(0) tau_c(0) = sqrt(2 pi)/Omega_d."""
-    return sqrt(2 * pi) / _surface(dim)
-
-
-def mean_free_time(n, diameter, mass, T, g2=None, dim=3):
-    r"""Mean time between collisions of one particle, :math:`\tau_c`, [s].
-
-    :math:`\tau_c^{-1} = 4\sqrt\pi g_2 n\sigma^2\sqrt{T/m}` in 3D (the
-    :math:`\tau_c(0)` of Eq. ``tau0``), :math:`2\sqrt\pi g_2 n\sigma\sqrt{T/m}` in 2D.
-
-    Parameters
-    ----------
-    n : float
-        Number density [m^-3] (3D) or [m^-2] (2D).
-    diameter, mass : float
-        [m], [kg].
-    T : float or array
-        Temperature [J].
-    g2 : float, optional
-        Contact value; default :func:`contact_value`.
-    dim : int
-    """
-    dim = dimension(dim)
-    g2 = contact_value(n, diameter, dim) if g2 is None else positive("g2", g2)
-    B = thermal_speed(T, mass) * diameter ** (dim - 1) * g2 * positive("n", n)
-    return _collision_units(dim) / B
 
 
 def tau0(delta):
@@ -283,7 +202,7 @@ def _moment_ode(delta, s, a_init, dim, collision_moments):
 
     ``collision_moments(delta_prime, a)`` returns (mu_2, mu_4[, mu_6]).
     """
-    k = _collision_units(dim)
+    k = collision_units(dim)
     n_a = len(a_init)
     L = sonine_moment_matrix(dim)
     L0, La = L[2 : 2 + n_a, 0], L[2 : 2 + n_a, 1 : 1 + n_a]  # <x^n> = L0 + La a, n = 2 .. n_a + 1
@@ -318,7 +237,7 @@ def _quadrature(law_name, n_a):
 
 
 def _adiabatic(delta, s, dim):
-    k = _collision_units(dim)
+    k = collision_units(dim)
 
     def rhs(_, y):
         theta = max(y[0], 1e-300)
@@ -476,7 +395,7 @@ def constant_restitution_variants(epsilon, t_over_tauc0, a2_0=0.0, dim=3):
     a2 = van_noije_ernst_a2(epsilon, dim)
     table = MomentTable(law, 0.0, orders=(2, 4), dim=dim)
     mu2_haff = table.moments(0.0, a2)[0]
-    k = _collision_units(dim)
+    k = collision_units(dim)
     grid = s if s[0] == 0 else np.concatenate([[0.0], s])
     theta, a = _moment_ode(0.0, grid, [a2_0], dim, lambda dp, a: table.moments(dp, *a))
     keep = slice(grid.size - s.size, None)

@@ -23,8 +23,9 @@ import numpy as np
 from ._checks import dimension, finite, non_negative, open_interval, positive
 from .coefficients import table
 from .collision import delta_prime
-from .hcs import carnahan_starling, contact_value, cooling_rate
+from .hcs import cooling_rate
 from .laws import X_MAX, ExactLaw
+from .structure import carnahan_starling, contact_value
 
 __all__ = [
     "eta0",
@@ -124,7 +125,7 @@ def enskog_viscosity_factor(packing_fraction, g2=None, restitution=1.0):
     Phys. Rev. E 59, 5895 (1999); at :math:`\alpha = 1` it is Enskog's elastic
     :math:`\frac{1}{g_2}(1 + \frac85\phi g_2)^2 + \frac{768}{25\pi}\phi^2 g_2` (Chapman & Cowling, 3rd ed.,
     sec. 16.41, whose :math:`0.7614\,(b\rho)^2\chi` is the last term with the exact dilute viscosity as unit).
-    ``g2`` defaults to ``theory.hcs.carnahan_starling``; for a viscoelastic gas ``restitution`` is
+    ``g2`` defaults to ``theory.structure.carnahan_starling``; for a viscoelastic gas ``restitution`` is
     :func:`cooling_equivalent_restitution`.
 
     Examples
@@ -209,7 +210,7 @@ def cooling_coefficient(T, n, material, dim=3, g2=None):
     material : theory.collision.Material
     dim : int
     g2 : float, optional
-        Contact value; default ``theory.hcs.contact_value`` (Carnahan-Starling, Henderson), as in
+        Contact value; default ``theory.structure.contact_value`` (Carnahan-Starling, Henderson), as in
         ``theory.hcs``. The paper's transport section takes 1.
     """
     n, dim = positive("n", n), dimension(dim)

@@ -17,14 +17,10 @@ from theory.hcs import (
     Variant,
     a2_adiabatic,
     applicable_variants,
-    carnahan_starling,
     constant_restitution_variants,
-    contact_value,
     cooling_rate,
-    henderson,
-    mean_free_time,
-    packing_fraction,
 )
+from theory.structure import carnahan_starling, contact_value, henderson, mean_free_time, packing_fraction
 
 
 def test_linear_theory_is_small_delta_limit():

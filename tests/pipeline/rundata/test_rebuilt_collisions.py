@@ -12,8 +12,8 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from hcs_pipeline.analysis.molecular_chaos import (
+    chaos_cooling_rate,
     chaos_ratios,
-    cooling_rate,
     dsmc_diagnostics,
     propagate,
     run_diagnostics,
@@ -296,7 +296,7 @@ def test_energy_held_in_flow_and_contacts_is_rebuilt():
     held energy escapes dissipation, so the gas cools more slowly than the Boltzmann gas, by far more
     than f + u as it accumulates.  The rebuilt T must be the Boltzmann gas's, to second order in f, u."""
     law, particles, f0, u0 = ConstantLaw(0.9), 1000, 0.02, 0.004
-    zeta0 = cooling_rate([1.0], [0.0], [0.0], 3, law, 0.0)[0][0]
+    zeta0 = chaos_cooling_rate([1.0], [0.0], [0.0], 3, law, 0.0)[0][0]
     flow = lambda t: f0 * (1 - np.exp(-t / 3))  # noqa: E731
     stored = lambda t: u0 * (1 - np.exp(-t))  # noqa: E731
 

@@ -32,7 +32,7 @@ from theory.collision_quadrature import impact_statistics
 
 from ..rundata.columns import DEFECTS, DSMC_SHARE_COLUMNS, RATIO_COLUMNS, SHARE_COLUMNS
 
-__all__ = ["chaos_ratios", "cooling_rate", "propagate", "run_diagnostics", "dsmc_diagnostics"]
+__all__ = ["chaos_ratios", "chaos_cooling_rate", "propagate", "run_diagnostics", "dsmc_diagnostics"]
 
 _DELTA_T = 1e-4  # relative step in T of beta's finite difference
 
@@ -98,7 +98,7 @@ def chaos_ratios(samples, particles, dim, law, delta):
     return pd.DataFrame(out)
 
 
-def cooling_rate(T, a2, a3, dim, law, delta):
+def chaos_cooling_rate(T, a2, a3, dim, law, delta):
     """Molecular chaos's cooling rate zeta = -d ln T/dt [1/tau_c(0)] and beta = d ln zeta / d ln T at
     each state (T = T/T0): zeta = nu <(1 - eps^2) g^2> / (2 d), nu the collision frequency."""
 
@@ -153,7 +153,7 @@ def run_diagnostics(ts, particles, dim, law, delta):
     thermal = ts["T_over_T0"].to_numpy() * (1 - flow)
     states = ts.assign(T_over_T0=thermal)
     ratios = chaos_ratios(states, particles, dim, law, delta)
-    zeta, beta = cooling_rate(thermal, ts["a2"].to_numpy(), ts["a3"].to_numpy(), dim, law, delta)
+    zeta, beta = chaos_cooling_rate(thermal, ts["a2"].to_numpy(), ts["a3"].to_numpy(), dim, law, delta)
     t = ts["t_over_tauc0"].to_numpy()
     out = {c: np.concatenate([[np.nan], ratios[c].to_numpy()]) for c in RATIO_COLUMNS}
     out["zeta_chaos"] = zeta
