@@ -73,8 +73,9 @@ def study_section(results, config_path):
     lines = [
         f"## `{config_path}`",
         "",
-        f"Results in `{results}` (its checkout at commit `{_commit(results.parent)}`); the Snakemake runs that made "
-        f"them took **{_elapsed(results.parent)}** on this machine (2 cores, with other work beside them).",
+        f"The study `snakemake --configfile {config_path}` at commit `{_commit(results.parent)}`; the Snakemake runs "
+        f"that made its results took **{_elapsed(results.parent)}** on a 2-core machine (with other work beside "
+        "them).",
         "",
     ]
     if (results / "hcs" / "attribution.csv").exists():
@@ -268,14 +269,10 @@ def main(argv=None):
     header = [
         "# Results",
         "",
-        f"Generated {datetime.now(UTC):%Y-%m-%d %H:%M UTC} by `python3 tools/results_document.py "
-        + " ".join(
-            args.studies
-            + (["--keep", args.keep] if args.keep else [])
-            + (["--reliability", args.reliability] if args.reliability else [])
-        )
-        + "` from the pipeline's CSVs; do not edit by hand. The full report of each study is its "
-        "`results/report/index.html`."
+        f"Generated {datetime.now(UTC):%Y-%m-%d %H:%M UTC} by `python3 tools/results_document.py` from the "
+        f"results of {', '.join(f'`{c}`' for c in fresh)}"
+        + (" and a test run's reliability tally" if args.reliability else "")
+        + "; do not edit by hand. The full report of each study is its `results/report/index.html`."
         + (
             f" The sections of {', '.join(f'`{c}`' for c in carried)} are carried over from the earlier document, "
             "as their own lines say where and when they were made."

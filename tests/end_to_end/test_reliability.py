@@ -26,7 +26,7 @@ def test_each_case_counts_once_by_kind_and_outcome():
 
 
 def test_every_marked_test_names_a_known_kind():
-    marks = [m for path in (ROOT / "tests").glob("test_*.py") for m in _FAULT.findall(path.read_text())]
+    marks = [m for path in (ROOT / "tests").rglob("test_*.py") for m in _FAULT.findall(path.read_text())]
     assert len(marks) > 40 and set(marks) <= set(KINDS), set(marks) - set(KINDS)
 
 

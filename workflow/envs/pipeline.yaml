@@ -10,6 +10,7 @@ dependencies:
   - matplotlib=3.11.2
   - pyyaml
   - sympy=1.14.0
+  - jinja2=3.1.6
   - pip
   - pip:
       - -e ../..

@@ -78,7 +78,6 @@ BAD = {
     "zero packing": (_case(packing_fraction=0.0), ["packing_fraction", "0.0"]),
     "delta 0.8": (_case(delta=0.8), ["delta", "0.8"]),
     "negative delta": (_case(delta=-0.1), ["delta", "-0.1"]),
-    "delta and A": (_case(A=1e-7), ["A", "valid under each of"]),
     "a2 out of range": (_case(a2_initial=A2_RANGE[1] + 0.1), ["a2_initial", "0.7"]),
     "duplicate seeds": (_case(seeds=[1, 1]), ["seeds", "[1, 1]"]),
     "negative seed": (_case(seeds=[-1]), ["seeds", "-1"]),
@@ -93,7 +92,6 @@ BAD = {
     "DSMC with 10 particles": (_set(["dsmc", "particles"], 10), ["particles", "10"]),
     "DSMC with one seed": (_set(["dsmc", "seeds"], 1), ["seeds", "1"]),
     "constant restitution without epsilon": (_case(restitution="constant"), ["restitution", "constant"]),
-    "constant restitution and delta": (_case(restitution="constant", epsilon=0.9), ["valid under each of"]),
     "epsilon without restitution": (
         lambda c: (c["cases"][0].pop("delta"), c["cases"][0].update(epsilon=0.9)),
         ["epsilon", "restitution"],
@@ -165,6 +163,38 @@ BAD = {
     "a sampling interval below one step": (
         _set(["sampling_interval"], 1e-5),
         ["sampling_interval = 1e-05", "time step"],
+    ),
+    # found by the third outside test (issue 34): each once a traceback or accepted
+    "a practically elastic delta": (_case(delta=1e-12), ["cases[0] (a): delta = 1e-12", "practically does not cool"]),
+    "a practically elastic A": (
+        lambda c: (c["cases"][0].pop("delta"), c["cases"][0].update(A=1e-300)),
+        ["cases[0] (a): A = 1e-300", "practically does not cool"],
+    ),
+    "a 400-digit memory budget": (
+        _set(["budget", "memory_gb"], int("9" * 400)),
+        ["budget.memory_gb = an integer of 400 digits", "finite"],
+    ),
+    "a user's family of its base alone": (_set(["families"], {"a": ["a"]}), ["families = {'a': ['a']}", "pipeline"]),
+    "delta and A in one case": (_case(A=1e-7), ["cases[0] (a): delta = 0.1 and A = 1e-07", "not both"]),
+    "delta with restitution constant": (
+        _case(restitution="constant", epsilon=0.9),
+        ["cases[0] (a): delta = 0.1", "restitution: constant takes epsilon"],
+    ),
+    "epsilon on a viscoelastic case": (
+        _case(restitution="viscoelastic", epsilon=0.9),
+        ["cases[0] (a): epsilon = 0.9 without restitution: constant"],
+    ),
+    "an early window shorter than a sample": (
+        _set(["comparison"], {"early_window": 0.1}),
+        ["comparison.early_window = 0.1", "sampling_interval (0.25)"],
+    ),
+    "family values that coincide": (
+        _case(family={"packing_fraction": [0.02, 0.02 * (1 + 1e-12)]}),
+        ["family.packing_fraction[1]", "coincides with another member's"],
+    ),
+    "k_lambda values that coincide": (
+        _set(["transport"], {"k_lambda": [0.1, 0.1 + 1e-13], "gases": [{"name": "g", "delta": 0.1}]}),
+        ["transport.k_lambda[1]", "coincides"],
     ),
     # the transport study
     "transport without gases": (_set(["transport"], {}), ["gases"]),
@@ -238,7 +268,15 @@ def test_at_least_forty_cases():
 
 
 RAW_FILES = {
-    "octal seeds": ("seeds: [010, 011]", "YAML 1.1 reads this as 8"),
+    "octal seeds": (
+        "seeds: [010, 011]",
+        "seeds[0] = 010: YAML 1.1 reads a number with a leading zero as 8 (octal); write 8, or 10 if that is meant",
+    ),
+    "a seed 08, a string to YAML 1.1": (
+        "seeds: [08]",
+        "seeds[0] = 08: YAML 1.1 reads a number with a leading zero as the string '08'; write 8",
+    ),
+    "a python tag": ("budget: !!python/name:os.system", "the tag tag:yaml.org,2002:python/name:os.system is refused"),
     "sexagesimal t_max": ("t_max: 1:00", "YAML 1.1 reads this as 60"),
     "expressions": ("__use_yte__: true", "__use_yte__"),
     "cases as a mapping": ("cases: {}", "cases = {}: must be a non-empty list"),
@@ -263,6 +301,17 @@ def test_a_configuration_file_is_checked_as_written(tmp_path, name):
     check_config_file(ROOT / "config" / "beyond.yaml")
 
 
+def test_a_merge_key_is_a_valid_configuration(tmp_path):
+    # '<<: *anchor' (YAML's merge key, which Snakemake reads) once died in duplicate_keys
+    path = tmp_path / "c.yaml"
+    path.write_text(
+        "base: &base {delta: 0.1, packing_fraction: 0.05, particles: 300, seeds: [1, 2], t_max: 5}\n"
+        "cases:\n  - {<<: *base, name: a}\n  - {<<: *base, name: b, delta: 0.2, delta: 0.3}\n"
+    )
+    check_config_file(path)
+    assert duplicate_keys(path) == ["'delta' (line 4)"]  # the merged delta is overridden, not duplicated
+
+
 @pytest.mark.fault("configuration")
 def test_a_huge_configuration_file_is_refused_unread(tmp_path):
     path = tmp_path / "c.yaml"
@@ -281,7 +330,11 @@ def test_snakemake_refuses_an_octal_seed_before_any_job(tmp_path):
          "--configfile", str(tmp_path / "c.yaml"), "-n"],
         capture_output=True, text=True,
     )  # fmt: skip
-    assert proc.returncode != 0 and "YAML 1.1 reads this as 8" in proc.stdout + proc.stderr
+    assert (
+        proc.returncode != 0
+        and "seeds[0] = 010" in proc.stdout + proc.stderr
+        and "write 8" in proc.stdout + proc.stderr
+    )
     assert not (tmp_path / "results").exists()
 
 

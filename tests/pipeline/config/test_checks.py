@@ -17,10 +17,10 @@ def test_every_check_of_the_module_is_a_row_of_the_registry():
     functions = {f for name, f in inspect.getmembers(checks, inspect.isfunction) if f.__module__ == checks.__name__}
     of_a_subject = {f for f in functions if list(inspect.signature(f).parameters) == ["s"]}
     assert of_a_subject == {c.test for c in CHECKS}
-    assert {c.over for c in CHECKS} == {"written", "study", "case"}
+    assert {c.over for c in CHECKS} == {"raw", "written", "study", "case"}
 
 
-@pytest.mark.parametrize("over", ["written", "study", "case"])
+@pytest.mark.parametrize("over", ["raw", "written", "study", "case"])
 def test_a_rows_kind_decides_whether_its_message_refuses_or_warns(monkeypatch, over):
     said = lambda s: f"looked at {s.where if s.case else 'the study'}"  # noqa: E731
     monkeypatch.setattr(validation, "CHECKS", (Check(said, over, warns=True),))

@@ -49,5 +49,7 @@ def critical_size(setup):
     else:
         T = hcs_reduced(setup.delta, s, "sonine_exact", dim=setup.dimension)["T_over_T0"].to_numpy()
     zeta = -math.log(T[1]) / (s[1] * setup.tauc0)
+    if not zeta > 0:
+        return math.inf  # a gas that does not cool has no instability of its cooling
     rho = setup.n * setup.material.mass
     return 2 * math.pi * math.sqrt(2 * float(eta0(setup.T0, setup.material, setup.dimension)) / (rho * zeta))

@@ -4,7 +4,8 @@ A check is a function of one :class:`Subject` (the configuration, its schema and
 that case and its lazily built set-up) that returns a message, or None when the configuration passes.  Its
 :class:`Check` entry says what it looks at (``over``) and whether its message refuses the configuration (a
 :class:`ConfigError` naming the key and the value) or only warns (``warns``).  validation.validate_config runs
-them: the ``written`` checks after the schema and before the family expansion, then the ``study`` checks and,
+them: the ``raw`` checks before the schema (in place of its less readable messages), the ``written`` checks
+after it and before the family expansion, then the ``study`` checks and,
 for each case, the ``case`` checks, in the list's order.  A new check is a function here, a row of
 :data:`CHECKS`, and a case in tests/pipeline/config/test_bad_config.py.
 """
@@ -17,6 +18,7 @@ from functools import cached_property
 
 from theory import delta as delta_of
 from theory import delta_prime_reduced, hertz_contact_time
+from theory.hcs import constant_restitution_variants, hcs_reduced
 from theory.moments import mu2_expansion_ratio
 
 from .box import MIN_CELLS, critical_size
@@ -77,13 +79,37 @@ class Subject:
 
 @dataclass(frozen=True)
 class Check:
-    """One row of :data:`CHECKS`: ``test`` (Subject -> message or None), what it runs ``over`` ("written":
-    the configuration as written, before the family expansion; "study": the expanded configuration;
-    "case": each case of it), and whether its message ``warns`` instead of refusing."""
+    """One row of :data:`CHECKS`: ``test`` (Subject -> message or None), what it runs ``over`` ("raw":
+    the configuration as given, before the schema, which may be malformed; "written": after the schema,
+    before the family expansion; "study": the expanded configuration; "case": each case of it), and whether
+    its message ``warns`` instead of refusing."""
 
     test: Callable[[Subject], str | None]
     over: str
     warns: bool = False
+
+
+def cases_say_how_they_restitute(s):
+    """Before the schema, whose oneOf would print the whole case: a case gives delta or A (viscoelastic), or
+    restitution: constant with epsilon, and nothing of the other kind."""
+    cases = s.config.get("cases")
+    for i, case in enumerate(cases if isinstance(cases, list) else []):
+        if not isinstance(case, dict):
+            continue
+        where = f"cases[{i}] ({case.get('name', '?')})"
+        given = [key for key in ("delta", "A") if key in case]
+        if case.get("restitution") == "constant":
+            if given:
+                key = given[0]
+                return f"{where}: {key} = {case[key]!r}: a case of restitution: constant takes epsilon, not {key}"
+        elif "epsilon" in case:
+            return (
+                f"{where}: epsilon = {case['epsilon']!r} without restitution: constant: a viscoelastic case's "
+                "restitution follows from delta or A (give restitution: constant for a constant epsilon)"
+            )
+        elif len(given) == 2:
+            return f"{where}: delta = {case['delta']!r} and A = {case['A']!r}: give delta or A, not both"
+    return None
 
 
 def _schema_integers(schema, value, path):
@@ -129,7 +155,7 @@ def families_are_the_pipelines(s):
     config = s.config
     cases = {c["name"]: c for c in config["cases"]}
     for base, members in config.get("families", {}).items():
-        if base not in cases or not isinstance(members, list) or members[:1] != [base]:
+        if base not in cases or not isinstance(members, list) or len(members) < 2 or members[:1] != [base]:
             return f"families = {config['families']!r}: set by the pipeline from 'family', not by a user"
         for name in members[1:]:
             member = cases.get(name)
@@ -138,6 +164,14 @@ def families_are_the_pipelines(s):
             base_rest = {k: v for k, v in cases[base].items() if k not in ("name", *axes)}
             if not axes or others != base_rest:
                 return f"families.{base} = {members!r}: set by the pipeline from 'family', not by a user"
+
+
+#: Two settings closer than this (relative) are one point to a fit.
+COINCIDENCE = 1e-10
+
+
+def _coincide(a, b):
+    return a is not None and b is not None and abs(a - b) <= COINCIDENCE * max(abs(a), abs(b))
 
 
 def families_are_not_degenerate(s):
@@ -159,8 +193,12 @@ def families_are_not_degenerate(s):
             if key == "steps_per_collision":
                 base_value = case.get(key, config["steps_per_collision"])
             for j, value in enumerate(values):
-                if value == base_value:
+                if _coincide(value, base_value):
                     return f"{where}.{key}[{j}] = {value!r}: equals the case's own; a member must differ"
+                if any(_coincide(value, other) for other in values[:j]):
+                    return (
+                        f"{where}.{key}[{j}] = {value!r}: coincides with another member's; a fit needs distinct points"
+                    )
 
 
 def the_gas_cools(s):
@@ -193,6 +231,13 @@ def transport_is_resolved(s):
             f"transport.start + transport.window = {transport['start'] + transport['window']!r} > transport.t_max "
             f"= {transport['t_max']!r}: no window of the runs to measure in"
         )
+    for key, values in (
+        ("transport.k_lambda", transport["k_lambda"]),
+        ("transport.dem.k_lambda", (transport.get("dem") or {}).get("k_lambda", [])),
+    ):
+        for j, value in enumerate(values):
+            if any(_coincide(value, other) for other in values[:j]):
+                return f"{key}[{j}] = {value!r}: coincides with another k_lambda; the k -> 0 line needs distinct points"
     names = [g["name"] for g in transport["gases"]]
     if len(set(names)) < len(names):
         return f"transport.gases: names {names!r} must be unique"
@@ -255,6 +300,12 @@ def comparison_windows_are_ordered(s):
             f"comparison: early_window ({cmp['early_window']}) must not exceed "
             f"late_window_start ({cmp['late_window_start']})"
         )
+    if cmp["early_window"] < config["sampling_interval"]:
+        return (
+            f"comparison.early_window = {cmp['early_window']!r} is shorter than one sampling_interval "
+            f"({config['sampling_interval']!r}): the window would hold no sample after t = 0"
+        )
+    return None
 
 
 def the_time_step_passes_the_rayleigh_guard(s):
@@ -291,6 +342,27 @@ def case_time_step_passes_the_rayleigh_guard(s):
             f"{math.ceil(min_steps_per_collision(config, case) * 100) / 100:g} this case needs "
             "(LIGGGHTS's Rayleigh guard)"
         )
+
+
+#: A run whose theory cools by less than this fraction of T0 compares nothing (a practically elastic gas).
+MIN_COOLING = 1e-3
+
+
+def the_gas_cools_measurably(s):
+    case, setup = s.case, s.setup
+    if setup.restitution.constant:
+        T = constant_restitution_variants(setup.restitution.epsilon, [0.0, case["t_max"]], dim=setup.dimension)
+        T_end, given = float(T["T_over_T0_haff"].iloc[-1]), f"epsilon = {case['epsilon']!r}"
+    else:
+        T = hcs_reduced(setup.delta, [0.0, case["t_max"]], "sonine_exact", dim=setup.dimension)
+        T_end = float(T["T_over_T0"].iloc[-1])
+        given = f"delta = {case['delta']!r}" if "delta" in case else f"A = {case['A']!r} (delta = {setup.delta:.3g})"
+    if not 1 - T_end >= MIN_COOLING:
+        return (
+            f"{s.where}: {given}: the gas practically does not cool (T/T0 = {T_end:.6f} at t_max = "
+            f"{case['t_max']!r}, less than {100 * MIN_COOLING:g} % below 1); give a larger dissipation or a longer run"
+        )
+    return None
 
 
 def the_box_holds_enough_cells(s):
@@ -425,6 +497,7 @@ def the_budget_holds_the_study(s):
 
 #: Every check, in the order it runs within its ``over``.
 CHECKS = (
+    Check(cases_say_how_they_restitute, "raw"),
     Check(cases_are_given, "written"),
     Check(integers_are_integers, "written"),
     Check(families_are_the_pipelines, "written"),
@@ -438,6 +511,7 @@ CHECKS = (
     Check(the_time_step_passes_the_rayleigh_guard, "study"),
     Check(delta_from_A_is_accepted, "case"),
     Check(case_time_step_passes_the_rayleigh_guard, "case"),
+    Check(the_gas_cools_measurably, "case"),
     Check(the_box_holds_enough_cells, "case"),
     Check(the_run_has_two_samples, "case"),
     Check(the_memory_fits_the_budget, "case"),

@@ -20,6 +20,8 @@ class _DuplicateKeyLoader(yaml.SafeLoader):
 def _mapping_with_duplicates(loader, node, deep=False):
     seen = set()
     for key_node, _ in node.value:
+        if key_node.tag == _MERGE:  # '<<: *anchor' merges a mapping: its keys may be overridden here
+            continue
         key = loader.construct_object(key_node, deep=deep)
         if isinstance(key, (str, int, float, bool)) and key in seen:
             loader.duplicates.append(f"{key!r} (line {key_node.start_mark.line + 1})")
@@ -45,20 +47,31 @@ def duplicate_keys(path):
 #: A configuration file larger than this is refused before it is parsed (a configuration is a few kB).
 MAX_CONFIG_BYTES = 1_000_000
 
-_OCTAL = re.compile(r"^[-+]?0[0-7_]+$")  # YAML 1.1 reads 010 as 8
+_LEADING_ZERO = re.compile(r"^[-+]?0[0-9_]+$")  # YAML 1.1 reads 010 as 8, and 08 as the string '08'
+_MERGE = "tag:yaml.org,2002:merge"
+#: The tags a configuration's values may carry: YAML's own plain types (any other, e.g. !!python/name:, asks
+#: a loader to build an object, which a configuration never needs).
+_PLAIN_TAGS = {f"tag:yaml.org,2002:{t}" for t in ("str", "int", "float", "bool", "null", "seq", "map", "merge")}
 
 _SEXAGESIMAL = re.compile(r"^[-+]?[0-9][0-9_]*(:[0-5]?[0-9])+(\.[0-9_]*)?$")  # and 1:00 as 60
 
 
-def _scalars(node, path=""):
-    if isinstance(node, yaml.MappingNode):
-        for key, value in node.value:
-            yield from _scalars(value, f"{path}.{key.value}" if path else str(key.value))
-    elif isinstance(node, yaml.SequenceNode):
-        for i, value in enumerate(node.value):
-            yield from _scalars(value, f"{path}[{i}]")
-    elif isinstance(node, yaml.ScalarNode):
-        yield path, node
+def _nodes(node, path=""):
+    """(where, node) of every node below ``node`` (keys included), depth first; a node an alias repeats is
+    visited once."""
+    seen, todo = set(), [(path, node)]
+    while todo:
+        where, node = todo.pop()
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
+        yield where, node
+        if isinstance(node, yaml.MappingNode):
+            for key, value in reversed(node.value):
+                name = key.value if isinstance(key, yaml.ScalarNode) else "?"
+                todo += [(f"{where}.{name}" if where else str(name), value), (where, key)]
+        elif isinstance(node, yaml.SequenceNode):
+            todo += [(f"{where}[{i}]", value) for i, value in reversed(list(enumerate(node.value)))]
 
 
 def check_config_file(path):
@@ -84,8 +97,22 @@ def check_config_file(path):
         raise ConfigError(
             f"{path}: cases = {yaml.safe_load(yaml.serialize(cases))!r}: must be a non-empty list of cases"
         )
-    for where, node in _scalars(root):
-        if node.style is None and (_OCTAL.match(node.value) or _SEXAGESIMAL.match(node.value)):
+    for where, node in _nodes(root):
+        if node.tag not in _PLAIN_TAGS:
+            raise ConfigError(
+                f"{path}: {where or 'the file'}: the tag {node.tag} is refused: a configuration holds plain values"
+            )
+        if not isinstance(node, yaml.ScalarNode) or node.style is not None:
+            continue
+        if _LEADING_ZERO.match(node.value):
+            read, decimal = yaml.safe_load(node.value), int(node.value.replace("_", ""), 10)
+            how = (
+                f"as {read!r} (octal); write {read!r}, or {decimal} if that is meant"
+                if isinstance(read, int)
+                else (f"as the string {read!r}; write {decimal}")
+            )
+            raise ConfigError(f"{path}: {where} = {node.value}: YAML 1.1 reads a number with a leading zero {how}")
+        if _SEXAGESIMAL.match(node.value):
             read = yaml.safe_load(node.value)
             if isinstance(read, (int, float)) and not math.isnan(read):
                 raise ConfigError(

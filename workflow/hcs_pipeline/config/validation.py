@@ -5,8 +5,8 @@
 1. numbers written as strings are read as numbers (:func:`numbers_from_strings`), and every number is
    finite (JSON Schema lets NaN through its minimum and maximum);
 2. the schema, ``workflow/schemas/config.schema.yaml`` (types, ranges, defaults);
-3. the checks of :data:`.checks.CHECKS`, one list: those of the configuration as written, the family
-   expansion, those of the study and of each case, and last the study's warnings.
+3. the checks of :data:`.checks.CHECKS`, one list: those before the schema, those of the configuration
+   as written, the family expansion, those of the study and of each case, and last the study's warnings.
 
 Every refusal is a :class:`ConfigError` naming the key and the value.  The YAML file itself is checked
 before Snakemake reads it (:mod:`.config_file`); :mod:`.preflight` checks the machine just before the first
@@ -15,6 +15,7 @@ job runs.
 
 import math
 import re
+import sys
 from pathlib import Path
 
 import yaml
@@ -66,6 +67,8 @@ def _non_finite(value, path="config"):
             yield from _non_finite(item, f"{path}[{i}]")
     elif isinstance(value, float) and not math.isfinite(value):
         yield path, value
+    elif isinstance(value, int) and not isinstance(value, bool) and abs(value) > sys.float_info.max:
+        yield path, value  # an integer beyond every float: the checks' arithmetic would overflow
 
 
 def _run(check, subject, warnings):
@@ -85,9 +88,12 @@ def validate_config(config):
     schema = yaml.safe_load(SCHEMA.read_text())
     numbers_from_strings(config, schema)
     for path, value in _non_finite(config):
-        raise ConfigError(f"{path} = {value!r}: must be a finite number")
-    validate(config, str(SCHEMA))
+        shown = f"an integer of {len(str(abs(value)))} digits" if isinstance(value, int) else repr(value)
+        raise ConfigError(f"{path} = {shown}: must be a finite number")
     warnings, study = [], Subject(config, schema)
+    for check in (c for c in CHECKS if c.over == "raw"):
+        _run(check, study, warnings)
+    validate(config, str(SCHEMA))
     for check in (c for c in CHECKS if c.over == "written"):
         _run(check, study, warnings)
     config["cases"], families = expand_families(config["cases"], config["material"]["youngs_modulus"])

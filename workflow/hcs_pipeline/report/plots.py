@@ -227,14 +227,15 @@ def _stacked(ax, labels, parts, errors, total, total_err, colours, names):
     ax.axhline(0, color="k", lw=0.8)
     ax.set_xticks(x, labels, fontsize=8, rotation=20 if len(x) > 4 else 0)
     ax.grid(axis="y", alpha=0.3)
-    ax.legend(fontsize=7, ncol=2)
+    # below the axes: inside, the legend covered the tallest bars (delta = 0.3's at 1280 px)
+    ax.legend(fontsize=7, ncol=3, loc="upper center", bbox_to_anchor=(0.5, -0.16), frameon=False)
 
 
 def plot_summary(attribution, beyond, parts, shares, path):
     """The report's first figure: at each case's last time, DEM - paper split into ``parts`` (attribution.csv,
     viscoelastic cases), and DEM - Boltzmann split into its measured ``shares`` (beyond.csv, every case),
     in percentage points with standard errors."""
-    fig, axes = plt.subplots(1, 2, figsize=(11, 3.6), layout="constrained")
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.6), layout="constrained")
     last = attribution.groupby("case", sort=False).tail(1)
     if len(last):
         _stacked(
