@@ -2,12 +2,17 @@
 
 import argparse
 import json
+import math
+import os
 import sys
+import tempfile
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
 from .coefficients import TABLE_KEYS, label, table
+from .collision import DELTA_MAX
 from .hcs import applicable_variants, hcs_variants
 from .printed import PRINTED_CLOSED_FORM, compare_with_print
 
@@ -46,7 +51,7 @@ def _cmd_hcs(args):
         )
         print(f"note: no 'linear' column ({why})", file=sys.stderr)
     if args.csv:
-        out.to_csv(args.csv, index=False)
+        _write_csv(out, args.csv)
     else:
         print(out.to_string(index=False, float_format=lambda v: f"{v:.6g}"))
 
@@ -94,11 +99,13 @@ def _cmd_dsmc(args):
 
     if args.law != "constant" and args.epsilon is not None:
         raise ValueError(f"--epsilon is for --law constant only, got --law {args.law}")
-    if args.seeds < 1:
-        raise ValueError(f"--seeds must be >= 1, got {args.seeds}")
+    if args.law != "constant" and args.delta is None:
+        raise ValueError(f"--law {args.law} needs --delta (the viscoelastic gas's dissipation; 0 is elastic)")
+    if args.law == "constant" and args.delta is not None:
+        raise ValueError("--delta is for --law exact and series; --law constant takes --epsilon")
     law = restitution_law(args.law, args.epsilon)
     out = dsmc.ensemble(
-        args.delta,
+        args.delta or 0.0,
         args.t_max,
         args.particles,
         range(1, args.seeds + 1),
@@ -115,9 +122,67 @@ def _cmd_dsmc(args):
         file=sys.stderr,
     )
     if args.csv:
-        out[columns].to_csv(args.csv, index=False)
+        _write_csv(out[columns], args.csv)
     else:
         print(out[columns].to_string(index=False, float_format=lambda v: f"{v:.6g}"))
+
+
+def _number(low, high, open_low=False, open_high=False, kind=float):
+    """An argparse type: a finite number in [low, high] (ends open as asked), refused with the range."""
+
+    def parse(text):
+        try:
+            value = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not {'an integer' if kind is int else 'a number'}") from None
+        above = value > low if open_low else value >= low
+        below = value < high if open_high else value <= high
+        if not (math.isfinite(value) and above and below):
+            ends = ("(" if open_low else "[") + f"{low:g}, {high:g}" + (")" if open_high else "]")
+            raise argparse.ArgumentTypeError(f"{text} is not a finite number in {ends}")
+        return value
+
+    return parse
+
+
+def _csv_file(text):
+    """An argparse type: a file to write, in a folder that exists and is writable, not a folder itself."""
+    path = Path(text)
+    if path.is_dir():
+        raise argparse.ArgumentTypeError(f"{text} is a folder; give a file name")
+    folder = path.parent if str(path.parent) else Path(".")
+    if not folder.is_dir():
+        raise argparse.ArgumentTypeError(f"{text}: the folder {folder} does not exist")
+    if not os.access(folder, os.W_OK):
+        raise argparse.ArgumentTypeError(f"{text}: the folder {folder} is not writable")
+    return path
+
+
+def _write_csv(table, path):
+    """Write ``table`` to ``path`` whole or not at all: a regular file through a temporary one beside it
+    (a full disk leaves no partial file); anything else (a pipe, a device) directly."""
+    if path.exists() and not path.is_file():
+        targets = (path, None)
+    else:
+        handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent if str(path.parent) else ".")
+        os.close(handle)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(temporary, 0o666 & ~umask)  # as an ordinary new file, not mkstemp's 0600
+        targets = (Path(temporary), path)
+    try:
+        table.to_csv(targets[0], index=False)
+        if targets[1] is not None:
+            os.replace(targets[0], targets[1])
+    except OSError as err:
+        if targets[1] is not None:
+            targets[0].unlink(missing_ok=True)
+        raise ValueError(f"--csv {path}: could not write it ({err.strerror or err})") from None
+
+
+_DELTA = _number(0.0, DELTA_MAX)
+_T_MAX = _number(0.0, 1e6, open_low=True)
+_A2 = _number(-1.0, 1.0, open_low=True, open_high=True)
 
 
 def build_parser():
@@ -132,12 +197,14 @@ def build_parser():
     p.set_defaults(func=_cmd_table)
 
     p = sub.add_parser("hcs", help="T/T0 and a2 in the homogeneous cooling state")
-    p.add_argument("--delta", type=float, required=True, help="dissipative parameter delta")
-    p.add_argument("--t-max", type=float, required=True, help="last time in units of tau_c(0)")
-    p.add_argument("--points", type=int, default=101, help="number of output times (default 101)")
-    p.add_argument("--a2-0", type=float, default=0.0, help="initial a2 (default 0)")
+    p.add_argument("--delta", type=_DELTA, required=True, help=f"dissipative parameter delta, 0 to {DELTA_MAX}")
+    p.add_argument("--t-max", type=_T_MAX, required=True, help="last time in units of tau_c(0)")
+    p.add_argument(
+        "--points", type=_number(2, 10**6, kind=int), default=101, help="number of output times (default 101)"
+    )
+    p.add_argument("--a2-0", type=_A2, default=0.0, help="initial a2 (default 0)")
     p.add_argument("--dim", type=int, choices=(2, 3), default=3)
-    p.add_argument("--csv", metavar="FILE", help="write CSV to FILE instead of printing")
+    p.add_argument("--csv", metavar="FILE", type=_csv_file, help="write CSV to FILE instead of printing")
     p.set_defaults(func=_cmd_hcs)
 
     p = sub.add_parser("derive", help="re-derive the coefficients from their integrals (sympy)")
@@ -146,26 +213,34 @@ def build_parser():
     p.set_defaults(func=_cmd_derive)
 
     p = sub.add_parser("dsmc", help="DSMC of the homogeneous Boltzmann equation (exact reference)")
-    p.add_argument("--delta", type=float, default=0.0, help="dissipative parameter delta (exact, series laws)")
-    p.add_argument("--t-max", type=float, required=True, help="last time in units of tau_c(0)")
-    p.add_argument("--particles", type=int, default=100000, help="particles per run (default 1e5)")
-    p.add_argument("--seeds", type=int, default=4, help="independent runs, seeds 1..SEEDS (default 4)")
+    p.add_argument("--delta", type=_DELTA, help="dissipative parameter delta (--law exact and series: required)")
+    p.add_argument("--t-max", type=_T_MAX, required=True, help="last time in units of tau_c(0)")
+    p.add_argument(
+        "--particles", type=_number(2, 10**8, kind=int), default=100000, help="particles per run (default 1e5)"
+    )
+    p.add_argument(
+        "--seeds", type=_number(1, 10**4, kind=int), default=4, help="independent runs, seeds 1..SEEDS (default 4)"
+    )
     p.add_argument("--law", choices=("exact", "series", "constant"), default="exact", help="restitution law")
-    p.add_argument("--epsilon", type=float, help="restitution coefficient of --law constant")
-    p.add_argument("--a2-0", type=float, default=0.0, help="initial a2 (default 0)")
+    p.add_argument("--epsilon", type=_number(0.0, 1.0, open_low=True), help="restitution coefficient of --law constant")
+    p.add_argument("--a2-0", type=_A2, default=0.0, help="initial a2 (default 0)")
     p.add_argument("--dim", type=int, choices=(2, 3), default=3)
-    p.add_argument("--sample-interval", type=float, default=0.25, help="[tau_c(0)] (default 0.25)")
-    p.add_argument("--step", type=float, default=0.05, help="candidate step [tau_c(0)] (default 0.05)")
-    p.add_argument("--csv", metavar="FILE", help="write CSV to FILE instead of printing")
+    p.add_argument(
+        "--sample-interval", type=_number(0.0, 1e3, open_low=True), default=0.25, help="[tau_c(0)] (default 0.25)"
+    )
+    p.add_argument(
+        "--step", type=_number(0.0, 1e3, open_low=True), default=0.05, help="candidate step [tau_c(0)] (default 0.05)"
+    )
+    p.add_argument("--csv", metavar="FILE", type=_csv_file, help="write CSV to FILE instead of printing")
     p.set_defaults(func=_cmd_dsmc)
     return parser
 
 
 def main(argv=None):
-    args = build_parser().parse_args(argv)
-    if getattr(args, "points", 2) < 2:
-        print("error: --points must be >= 2", file=sys.stderr)
-        return 2
+    try:
+        args = build_parser().parse_args(argv)
+    except SystemExit as exit:  # argparse has printed the usage and the argument's error
+        return exit.code
     try:
         args.func(args)
     except ValueError as err:

@@ -22,6 +22,7 @@ from ._checks import non_negative, open_interval, positive
 from .coefficients import C1
 
 __all__ = [
+    "DELTA_MAX",
     "Material",
     "epsilon_series",
     "series_epsilon",
@@ -35,6 +36,10 @@ __all__ = [
     "thermal_speed",
     "temperature_from_thermal_speed",
 ]
+
+#: The largest delta the package is meant for (the workflow's cases and the CLI refuse more): epsilon at the
+#: thermal speed is then 0.50, a strongly inelastic gas far outside the expansion the paper makes.
+DELTA_MAX = 0.6
 
 
 @dataclass(frozen=True)
@@ -68,6 +73,10 @@ class Material:
     A: float = 0.0
 
     def __post_init__(self):
+        for name in ("youngs_modulus", "poisson_ratio", "density", "diameter", "A"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+                raise ValueError(f"{name} must be a real number, got {value!r}")
         positive("youngs_modulus", self.youngs_modulus)
         open_interval("poisson_ratio", self.poisson_ratio, -1.0, 0.5)
         positive("density", self.density)
@@ -169,9 +178,28 @@ def _epsilon_reduced(b):
     return -sol.y_events[0][0][1], sol.t_events[0][0]
 
 
+#: The largest reduced damping whose head-on collision the model integrates: up to b = 5 (epsilon = 2e-4) the
+#: spheres separate within the integration's horizon; beyond b of about 6 they practically stick.
+B_MAX = 5.0
+
+
 def _reduced_damping(material, g):
     # in units xi* = (m_eff g^2 / rho_H)^(2/5), t* = xi*/g the damping is b = A (rho_H/m_eff)^(2/5) g^(1/5)
     return material.A * (material.rho_hertz / material.effective_mass) ** 0.4 * np.asarray(g, dtype=float) ** 0.2
+
+
+def _checked_damping(material, g):
+    """The reduced damping of each speed, refused (quickly, before any integration) beyond :data:`B_MAX`."""
+    b = np.atleast_1d(_reduced_damping(material, g))
+    if np.any(b > B_MAX):
+        fastest = float(np.max(g))
+        limit = (B_MAX / (material.A * (material.rho_hertz / material.effective_mass) ** 0.4)) ** 5
+        raise ValueError(
+            f"g = {fastest!r} m/s is beyond the viscoelastic model's range for this material: its reduced damping "
+            f"{float(np.max(b)):.3g} exceeds {B_MAX} (epsilon below 2e-4, the spheres practically stick); the model "
+            f"resolves impact speeds up to {limit:.3g} m/s"
+        )
+    return b
 
 
 def epsilon_exact(g, material):
@@ -216,7 +244,7 @@ def collision_duration_exact(g, material):
 def _head_on(g, material, which):
     """Restitution (which=0) or reduced duration (which=1) for each impact speed, one ODE per distinct speed."""
     g = positive("g", g)
-    b = np.atleast_1d(_reduced_damping(material, g))
+    b = _checked_damping(material, g)
     unique, inverse = np.unique(b, return_inverse=True)
     out = np.array([_epsilon_reduced(value)[which] for value in unique])[inverse]
     return float(out[0]) if np.ndim(g) == 0 else out.reshape(np.shape(g))

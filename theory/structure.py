@@ -58,9 +58,20 @@ def packing_fraction(n, diameter, dim=3):
     return n * pi * diameter**3 / 6 if dim == 3 else n * pi * diameter**2 / 4
 
 
+#: Random close packing of spheres (3D) and of disks (2D): a denser state is no gas.
+RANDOM_CLOSE_PACKING = {3: 0.64, 2: 0.82}
+
+
 def contact_value(n, diameter, dim=3):
-    """Default :math:`g_2(\\sigma)`: Carnahan-Starling in 3D, Henderson in 2D."""
+    """Default :math:`g_2(\\sigma)`: Carnahan-Starling in 3D, Henderson in 2D, for a gas below random close
+    packing (:data:`RANDOM_CLOSE_PACKING`)."""
+    dim = dimension(dim)
     phi = packing_fraction(n, diameter, dim)
+    if np.any(np.asarray(phi) > RANDOM_CLOSE_PACKING[dim]):
+        raise ValueError(
+            f"n = {n!r} and diameter = {diameter!r} give a packing fraction of {phi!r}, beyond random close "
+            f"packing ({RANDOM_CLOSE_PACKING[dim]} in {dim}D): no gas"
+        )
     return carnahan_starling(phi) if dim == 3 else henderson(phi)
 
 

@@ -3,6 +3,7 @@
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -84,9 +85,31 @@ def test_hcs_at_delta_zero_skips_the_linear_theory_and_says_why(tmp_path, capsys
 
 
 @pytest.mark.fault("theory input")
-def test_hcs_bad_input_is_reported(capsys):
-    assert main(["hcs", "--delta", "-1", "--t-max", "10"]) == 2
-    assert "delta must be >= 0, got -1.0" in capsys.readouterr().err
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["--delta", "-1"], "argument --delta: -1 is not a finite number in [0, 0.6]"),
+        (["--delta", "5"], "argument --delta: 5 is not a finite number in [0, 0.6]"),  # once: delta_prime's
+        (["--t-max", "1e308"], "argument --t-max: 1e308 is not a finite number in (0, 1e+06]"),
+        (["--t-max", "nan"], "argument --t-max: nan is not a finite number"),  # once: a 600-character array
+        (["--points", "1"], "argument --points: 1 is not a finite number in [2, 1e+06]"),
+        (["--a2-0", "x"], "argument --a2-0: 'x' is not a number"),
+    ],
+)
+def test_hcs_bad_input_is_refused_naming_the_argument(args, message, capsys):
+    given = {"--delta": "0.1", "--t-max": "10", **dict(zip(args[::2], args[1::2], strict=True))}
+    assert main(["hcs", *(x for item in given.items() for x in item)]) == 2
+    assert message in capsys.readouterr().err
+
+
+@pytest.mark.fault("theory input")
+def test_csv_to_a_folder_a_missing_folder_or_a_full_disk_is_refused(tmp_path, capsys):
+    run = ["hcs", "--delta", "0.1", "--t-max", "2", "--points", "3", "--csv"]
+    assert main([*run, str(tmp_path)]) == 2 and "is a folder" in capsys.readouterr().err
+    assert main([*run, str(tmp_path / "no" / "x.csv")]) == 2 and "does not exist" in capsys.readouterr().err
+    assert main([*run, "/dev/full"]) == 2 and "No space left on device" in capsys.readouterr().err
+    assert Path("/dev/full").is_char_device()  # written directly, never replaced or removed
+    assert list(tmp_path.iterdir()) == []  # no partial or temporary file
 
 
 def test_derive_json(capsys):
@@ -122,10 +145,12 @@ def test_dsmc_csv(tmp_path, capsys):
     [
         (["--law", "constant"], "the constant law needs epsilon"),
         (["--law", "exact", "--epsilon", "0.9"], "--epsilon is for --law constant only"),
-        (["--law", "constant", "--epsilon", "1.2"], "epsilon must lie in [0, 1]"),
-        (["--particles", "1"], "particles must be an integer >= 2"),
-        (["--seeds", "0"], "--seeds must be >= 1"),
-        (["--delta", "-0.1"], "delta must be >= 0"),
+        (["--law", "constant", "--epsilon", "1.2"], "argument --epsilon: 1.2 is not a finite number in (0, 1]"),
+        (["--particles", "1"], "argument --particles: 1 is not a finite number in [2, 1e+08]"),
+        (["--seeds", "0"], "argument --seeds: 0 is not a finite number in [1, 10000]"),
+        (["--delta", "-0.1"], "argument --delta: -0.1 is not a finite number"),
+        ([], "--law exact needs --delta"),  # once: an elastic gas, silently
+        (["--law", "constant", "--epsilon", "0.9", "--delta", "0.1"], "--delta is for --law exact and series"),
     ],
 )
 def test_dsmc_bad_arguments(args, message, capsys):

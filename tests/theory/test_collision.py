@@ -1,6 +1,7 @@
 """Collision model: material constants, restitution coefficient, collision time, delta."""
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -125,3 +126,20 @@ def test_bad_material_names_field_and_value(field, value):
 def test_bad_arguments_name_the_argument(call, name):
     with pytest.raises(ValueError, match=rf"^{name} must"):
         call()
+
+
+@pytest.mark.fault("theory input")
+@pytest.mark.parametrize("g", [1e300, 1e10])
+def test_an_impact_beyond_the_models_range_is_refused_before_integrating(g):
+    # once: 1e300 hung in the collision ODE, 1e10 ended in RuntimeError("collision did not end")
+    material = Material(1e9, 0.3, 2500.0, 1e-3, A=3e-7)
+    with pytest.raises(ValueError, match=r"g = .* m/s is beyond the viscoelastic model's range.*up to 4.11e\+09 m/s"):
+        epsilon_exact([1.0, g], material)
+    assert 0 < epsilon_exact(4e9, material) < 1e-3  # just inside the range: it still ends
+
+
+@pytest.mark.fault("theory input")
+@pytest.mark.parametrize("value", [True, "1e9", [1e9], None])
+def test_a_material_constant_that_is_not_a_real_number_is_refused(value):
+    with pytest.raises(ValueError, match=f"youngs_modulus must be a real number, got {re.escape(repr(value))}"):
+        Material(youngs_modulus=value, poisson_ratio=0.3, density=2500.0, diameter=1e-3)

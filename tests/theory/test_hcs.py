@@ -209,3 +209,13 @@ def test_a_variant_registered_without_a_figure_style_or_a_solver_is_refused():
             Variant("no style", style, solve)
     with pytest.raises(ValueError, match="needs a solver"):
         Variant("no solver", ("C0", "-"))
+
+
+@pytest.mark.fault("theory input")
+@pytest.mark.parametrize("dim, phi", [(3, 0.7), (2, 0.85)])
+def test_a_gas_beyond_random_close_packing_is_refused(dim, phi):
+    diameter = 1e-3
+    n = phi / (math.pi * diameter**3 / 6) if dim == 3 else phi / (math.pi * diameter**2 / 4)
+    with pytest.raises(ValueError, match="beyond random close packing"):
+        contact_value(n, diameter, dim)
+    assert contact_value(0.9 * n * (0.6 / phi), diameter, dim) > 1  # below it, a dense gas

@@ -18,6 +18,7 @@ from functools import cached_property
 
 from theory import delta as delta_of
 from theory import delta_prime_reduced, hertz_contact_time
+from theory.collision import DELTA_MAX
 from theory.hcs import constant_restitution_variants, hcs_reduced
 from theory.moments import mu2_expansion_ratio
 
@@ -30,9 +31,6 @@ from .wave_box import dem_settings, shear_wave
 
 #: Case names: letters, digits, '_' and '-', matched on the whole string (the schema's pattern is the same).
 NAME_PATTERN = r"[A-Za-z0-9_-]+"
-#: Largest delta a case may have (also when given as A): epsilon at the thermal speed is then 0.50,
-#: a strongly inelastic gas far outside the expansion the paper makes (see EXPANSION_WARNING).
-DELTA_MAX = 0.6
 #: LIGGGHTS counts steps in a signed 32-bit integer.
 MAX_STEPS = 2**31 - 1
 #: At most this many samples per run (moments.txt lines) and VTK dumps per run.
