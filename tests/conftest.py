@@ -1,6 +1,7 @@
 """Shared fixtures: one tiny end-to-end run of the workflow for the whole session; the reliability tally
 of the tests marked ``fault`` (reliability.py), written to test-artifacts/reliability.json."""
 
+import logging
 import shutil
 import signal
 
@@ -60,3 +61,23 @@ def pytest_sessionfinish(session):
     if _FAULT_OUTCOMES:
         args = session.config.invocation_params.args
         write_tally(ROOT / "test-artifacts" / "reliability.json", _FAULT_OUTCOMES, args, ROOT)
+
+
+class _Logged:
+    """The messages of the log records the code under test emitted (INFO and up), one per line, since the
+    test began or since :meth:`clear`."""
+
+    def __init__(self, caplog):
+        self.caplog = caplog
+        caplog.set_level(logging.INFO)
+
+    def __call__(self):
+        return "\n".join(record.getMessage() for record in self.caplog.records)
+
+    def clear(self):
+        self.caplog.clear()
+
+
+@pytest.fixture
+def logged(caplog):
+    return _Logged(caplog)

@@ -1,16 +1,15 @@
 """Rule analyze_beyond_boltzmann: part (iv) of every case split into its measured shares (beyond.csv), and
 their hard-sphere, dilute limits over the cases that differ only in packing fraction and stiffness."""
 
-import sys
-
 import pandas as pd
 
 from hcs_pipeline.analysis.attribution import attribution_times
 from hcs_pipeline.analysis.beyond import beyond_boltzmann, beyond_limits
 from hcs_pipeline.config.settings import case_input
+from hcs_pipeline.engine.job import start
 from hcs_pipeline.rundata.tables import case_ensemble
 
-sys.stderr = open(snakemake.log[0], "w")
+start(snakemake.log[0])
 inp = snakemake.input
 tables = []
 for name, settings in snakemake.params.settings.items():

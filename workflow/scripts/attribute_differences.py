@@ -1,14 +1,13 @@
 """Rule attribute_differences: DEM - paper split into its parts, per case and time (attribution.csv)."""
 
-import sys
-
 import pandas as pd
 
 from hcs_pipeline.analysis.attribution import attribution
 from hcs_pipeline.config.settings import case_input
+from hcs_pipeline.engine.job import start
 from hcs_pipeline.rundata.tables import case_ensemble
 
-sys.stderr = open(snakemake.log[0], "w")
+start(snakemake.log[0])
 inp, params = snakemake.input, snakemake.params
 beyond = pd.read_csv(inp.beyond)
 tables = [

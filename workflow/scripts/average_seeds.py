@@ -1,13 +1,12 @@
 """Rule average_seeds: seed average and standard error of the mean per time point, from runs whose stamps
 say they are this case's seeds, and no two alike."""
 
-import sys
-
 from hcs_pipeline.analysis.timeseries import ensemble
+from hcs_pipeline.engine.job import start
 from hcs_pipeline.rundata.provenance import refuse_identical, stamp
 from hcs_pipeline.rundata.tables import case_origin, case_timeseries
 
-sys.stderr = open(snakemake.log[0], "w")
+start(snakemake.log[0])
 settings = snakemake.params.settings
 case = settings["case"]
 paths = dict(zip(case["seeds"], snakemake.input, strict=True))

@@ -1,14 +1,13 @@
 """Rule check_claims: the paper's qualitative HCS claims, each with its verdict from this run's data."""
 
-import sys
-
 import numpy as np
 import pandas as pd
 
 from hcs_pipeline.analysis.claims import evaluate_claims
 from hcs_pipeline.config.settings import case_input, setup_of
+from hcs_pipeline.engine.job import start
 
-sys.stderr = open(snakemake.log[0], "w")
+start(snakemake.log[0])
 inp = snakemake.input
 cases = []
 for name, settings in snakemake.params.cases.items():  # the viscoelastic cases

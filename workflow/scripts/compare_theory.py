@@ -1,15 +1,14 @@
 """Rule compare_theory: deviations of the simulations from each theory and DSMC, per case and window."""
 
-import sys
-
 import pandas as pd
 
 from hcs_pipeline.analysis.compare import compare, compare_limit, with_dsmc
 from hcs_pipeline.config.settings import case_input
+from hcs_pipeline.engine.job import start
 from hcs_pipeline.rundata.homogeneity import homogeneous_until
 from hcs_pipeline.rundata.tables import case_ensemble
 
-sys.stderr = open(snakemake.log[0], "w")
+start(snakemake.log[0])
 inp, params = snakemake.input, snakemake.params
 windows = params.comparison
 tables = []

@@ -2,18 +2,18 @@
 molecular chaos (moments.txt and collisions.csv.gz checked against the run's seal and verified)."""
 
 import json
-import sys
 from pathlib import Path
 
 from hcs_pipeline.analysis.timeseries import timeseries
 from hcs_pipeline.config.settings import setup_of
+from hcs_pipeline.engine.job import start
 from hcs_pipeline.engine.restitution_sweep import realised_epsilon
 from hcs_pipeline.rundata.moments import read_moments
 from hcs_pipeline.rundata.provenance import stamp, verify_run
 from hcs_pipeline.rundata.rebuilt_collisions import read_collisions
 from hcs_pipeline.rundata.tables import case_origin
 
-sys.stderr = open(snakemake.log[0], "w")
+start(snakemake.log[0])
 settings = snakemake.params.settings
 run_origin = case_origin(settings, settings["case"], int(snakemake.wildcards.seed))
 verify_run(snakemake.input.stats, run_origin)

@@ -1,8 +1,6 @@
 """Rule extrapolate_family: one family's DEM values at fixed times, fitted against the soft contact and the
 density and extrapolated to the hard-sphere, dilute limit (hcs_pipeline.extrapolation)."""
 
-import sys
-
 import pandas as pd
 
 from hcs_pipeline.analysis.attribution import attribution_times
@@ -10,11 +8,12 @@ from hcs_pipeline.analysis.extrapolation import extrapolate, member_table
 from hcs_pipeline.analysis.timeseries import ensemble
 from hcs_pipeline.config.families import FIT_AXES
 from hcs_pipeline.config.settings import setup_of, steps_per_collision
+from hcs_pipeline.engine.job import start
 from hcs_pipeline.report.plots import plot_extrapolation
 from hcs_pipeline.rundata.homogeneity import homogeneous_until
 from hcs_pipeline.rundata.tables import case_timeseries
 
-sys.stderr = open(snakemake.log[0], "w")
+start(snakemake.log[0])
 settings = snakemake.params.settings  # {member: case_settings}, the base first
 setups = {m: setup_of(s) for m, s in settings.items()}
 runs, paths = {}, iter(snakemake.input.runs)

@@ -1,14 +1,13 @@
 """Rule measure_transport: results/transport/coefficients.csv from the DSMC run sets and the LIGGGHTS shear waves."""
 
-import sys
-
 import pandas as pd
 
 from hcs_pipeline.config.wave_box import shear_wave
+from hcs_pipeline.engine.job import start
 from hcs_pipeline.engine.shear_wave_run import read_runs
 from hcs_pipeline.transport.study import coefficients, dem_rows, dem_seeds
 
-sys.stderr = open(snakemake.log[0], "w")
+start(snakemake.log[0])
 transport = snakemake.params.transport
 deltas = {g["name"]: g["delta"] for g in transport["gases"]}
 samples = {tuple(s): pd.read_csv(snakemake.input[key]) for key, s in snakemake.params.sets.items()}

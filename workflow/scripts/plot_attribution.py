@@ -1,14 +1,13 @@
 """Rule plot_attribution: DEM, DSMC and every theory variant of one case (T/T0 as a ratio to DSMC)."""
 
-import sys
-
 import pandas as pd
 
 from hcs_pipeline.config.settings import setup_of
+from hcs_pipeline.engine.job import start
 from hcs_pipeline.report.plots import plot_attribution
 from hcs_pipeline.rundata.tables import case_ensemble
 
-sys.stderr = open(snakemake.log[0], "w")
+start(snakemake.log[0])
 setup = setup_of(snakemake.params.settings)
 inp = snakemake.input
 settings = snakemake.params.settings

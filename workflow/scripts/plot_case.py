@@ -1,14 +1,13 @@
 """Rule plot_case: T/T0 and a2 of one case, simulation against the theories."""
 
-import sys
-
 import pandas as pd
 
 from hcs_pipeline.config.settings import setup_of
+from hcs_pipeline.engine.job import start
 from hcs_pipeline.report.plots import plot_case
 from hcs_pipeline.rundata.tables import case_ensemble
 
-sys.stderr = open(snakemake.log[0], "w")
+start(snakemake.log[0])
 setup = setup_of(snakemake.params.settings)
 title = f"{setup.name}: delta = {setup.delta:.3g}, packing fraction {setup.packing_fraction:g}, N = {setup.particles}"
 settings = snakemake.params.settings

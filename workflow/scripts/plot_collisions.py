@@ -1,12 +1,11 @@
 """Rule plot_collisions: the collision frequency and impact moments of one case against molecular chaos."""
 
-import sys
-
 from hcs_pipeline.config.settings import setup_of
+from hcs_pipeline.engine.job import start
 from hcs_pipeline.report.plots import plot_collisions
 from hcs_pipeline.rundata.tables import case_ensemble
 
-sys.stderr = open(snakemake.log[0], "w")
+start(snakemake.log[0])
 settings = snakemake.params.settings
 setup = setup_of(settings)
 plot_collisions(

@@ -1,14 +1,13 @@
 """Rule plot_summary: the report's first figure, the attribution and the shares of (iv) of every case."""
 
-import sys
-
 import pandas as pd
 
 from hcs_pipeline.analysis.attribution import PARTS
 from hcs_pipeline.analysis.beyond import SHARES
+from hcs_pipeline.engine.job import start
 from hcs_pipeline.report.plots import plot_summary
 
-sys.stderr = open(snakemake.log[0], "w")
+start(snakemake.log[0])
 plot_summary(
     pd.read_csv(snakemake.input.attribution),
     pd.read_csv(snakemake.input.beyond),

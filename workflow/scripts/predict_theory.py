@@ -1,14 +1,13 @@
 """Rule predict_theory: every theory variant with the case's delta (or constant epsilon) and measured a2(0)."""
 
-import sys
-
 from hcs_pipeline.analysis.compare import predict
 from hcs_pipeline.config.settings import setup_of
+from hcs_pipeline.engine.job import start
 from hcs_pipeline.engine.restitution_sweep import realised_epsilon
 from hcs_pipeline.rundata.tables import case_ensemble
 from theory.hcs import constant_restitution_variants
 
-sys.stderr = open(snakemake.log[0], "w")
+start(snakemake.log[0])
 settings = snakemake.params.settings
 setup = setup_of(settings)
 ensemble = case_ensemble(snakemake.input.ensemble, settings, settings["case"])

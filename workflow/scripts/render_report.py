@@ -4,16 +4,16 @@ Each template variable is one section, made by its builder in hcs_pipeline.repor
 the analysis wrote; a new section is a builder there, a block in workflow/templates/report.html.j2, and a
 line here."""
 
-import sys
 from pathlib import Path
 
 import pandas as pd
 
 from hcs_pipeline.config.settings import case_input
+from hcs_pipeline.engine.job import start
 from hcs_pipeline.report import builder as b
 from hcs_pipeline.rundata.tables import case_ensemble, case_origin
 
-sys.stderr = open(snakemake.log[0], "w")
+start(snakemake.log[0])
 config = snakemake.params.config
 inp = snakemake.input
 params = snakemake.params

@@ -1,13 +1,12 @@
 """Rules run_dsmc and run_dsmc_at_size: the Boltzmann-Enskog reference of one case with one restitution
 law (theory.dsmc), at the reference N or at the case's own."""
 
-import sys
-
 from hcs_pipeline.analysis.dsmc_reference import run_dsmc
 from hcs_pipeline.config.settings import setup_of
+from hcs_pipeline.engine.job import start
 from hcs_pipeline.engine.restitution_sweep import realised_epsilon
 
-sys.stderr = open(snakemake.log[0], "w")
+start(snakemake.log[0])
 settings = snakemake.params.settings
 setup = setup_of(settings)
 reference = snakemake.params.dsmc
@@ -18,7 +17,6 @@ out = run_dsmc(
     reference["particles"],
     range(1, reference["seeds"] + 1),
     settings["sampling_interval"],
-    log=sys.stderr,
     epsilon=realised_epsilon(snakemake.input.restitution[0]) if snakemake.input.restitution else None,
     diagnosed=snakemake.params.diagnosed,
 )

@@ -1,18 +1,15 @@
 """Rule run_hcs: one LIGGGHTS homogeneous-cooling run (through MPI when tasks > 1), checkpointed."""
 
 import json
-import sys
 from pathlib import Path
 
 from hcs_pipeline.config.settings import setup_of
 from hcs_pipeline.engine.hcs_run import run_hcs
-from hcs_pipeline.engine.interrupts import exit_on_sigterm, stop_when_orphaned
+from hcs_pipeline.engine.job import start
 from hcs_pipeline.rundata.provenance import seal_run
 from hcs_pipeline.rundata.tables import case_origin
 
-sys.stderr = open(snakemake.log[0], "w")
-exit_on_sigterm()
-stop_when_orphaned()
+start(snakemake.log[0])
 settings = snakemake.params.settings
 seed = int(snakemake.wildcards.seed)
 setup = setup_of(settings)
@@ -28,7 +25,6 @@ stats = run_hcs(
     tasks=snakemake.resources.tasks,
     vtk_every=snakemake.params.vtk_every,
     checkpoint_minutes=snakemake.params.checkpoint_minutes,
-    log=sys.stderr,
     collisions_path=snakemake.output.collisions,
 )
 stats.update(case=setup.name, seed=seed, dt=setup.dt, collision_to_free_time=setup.collision_to_free_time)

@@ -1,14 +1,13 @@
 """Rule summarize_cases: the first screen's numbers per case (results/hcs/summary.csv)."""
 
-import sys
-
 import pandas as pd
 
 from hcs_pipeline.analysis.summary import case_summary
 from hcs_pipeline.config.settings import case_input
+from hcs_pipeline.engine.job import start
 from hcs_pipeline.rundata.tables import case_ensemble
 
-sys.stderr = open(snakemake.log[0], "w")
+start(snakemake.log[0])
 inp, settings = snakemake.input, snakemake.params.settings
 controls = {
     name: (

@@ -1,12 +1,12 @@
 """Rule sweep_constant_restitution: the control contact at every impact speed; its realised epsilon."""
 
-import sys
 import tempfile
 from pathlib import Path
 
+from hcs_pipeline.engine.job import start
 from hcs_pipeline.engine.restitution_sweep import constant_restitution_sweep
 
-sys.stderr = open(snakemake.log[0], "w")
+start(snakemake.log[0])
 output = Path(snakemake.output[0])
 with tempfile.TemporaryDirectory(prefix="sweep_", dir=output.parent) as scratch:
     df = constant_restitution_sweep(
@@ -16,6 +16,5 @@ with tempfile.TemporaryDirectory(prefix="sweep_", dir=output.parent) as scratch:
         snakemake.params.speeds,
         scratch,
         float(snakemake.params.ndt),
-        sys.stderr,
     )
 df.to_csv(output, index=False)

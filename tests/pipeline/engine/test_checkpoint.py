@@ -1,7 +1,6 @@
 """Checkpoints: a cooling run killed with SIGKILL continues from its last intact checkpoint and gives
 the moments.txt of an uninterrupted run, byte for byte (same segments, same ranks)."""
 
-import io
 import json
 import os
 import signal
@@ -27,8 +26,8 @@ HEADER = " ".join(MOMENT_COLUMNS)
 SEGMENTS = 8
 
 
-def _folder(path, key="k", log=None):
-    return CheckpointFolder(path, key, HEADER, log or io.StringIO())
+def _folder(path, key="k"):
+    return CheckpointFolder(path, key, HEADER)
 
 
 def _commit(folder, sample, payload=b"state"):
@@ -38,7 +37,7 @@ def _commit(folder, sample, payload=b"state"):
 
 
 @pytest.mark.fault("interruptions")
-def test_commit_and_resume_keep_the_last_checkpoints(tmp_path):
+def test_commit_and_resume_keep_the_last_checkpoints(tmp_path, logged):
     folder = _folder(tmp_path / "ck")
     with folder.owned():
         assert folder.resume() is None
@@ -48,11 +47,11 @@ def test_commit_and_resume_keep_the_last_checkpoints(tmp_path):
         # a segment killed after appending its rows: the bytes beyond the manifest are cut off
         with open(folder.moments, "a") as fh:
             fh.write("40 0 0 0 1 1 1 0\n")
-    log = io.StringIO()
-    again = _folder(tmp_path / "ck", log=log)
+    logged.clear()
+    again = _folder(tmp_path / "ck")
     with again.owned():
         c = again.resume()
-    assert c.sample == 30 and "resuming after sample 30" in log.getvalue()
+    assert c.sample == 30 and "resuming after sample 30" in logged()
     assert again.moments.read_text().splitlines() == [
         HEADER,
         "10 0 0 0 1 1 1 0",
@@ -70,28 +69,28 @@ def test_commit_and_resume_keep_the_last_checkpoints(tmp_path):
         (lambda p: p.unlink(), "is missing"),
     ],
 )
-def test_a_damaged_checkpoint_falls_back_to_the_one_before(tmp_path, damage, message):
+def test_a_damaged_checkpoint_falls_back_to_the_one_before(tmp_path, damage, message, logged):
     folder = _folder(tmp_path / "ck")
     with folder.owned():
         folder.resume()
         _commit(folder, 10)
         _commit(folder, 20)
     damage(tmp_path / "ck/restart.20")
-    log = io.StringIO()
-    again = _folder(tmp_path / "ck", log=log)
+    logged.clear()
+    again = _folder(tmp_path / "ck")
     with again.owned():
         assert again.resume().sample == 10
-    assert f"checkpoint at sample 20 skipped: {tmp_path / 'ck/restart.20'} {message}" in log.getvalue()
+    assert f"checkpoint at sample 20 skipped: {tmp_path / 'ck/restart.20'} {message}" in logged()
     assert again.moments.read_text().splitlines()[-1] == "10 0 0 0 1 1 1 0"
     # both damaged: back to t = 0, with an empty moments file
     damage(tmp_path / "ck/restart.10") if (tmp_path / "ck/restart.10").exists() else None
-    with _folder(tmp_path / "ck", log=log).owned() as third:
+    with _folder(tmp_path / "ck").owned() as third:
         assert third.resume() is None
     assert third.moments.read_text() == HEADER + "\n" and not list(third.folder.glob("restart.*"))
 
 
 @pytest.mark.fault("interruptions")
-def test_changed_rows_under_a_checkpoint_make_it_fall_back(tmp_path):
+def test_changed_rows_under_a_checkpoint_make_it_fall_back(tmp_path, logged):
     # a value changed in place (the same length) in the verified rows, as an edit or a bit flip would
     folder = _folder(tmp_path / "ck")
     with folder.owned():
@@ -100,16 +99,16 @@ def test_changed_rows_under_a_checkpoint_make_it_fall_back(tmp_path):
         _commit(folder, 20)
     text = folder.moments.read_text()
     folder.moments.write_text(text.replace("20 0 0 0 1 1 1 0", "20 0 0 0 1 2 1 0"))
-    log = io.StringIO()
-    with _folder(tmp_path / "ck", log=log).owned() as again:
+    logged.clear()
+    with _folder(tmp_path / "ck").owned() as again:
         assert again.resume().sample == 10
     skipped = "checkpoint at sample 20 skipped: the rows, logs or contacts written up to sample 20 do not match"
-    assert skipped in log.getvalue()
+    assert skipped in logged()
     assert again.moments.read_text().splitlines()[-1] == "10 0 0 0 1 1 1 0"
 
 
 @pytest.mark.fault("interruptions")
-def test_a_manifest_without_the_hashes_starts_from_zero(tmp_path):
+def test_a_manifest_without_the_hashes_starts_from_zero(tmp_path, logged):
     # a manifest of an earlier version, without appended_sha256, cannot vouch for its rows
     with _folder(tmp_path / "ck").owned() as folder:
         folder.resume()
@@ -117,32 +116,32 @@ def test_a_manifest_without_the_hashes_starts_from_zero(tmp_path):
     manifest = json.loads((folder.folder / "manifest.json").read_text())
     del manifest["checkpoints"][0]["appended_sha256"]
     (folder.folder / "manifest.json").write_text(json.dumps(manifest))
-    log = io.StringIO()
-    with _folder(tmp_path / "ck", log=log).owned() as again:
+    logged.clear()
+    with _folder(tmp_path / "ck").owned() as again:
         assert again.resume() is None
-    assert "lacks a checkpoint's fields" in log.getvalue()
+    assert "lacks a checkpoint's fields" in logged()
 
 
 @pytest.mark.fault("interruptions")
-def test_checkpoints_of_other_settings_are_discarded(tmp_path):
+def test_checkpoints_of_other_settings_are_discarded(tmp_path, logged):
     with _folder(tmp_path / "ck", key="old").owned() as folder:
         folder.resume()
         _commit(folder, 10)
-    log = io.StringIO()
-    with _folder(tmp_path / "ck", key="new", log=log).owned() as folder:
+    logged.clear()
+    with _folder(tmp_path / "ck", key="new").owned() as folder:
         assert folder.resume() is None
-    assert "made with other settings; discarded" in log.getvalue()
+    assert "made with other settings; discarded" in logged()
 
 
 @pytest.mark.fault("interruptions")
-def test_an_orphaned_owner_is_stopped_before_the_folder_is_taken(tmp_path):
+def test_an_orphaned_owner_is_stopped_before_the_folder_is_taken(tmp_path, logged):
     holder = subprocess.Popen(
         [
             sys.executable,
             "-c",
             "import io, sys, time; sys.path[:0] = sys.argv[2:]\n"
             "from hcs_pipeline.engine.checkpoint import CheckpointFolder\n"
-            "with CheckpointFolder(sys.argv[1], 'k', 'h', io.StringIO()).owned():\n"
+            "with CheckpointFolder(sys.argv[1], 'k', 'h').owned():\n"
             "    print('owned', flush=True); time.sleep(600)",
             str(tmp_path / "ck"),
             str(ROOT),
@@ -152,10 +151,10 @@ def test_an_orphaned_owner_is_stopped_before_the_folder_is_taken(tmp_path):
         text=True,
     )
     assert holder.stdout.readline().strip() == "owned"
-    log = io.StringIO()
-    with _folder(tmp_path / "ck", log=log).owned():
+    logged.clear()
+    with _folder(tmp_path / "ck").owned():
         assert holder.wait(timeout=1) == -signal.SIGTERM
-    assert f"a previous run (PID {holder.pid}) still holds" in log.getvalue()
+    assert f"a previous run (PID {holder.pid}) still holds" in logged()
 
 
 def _minutes_for(setup, segments, tasks):
@@ -206,7 +205,7 @@ def _liggghts_pids(pid):
 @pytest.mark.fault("interruptions")
 @pytest.mark.liggghts
 @pytest.mark.parametrize("tasks, victim, corrupt", [(1, "liggghts", False), (2, "job", False), (1, "job", True)])
-def test_a_run_killed_with_sigkill_resumes_and_matches_an_uninterrupted_run(tmp_path, tasks, victim, corrupt):
+def test_a_run_killed_with_sigkill_resumes_and_matches_an_uninterrupted_run(tmp_path, tasks, victim, corrupt, logged):
     # victim: LIGGGHTS alone, or the job script (as on node loss; its LIGGGHTS must die with it);
     # corrupt: the newest restart file is then truncated, so the run resumes from the one before
     config = valid_config()
@@ -264,12 +263,12 @@ def test_a_run_killed_with_sigkill_resumes_and_matches_an_uninterrupted_run(tmp_
         os.truncate(tmp_path / "run/checkpoint" / checkpoints[-1]["restart"], 1000)
         killed_at = checkpoints[-2]["sample"]
 
-    log = io.StringIO()
+    logged.clear()
     run = (tmp_path / "run/moments.txt", tmp_path / "run/log.liggghts")
-    stats = run_hcs(IN_HCS, setup, tmp_path / "initial.data", initial, *run, "mpirun", tasks, log=log,
+    stats = run_hcs(IN_HCS, setup, tmp_path / "initial.data", initial, *run, "mpirun", tasks,
                     checkpoint_minutes=minutes)  # fmt: skip
-    assert stats["resumed_at_sample"] == killed_at and f"resuming after sample {killed_at}" in log.getvalue()
-    assert ("has 1000 bytes" in log.getvalue()) == corrupt
+    assert stats["resumed_at_sample"] == killed_at and f"resuming after sample {killed_at}" in logged()
+    assert ("has 1000 bytes" in logged()) == corrupt
     resumed = (tmp_path / "run/moments.txt").read_bytes()
     assert resumed == reference  # bit-identical: the same segments from the same restart files
     moments = read_moments(tmp_path / "run/moments.txt", setup, initial)  # one time axis, no gap, no duplicate
@@ -281,7 +280,7 @@ def test_a_run_killed_with_sigkill_resumes_and_matches_an_uninterrupted_run(tmp_
 
 @pytest.mark.fault("interruptions")
 @pytest.mark.liggghts
-def test_a_finished_run_that_fails_its_check_loses_its_checkpoints(tmp_path, monkeypatch):
+def test_a_finished_run_that_fails_its_check_loses_its_checkpoints(tmp_path, monkeypatch, logged):
     # kept, a finished run's checkpoint that fails the final check would be resumed into the same failure
     # on every attempt ("resuming after sample 12", then the error): it is removed, with a message
     import hcs_pipeline.engine.hcs_run as cooling
@@ -303,9 +302,9 @@ def test_a_finished_run_that_fails_its_check_loses_its_checkpoints(tmp_path, mon
         run_hcs(*run, checkpoint_minutes=1e-3)
     assert not (tmp_path / "run/checkpoint").exists() and not (tmp_path / "run/moments.txt").exists()
     monkeypatch.undo()
-    log = io.StringIO()
-    stats = run_hcs(*run, log=log, checkpoint_minutes=1e-3)
-    assert stats["resumed_at_sample"] == 0 and "resuming" not in log.getvalue()
+    logged.clear()
+    stats = run_hcs(*run, checkpoint_minutes=1e-3)
+    assert stats["resumed_at_sample"] == 0 and "resuming" not in logged()
     assert len(read_moments(tmp_path / "run/moments.txt", setup, initial)) == setup.samples
 
 

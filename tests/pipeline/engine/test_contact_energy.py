@@ -1,7 +1,6 @@
 """Energy in contacts: the overlap histogram that in.hcs reduces inside LIGGGHTS against the overlaps
 themselves, dumped from the same run at the end of every sample."""
 
-import io
 import json
 
 import numpy as np
@@ -43,7 +42,7 @@ def test_the_overlap_histogram_gives_the_elastic_energy_of_the_dumped_overlaps(t
     make_initial_state(setup, 5, tmp_path / "initial.data", tmp_path / "initial.json")
     initial = json.loads((tmp_path / "initial.json").read_text())
     variables = {**run_variables(setup, initial), "first": 1, "last": setup.samples, "resume": 0}
-    run_liggghts(IN_HCS, {**variables, "overlap_dumps": 1}, tmp_path, log=io.StringIO())
+    run_liggghts(IN_HCS, {**variables, "overlap_dumps": 1}, tmp_path)
     moments = read_moments(tmp_path / "moments.txt", setup, initial)
 
     start_speed = np.concatenate([[initial["speed_max"]], moments["speed_max"].to_numpy()[:-1]])
@@ -84,7 +83,7 @@ def test_the_elastic_share_scales_with_the_time_spent_in_contacts(tmp_path):
             make_initial_state(setup, seed, run / "initial.data", run / "initial.json")
             initial = json.loads((run / "initial.json").read_text())
             variables = {**run_variables(setup, initial), "first": 1, "last": setup.samples, "resume": 0}
-            run_liggghts(IN_HCS, variables, run, log=io.StringIO())
+            run_liggghts(IN_HCS, variables, run)
             ts = timeseries(read_moments(run / "moments.txt", setup, initial), initial, setup)
             shares[youngs] += ts["contact_energy_fraction"].iloc[1:].mean()
     assert ratios[1.6e10] / ratios[1e9] == pytest.approx(16**-0.4, rel=1e-9)

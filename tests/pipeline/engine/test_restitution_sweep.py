@@ -1,6 +1,5 @@
 """Contact model mapping, time step, safe LIGGGHTS invocation, and real binary collisions."""
 
-import io
 import math
 import os
 from pathlib import Path
@@ -116,16 +115,16 @@ def test_oblique_impact_gives_head_on_restitution(tmp_path):
 
 
 @pytest.mark.fault("interruptions")
-def test_a_killed_liggghts_says_which_signal(tmp_path, monkeypatch):
+def test_a_killed_liggghts_says_which_signal(tmp_path, monkeypatch, logged):
     fake = tmp_path / "bin" / "liggghts"
     fake.parent.mkdir()
     fake.write_text("#!/bin/sh\necho started\necho about to die >&2\nkill -9 $$\n")
     fake.chmod(0o755)
     monkeypatch.setenv("PATH", f"{fake.parent}:{os.environ['PATH']}")
-    log = io.StringIO()
+    logged.clear()
     with pytest.raises(LiggghtsError, match=r"killed by signal SIGKILL \(9\)"):
-        run_liggghts(IN_BINARY, {}, tmp_path / "run", log=log)
-    assert "started" in log.getvalue() and "about to die" in log.getvalue()  # stdout and stderr reach the log
+        run_liggghts(IN_BINARY, {}, tmp_path / "run")
+    assert "started" in logged() and "about to die" in logged()  # stdout and stderr reach the log
 
 
 @pytest.mark.liggghts

@@ -2,7 +2,6 @@
 equipartition level of a gas without collective motion."""
 
 import dataclasses
-import io
 import json
 import math
 
@@ -62,7 +61,7 @@ def test_liggghts_reduces_the_shells_as_numpy_computes_them(tmp_path, dim):
     make_initial_state(setup, 3, tmp_path / "initial.data", tmp_path / "initial.json")
     initial = json.loads((tmp_path / "initial.json").read_text())
     variables = {**run_variables(setup, initial), "dt": 1e-14, "sample_every": 1, "first": 1, "last": 1, "resume": 0}
-    run_liggghts(IN_HCS, variables, tmp_path, log=io.StringIO())
+    run_liggghts(IN_HCS, variables, tmp_path)
     row = pd.read_csv(tmp_path / "moments.txt", sep=" ").iloc[0]
     assert list(row.index) == list(MOMENT_COLUMNS)
     for column in shell_columns():

@@ -1,11 +1,14 @@
 """The exact Boltzmann-Enskog reference of a case: DSMC (theory.dsmc) with the case's delta and start."""
 
+import logging
 from functools import partial
 
 from theory import dsmc
 from theory.laws import restitution_law
 
 from .molecular_chaos import dsmc_diagnostics
+
+logger = logging.getLogger(__name__)
 
 __all__ = ["DsmcError", "run_dsmc", "size_reference", "MAX_SIZE_SEEDS"]
 
@@ -24,13 +27,13 @@ class DsmcError(RuntimeError):
     """A DSMC run whose counters show it did not sample the intended law."""
 
 
-def run_dsmc(setup, t_max, law, particles, seeds, sample_interval, log=None, epsilon=None, diagnosed=False):
+def run_dsmc(setup, t_max, law, particles, seeds, sample_interval, epsilon=None, diagnosed=False):
     """Seed mean and standard error of T/T0, a2, a3 on the DEM's sampling interval (t in tau_c(0)).
 
     Time is in the case's tau_c(0) (with its g2), so the curves overlay the DEM output; ``epsilon`` is
     the constant law's coefficient (a control case).  ``diagnosed`` adds the collision diagnostics the
     DEM runs have (collision_statistics.dsmc_diagnostics), for the DSMC at the DEM's N.  Refuses a
-    run in which the law's impact parameter left its table; reports the counters to ``log``.
+    run in which the law's impact parameter left its table; logs the counters.
     """
     collision_law = restitution_law(law, epsilon)
     diagnostics = partial(
@@ -48,12 +51,10 @@ def run_dsmc(setup, t_max, law, particles, seeds, sample_interval, log=None, eps
         derived=diagnostics if diagnosed else None,
     )
     counters = out.attrs
-    if log is not None:
-        log.write(
-            f"DSMC {setup.name}, law {law}: N = {particles}, seeds {list(seeds)}; "
-            + ", ".join(f"{k} {v:.6g}" for k, v in counters.items())
-            + "\n"
-        )
+    logger.info(
+        f"DSMC {setup.name}, law {law}: N = {particles}, seeds {list(seeds)}; "
+        + ", ".join(f"{k} {v:.6g}" for k, v in counters.items())
+    )
     if counters["clipped"]:
         raise DsmcError(
             f"{setup.name}: {counters['clipped']} collisions had an impact parameter beyond the "

@@ -22,6 +22,7 @@ import errno
 import fcntl
 import hashlib
 import json
+import logging
 import os
 import shutil
 import signal
@@ -30,6 +31,8 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from ..rundata.provenance import sha256
+
+logger = logging.getLogger(__name__)
 
 __all__ = ["Checkpoint", "CheckpointFolder", "KEEP"]
 
@@ -61,10 +64,10 @@ def _fsync_write(path, text):
 
 
 class CheckpointFolder:
-    """The checkpoint folder of one run; ``log``: a text stream for what is resumed, skipped or discarded."""
+    """The checkpoint folder of one run; what it resumes, skips or discards goes to this module's logger."""
 
-    def __init__(self, folder, fingerprint, header, log):
-        self.folder, self.fingerprint, self.header, self.log = Path(folder), fingerprint, header, log
+    def __init__(self, folder, fingerprint, header):
+        self.folder, self.fingerprint, self.header = Path(folder), fingerprint, header
         self.moments, self.log_file = self.folder / "moments.txt", self.folder / "log.liggghts"
         self.sightings = self.folder / "sightings.txt"
 
@@ -74,8 +77,7 @@ class CheckpointFolder:
         return list(zip(files, (c.moments_bytes, c.log_bytes, c.sightings_bytes) if c else (0, 0, 0), strict=True))
 
     def _say(self, text):
-        self.log.write(f"checkpoint: {text}\n")
-        self.log.flush()
+        logger.info(f"checkpoint: {text}")
 
     def _entries(self):
         try:

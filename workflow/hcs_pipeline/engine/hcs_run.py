@@ -70,7 +70,6 @@ def run_hcs(
     mpi=None,
     tasks=1,
     vtk_every=0,
-    log=None,
     progress_interval=PROGRESS_INTERVAL,
     checkpoint_minutes=5.0,
     collisions_path=None,
@@ -86,14 +85,13 @@ def run_hcs(
     """
     moments_path, log_path = Path(moments_path), Path(log_path)
     collisions_path = Path(collisions_path) if collisions_path else moments_path.parent / "collisions.csv.gz"
-    log = log if log is not None else io.StringIO()
     variables = run_variables(setup, initial, vtk_every)
     per_segment = segment_samples(setup, checkpoint_minutes, tasks)
     script = Path(script)
     inputs = [script.parent / name for name in INPUT_FILES[script.name]]
     key = fingerprint(*inputs, Path(data_path), variables, setup.samples, per_segment, tasks)
-    folder = CheckpointFolder(moments_path.parent / "checkpoint", key, " ".join(MOMENT_COLUMNS), log)
-    progress = Progress(setup, log, progress_interval)
+    folder = CheckpointFolder(moments_path.parent / "checkpoint", key, " ".join(MOMENT_COLUMNS))
+    progress = Progress(setup, progress_interval)
     force = ContactForce.of(setup)
     for stale in moments_path.parent.glob("run_*"):  # scratch folders of killed runs of earlier versions
         shutil.rmtree(stale, ignore_errors=True)
@@ -111,7 +109,7 @@ def run_hcs(
             else:
                 shutil.copy(data_path, work / "initial.data")
             segment = {**variables, "first": done + 1, "last": done + n, "resume": int(done > 0)}
-            run_liggghts(script, segment, work, mpi, tasks, log, progress)
+            run_liggghts(script, segment, work, mpi, tasks, progress)
             rows = read_segment(work / "moments.txt", done + 1, n)
             steps = pd.read_csv(io.StringIO(rows), sep=" ", header=None, names=list(MOMENT_COLUMNS))
             seen = read_contact_dump(work / "contacts.txt", setup.box, setup.dimension, force, step_lengths(steps))

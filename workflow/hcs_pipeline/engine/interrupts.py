@@ -80,7 +80,7 @@ def forward_interrupt_to_jobs():
 
 def exit_on_sigterm():
     def handler(signum, frame):
-        sys.exit(f"stopped by {signal.Signals(signum).name}; the checkpoint of the last finished segment is kept")
+        sys.exit(f"stopped by {signal.Signals(signum).name} (a LIGGGHTS run keeps the checkpoint of its last segment)")
 
     signal.signal(signal.SIGTERM, handler)
 

@@ -7,6 +7,7 @@ use fixed file names.  The workflow passes in the input script of its own checko
 files sit beside it (:data:`INPUT_FILES` lists them, so that rules can declare them as inputs).
 """
 
+import logging
 import math
 import os
 import re
@@ -15,6 +16,8 @@ import signal
 import subprocess
 import tempfile
 from pathlib import Path
+
+logger = logging.getLogger(__name__)
 
 __all__ = [
     "LiggghtsError",
@@ -137,10 +140,10 @@ def _stop(proc, grace=5.0):
         proc.wait()
 
 
-def run_liggghts(script, variables, workdir, mpi=None, tasks=1, log=None, on_line=None):
+def run_liggghts(script, variables, workdir, mpi=None, tasks=1, on_line=None):
     """Run the LIGGGHTS input ``script`` (its include files beside it) in ``workdir``; return the log text.
 
-    The command line and the run's whole stdout and stderr go to ``log`` (a text stream) when given;
+    The command line and the run's whole stdout and stderr go to this module's logger;
     ``on_line`` is called with each stdout line while the run goes (e.g. a progress.Progress).
     Raises LiggghtsError (see :func:`check_process`) when the run did not finish cleanly.
     """
@@ -172,9 +175,7 @@ def run_liggghts(script, variables, workdir, mpi=None, tasks=1, log=None, on_lin
             raise
         err.seek(0)
         stdout, stderr = "".join(lines), err.read()
-    if log is not None:
-        log.write(" ".join(argv) + "\n--- stdout ---\n" + stdout + "\n--- stderr ---\n" + stderr + "\n")
-        log.flush()
+    logger.info("%s\n--- stdout ---\n%s\n--- stderr ---\n%s", " ".join(argv), stdout, stderr)
     log_file = workdir / "log.liggghts"
     text = log_file.read_text(errors="replace") if log_file.exists() else ""
     check_process(returncode, text, stdout, stderr)

@@ -1,7 +1,10 @@
 """Progress of a running LIGGGHTS cooling run, for the rule's log: read from its thermo output."""
 
+import logging
 import re
 import time
+
+logger = logging.getLogger(__name__)
 
 __all__ = ["Progress", "PROGRESS_INTERVAL"]
 
@@ -24,13 +27,13 @@ class Progress:
     ``progress: 45.0 % (sample 108 of 240, step 1100000), t = 27.0 tau_c(0), T/T0 = 0.301,
     4.6e+07 particle-steps/s, about 1 min 3 s left``
 
-    to ``log`` at most every ``interval`` seconds and at the last step.  T/T0 = 2 KE / (N d T0), from the
+    to this module's logger at most every ``interval`` seconds and at the last step.  T/T0 = 2 KE / (N d T0), from the
     thermo column ke (the total translational kinetic energy, LIGGGHTS si units, not normalised).  The time
     left assumes the samples to come take as long as those so far (with the adaptive step they take less).
     """
 
-    def __init__(self, setup, log, interval=PROGRESS_INTERVAL, clock=time.monotonic):
-        self.setup, self.log, self.interval, self.clock = setup, log, interval, clock
+    def __init__(self, setup, interval=PROGRESS_INTERVAL, clock=time.monotonic):
+        self.setup, self.interval, self.clock = setup, interval, clock
         self.start = self.last = None
 
     def __call__(self, line):
@@ -50,9 +53,8 @@ class Progress:
         rate = (step - self.start[1]) * atoms / elapsed if elapsed > 0 else float("nan")
         left = (s.samples - sample) * elapsed / done if done > 0 else float("nan")
         T = 2 * ke / (atoms * s.dimension * s.T0)
-        self.log.write(
+        logger.info(
             f"progress: {100 * sample / s.samples:.1f} % (sample {sample:.0f} of {s.samples}, step {step}), t = "
             f"{sample * s.sample_time / s.tauc0:.1f} tau_c(0), T/T0 = {T:.4g}, {rate:.2g} particle-steps/s, "
-            f"about {_duration(left) if left == left else '?'} left\n"
+            f"about {_duration(left) if left == left else '?'} left"
         )
-        self.log.flush()

@@ -75,24 +75,24 @@ def restitution_from_final_state(values, diameter, g):
     return float(v @ normal) / g
 
 
-def run_binary(script, material, g, workdir, offset=0.0, steps_per_collision=50, log=None, dim=3, epsilon=None):
+def run_binary(script, material, g, workdir, offset=0.0, steps_per_collision=50, dim=3, epsilon=None):
     """Run one collision with the input ``script`` (in.binary); returns (epsilon, LIGGGHTS wall time [s])."""
     variables = binary_variables(material, g, offset, steps_per_collision, dim, epsilon)
     workdir = Path(workdir)
     (workdir / "binary_result.txt").unlink(missing_ok=True)
-    text = run_liggghts(script, variables, workdir, log=log)
+    text = run_liggghts(script, variables, workdir)
     values = (workdir / "binary_result.txt").read_text().split()
     if len(values) != 12:
         raise LiggghtsError(f"binary_result.txt has {len(values)} values, expected 12")
     return restitution_from_final_state(values, material.diameter, g), loop_timing(text)[0]
 
 
-def sweep(script, material, speeds, workdir, steps_per_collision=50, log=None, dim=3):
+def sweep(script, material, speeds, workdir, steps_per_collision=50, dim=3):
     """Restitution over impact speeds: columns g, eps_liggghts, eps_exact, eps_series, rel_err, wall_s."""
     rows = []
     for i, g in enumerate(speeds):
         folder = Path(workdir) / f"g{i:02d}"
-        eps, wall = run_binary(script, material, float(g), folder, 0.0, steps_per_collision, log, dim)
+        eps, wall = run_binary(script, material, float(g), folder, 0.0, steps_per_collision, dim)
         rows.append({"g": float(g), "eps_liggghts": eps, "wall_s": wall})
     df = pd.DataFrame(rows)
     df["eps_exact"] = epsilon_exact(df["g"].to_numpy(), material)
@@ -111,7 +111,7 @@ def timestep_summary(sweeps):
     )
 
 
-def constant_restitution_sweep(script, material, epsilon, speeds, workdir, steps_per_collision=50, log=None):
+def constant_restitution_sweep(script, material, epsilon, speeds, workdir, steps_per_collision=50):
     """The control contact over impact speeds: g, eps_liggghts, eps_requested, spread, wall_s.
 
     ``spread`` is eps(g) / mean - 1: the contact must give one restitution coefficient at every speed, to
@@ -122,7 +122,7 @@ def constant_restitution_sweep(script, material, epsilon, speeds, workdir, steps
     rows = []
     for i, g in enumerate(speeds):
         folder = Path(workdir) / f"g{i:02d}"
-        eps, wall = run_binary(script, material, float(g), folder, 0.0, steps_per_collision, log, 3, epsilon)
+        eps, wall = run_binary(script, material, float(g), folder, 0.0, steps_per_collision, 3, epsilon)
         rows.append({"g": float(g), "eps_liggghts": eps, "eps_requested": float(epsilon), "wall_s": wall})
     df = pd.DataFrame(rows)
     df["spread"] = df["eps_liggghts"] / df["eps_liggghts"].mean() - 1

@@ -86,7 +86,7 @@ def read_wave(text, wave: ShearWave):
     )
 
 
-def run_wave(script, wave: ShearWave, seed, output, log=None):
+def run_wave(script, wave: ShearWave, seed, output):
     """One seed: the initial state, the LIGGGHTS run (in a scratch folder beside ``output``), and its
     :func:`read_wave` table written to ``output`` only when the run finished and passed the checks."""
     setup, output = wave.case, Path(output)
@@ -101,7 +101,7 @@ def run_wave(script, wave: ShearWave, seed, output, log=None):
     work = Path(tempfile.mkdtemp(prefix=f".{output.name}.", dir=output.parent))
     try:
         _initial_state(wave, seed, work / "initial.data")
-        run_liggghts(script, variables, work, log=log)
+        run_liggghts(script, variables, work)
         table = read_wave((work / "wave.txt").read_text(), wave)
         table.assign(seed=int(seed)).to_csv(work / "wave.csv", index=False)
         os.replace(work / "wave.csv", output)
