@@ -66,6 +66,15 @@ def page():
         "",
         " ".join(schema["description"].split()),
         "",
+        "**A configuration file is code to Snakemake**, like a Snakefile: run only files you trust. Snakemake "
+        "reads a `--configfile` before the pipeline sees it: a file with `__use_yte__: true` has its "
+        "expressions evaluated by Snakemake then, and the pipeline's refusal of such a file comes after that "
+        "(it is kept, so that nothing runs on it, but it cannot undo what Snakemake's loader did). YAML that "
+        "Snakemake's loader cannot read (a syntax error, deep nesting, a binary or UTF-16 file) fails there, "
+        "with Snakemake's own message, which may speak of tabs where there are none. The pipeline checks the "
+        "file as written next: its size, tags other than YAML's plain types, numbers YAML 1.1 would misread "
+        "(010, 08, 1:00), keys given twice (a warning); YAML's merge key `<<: *anchor` is accepted.",
+        "",
         "| key | type | required | default | limits | meaning |",
         "|---|---|---|---|---|---|",
         *_rows(schema["properties"], schema.get("required", [])),
