@@ -1,6 +1,7 @@
 """Initial state: positions without overlaps, exact T0, zero momentum, requested a2(0), determinism."""
 
 import filecmp
+import json
 import math
 
 import numpy as np
@@ -111,3 +112,27 @@ def test_two_dimensional_initial_state(tmp_path):
     density = float(atoms[0][3])
     assert np.pi * (setup.material.diameter / 2) ** 2 * density == pytest.approx(setup.material.mass, rel=1e-12)
     assert all(float(a[6]) == 0.0 for a in atoms)  # z = 0
+
+
+@pytest.mark.fault("run data")
+@pytest.mark.parametrize("dim", [3, 2])
+def test_initial_json_is_checked_against_the_data_file_it_describes(tmp_path, dim):
+    # once: initial.json's sum_v2 x 1.1 ran LIGGGHTS and moved a2's deviation from 0.016 to 0.138, silently;
+    # a cut initial.data failed inside LIGGGHTS without naming the file
+    from hcs_pipeline.config.settings import case_setup
+    from hcs_pipeline.engine.initial_state import InitialStateError, check_initial_state, make_initial_state
+
+    from factories import valid_config
+
+    config = valid_config()
+    setup = case_setup(config, {**config["cases"][0], "dimension": dim, "packing_fraction": 0.03})
+    data, summary_path = tmp_path / "initial.data", tmp_path / "initial.json"
+    make_initial_state(setup, 7, data, summary_path)
+    summary = json.loads(summary_path.read_text())
+    check_initial_state(data, summary, dim)  # the pair as made passes
+    with pytest.raises(InitialStateError, match=r"initial.json: sum_v2 = .* initial.data gives .* delete both"):
+        check_initial_state(data, {**summary, "sum_v2": 1.1 * summary["sum_v2"]}, dim)
+    lines = data.read_text().splitlines()
+    data.write_text("\n".join(lines[: len(lines) - 5]) + "\n")  # cut short
+    with pytest.raises(InitialStateError, match="initial.data: (.*expected 300 of each|not a whole data file)"):
+        check_initial_state(data, summary, dim)

@@ -24,6 +24,7 @@ from ..rundata.rebuilt_collisions import (
     write_sightings,
 )
 from .checkpoint import CheckpointFolder
+from .initial_state import check_initial_state
 from .liggghts import INPUT_FILES, loop_timing, run_liggghts
 from .liggghts_contact import contact_variables
 from .progress import PROGRESS_INTERVAL, Progress
@@ -84,6 +85,7 @@ def run_hcs(
     A resumed run gives the same moments.txt, byte for byte, as an uninterrupted one on as many ranks.
     """
     moments_path, log_path = Path(moments_path), Path(log_path)
+    check_initial_state(data_path, initial, setup.dimension)
     collisions_path = Path(collisions_path) if collisions_path else moments_path.parent / "collisions.csv.gz"
     variables = run_variables(setup, initial, vtk_every)
     per_segment = segment_samples(setup, checkpoint_minutes, tasks)

@@ -173,3 +173,42 @@ def make_initial_state(setup: CaseSetup, seed, data_path, summary_path):
         "a3": sample_sonine(vel, 3, dim),
     }
     Path(summary_path).write_text(json.dumps(summary, indent=2))
+
+
+class InitialStateError(ValueError):
+    """initial.data and initial.json that do not describe one state; the message names the file."""
+
+
+def read_data_file(path, dim):
+    """Positions (N, dim), velocities (N, dim) and the box's edges of a data file :func:`write_data_file`
+    wrote; a file cut short or otherwise not of that form is refused naming it."""
+    path = Path(path)
+    try:
+        lines = path.read_text().splitlines()
+        n = int(lines[2].split()[0])
+        edges = [float(lines[i].split()[1]) - float(lines[i].split()[0]) for i in (5, 6, 7)][:dim]
+        atoms = np.array([line.split()[4:7] for line in lines[11 : 11 + n]], dtype=float)
+        velocities = np.array([line.split()[1:4] for line in lines[14 + n : 14 + 2 * n]], dtype=float)
+    except (OSError, ValueError, IndexError) as err:
+        raise InitialStateError(f"{path}: not a whole data file of make_initial_state ({err})") from None
+    if atoms.shape != (n, 3) or velocities.shape != (n, 3):
+        raise InitialStateError(f"{path}: {len(atoms)} atoms and {len(velocities)} velocities, expected {n} of each")
+    return atoms[:, :dim], velocities[:, :dim], edges
+
+
+def check_initial_state(data_path, summary, dim):
+    """initial.json's ``summary`` (the sums every run is normalised by) recomputed from the data file at
+    ``data_path``, each to 1e-9; refuses a pair that does not describe one state (an edited summary, a
+    foreign or cut data file), saying how to remake them."""
+    positions, velocities, edges = read_data_file(data_path, dim)
+    found = state_sums(positions, velocities, edges[0] if len(set(edges)) == 1 else edges)
+    for key, value in found.items():
+        given = summary.get(key)
+        if given is None or not abs(given - value) <= 1e-9 * max(abs(value), abs(given), 1e-300) + 1e-12 * abs(
+            found["sum_v2"]
+        ):
+            raise InitialStateError(
+                f"{Path(data_path).with_suffix('.json')}: {key} = {given!r}, but {Path(data_path).name} gives "
+                f"{value!r}: the two files do not describe one state; delete both (make_initial_state writes "
+                "them again from the seed, byte for byte)"
+            )
