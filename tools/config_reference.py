@@ -62,7 +62,7 @@ def page():
         "",
         "Generated from `workflow/schemas/config.schema.yaml` by `python3 tools/config_reference.py`; do not edit.",
         "The pipeline validates every configuration against this schema (which also fills in the defaults) and",
-        "then runs the checks that span fields (one list: `workflow/hcs_pipeline/config/checks.py`) before any job starts.",
+        "then runs the checks that span fields (`workflow/hcs_pipeline/config/checks.py`) before any job starts.",
         "",
         " ".join(schema["description"].split()),
         "",
