@@ -297,7 +297,8 @@ def beyond_section(beyond, limits):
                 "beyond": _points(r["beyond"], r["beyond_err"]),
                 "largest_name": SHARES[largest],
                 "largest": _points(r[largest], r[err(largest)]),
-                "rate": _points(r["rate_ratio"] - 1),
+                "rate_size": f"{abs(100 * (r['rate_ratio'] - 1)):.2f}",
+                "rarer": bool(r["rate_ratio"] < 1),
                 "remainder": _points(r["remainder"], r["remainder_err"]),
                 "remainder_z": f"{z:+.1f}",
             }
