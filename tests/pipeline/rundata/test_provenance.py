@@ -108,6 +108,15 @@ def test_two_seeds_with_identical_runs_are_refused():
         refuse_identical({1: "a", 2: "b", 3: "a"})
 
 
+def _checkout(root, files):
+    """A checkout of ``files`` ({path: text}) under ``root``: its script's path and its code version."""
+    for name, text in files.items():
+        (root / name).parent.mkdir(parents=True, exist_ok=True)
+        (root / name).write_text(text)
+    script = root / "workflow/scripts/run.py"
+    return script, code_version(script, root)
+
+
 def test_a_rules_code_version_follows_the_modules_its_script_imports(tmp_path):
     files = {
         "workflow/scripts/run.py": "from hcs_pipeline.study import run\nrun()\n",
@@ -118,11 +127,7 @@ def test_a_rules_code_version_follows_the_modules_its_script_imports(tmp_path):
         "theory/_helpers.py": "def twice(x):\n    return 2 * x\n",
         "theory/unused.py": "X = 1\n",
     }
-    for name, text in files.items():
-        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
-        (tmp_path / name).write_text(text)
-    script = tmp_path / "workflow/scripts/run.py"
-    version = code_version(script, tmp_path)
+    script, version = _checkout(tmp_path, files)
 
     def edited(name, text):
         (tmp_path / name).write_text(text)
@@ -152,11 +157,7 @@ def test_the_code_version_follows_relative_imports_through_nested_packages(tmp_p
         "workflow/hcs_pipeline/config/settings.py": "from ..other import M\nN = 1\n",
         "workflow/hcs_pipeline/other.py": "M = 1\n",
     }
-    for name, text in files.items():
-        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
-        (tmp_path / name).write_text(text)
-    script = tmp_path / "workflow/scripts/run.py"
-    version = code_version(script, tmp_path)
+    script, version = _checkout(tmp_path, files)
     # every module on the way counts: two dots up into a sibling package or to the package's own module,
     # 'from . import' a module, and the __init__ of each package passed through
     for name in files:
