@@ -105,6 +105,23 @@ def test_a_seed_folder_linked_to_another_seeds_is_refused(tiny_copy):
     assert not (seeds / "ensemble.csv").exists()
 
 
+@pytest.mark.fault("run data")
+def test_an_edited_dsmc_reference_is_refused_where_it_is_read(tiny_copy):
+    # the tester's case: one T/T0 of dsmc_exact.csv x 0.9 changed comparison.csv's deviations tenfold, silently
+    work = tiny_copy
+    path = work / "results/hcs/tiny/dsmc_exact.csv"
+    table = pd.read_csv(path)
+    table.loc[len(table) - 1, "T_over_T0"] *= 0.9
+    table.to_csv(path, index=False)
+    comparison = (work / "results/hcs/comparison.csv").read_bytes()
+    proc = _snakemake(work, TINY, "results/hcs/comparison.csv", "--allowed-rules", "compare_theory")
+    assert proc.returncode != 0, proc.stdout
+    log = (work / "logs/compare_theory/comparison.log").read_text()
+    assert "dsmc_exact.csv: its SHA-256 is" in log
+    comparison_path = work / "results/hcs/comparison.csv"
+    assert not comparison_path.exists() or comparison_path.read_bytes() == comparison
+
+
 @pytest.mark.fault("pre-flight")
 def test_a_result_dated_in_the_future_stops_the_run_before_any_job(tiny_copy):
     # the tester's case: Snakemake took such a moments.txt as newer than its timeseries.csv and deleted it;

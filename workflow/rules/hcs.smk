@@ -83,7 +83,8 @@ rule run_dsmc:
     input:
         restitution=control_sweep,
     output:
-        "results/hcs/{case}/dsmc_{law}.csv",
+        table="results/hcs/{case}/dsmc_{law}.csv",
+        stamp="results/hcs/{case}/dsmc_{law}.csv.origin.json",
     params:
         settings=case_settings,
         dsmc=config["dsmc"],
@@ -104,7 +105,8 @@ rule run_dsmc_at_size:
     input:
         restitution=control_sweep,
     output:
-        "results/hcs/{case}/dsmc_size.csv",
+        table="results/hcs/{case}/dsmc_size.csv",
+        stamp="results/hcs/{case}/dsmc_size.csv.origin.json",
     params:
         settings=case_settings,
         dsmc=lambda wildcards: size_reference(config["dsmc"], CASES[wildcards.case]["particles"], len(seeds_of(wildcards.case))),

@@ -7,7 +7,7 @@ from hcs_pipeline.analysis.attribution import attribution_times
 from hcs_pipeline.analysis.beyond import beyond_boltzmann, beyond_limits
 from hcs_pipeline.config.settings import case_input
 from hcs_pipeline.engine.job import start
-from hcs_pipeline.rundata.tables import case_ensemble
+from hcs_pipeline.rundata.tables import case_dsmc, case_ensemble
 
 start(snakemake.log[0])
 inp = snakemake.input
@@ -17,8 +17,8 @@ for name, settings in snakemake.params.settings.items():
         beyond_boltzmann(
             name,
             case_ensemble(case_input(inp, "ensemble", name), settings, settings["case"]),
-            pd.read_csv(case_input(inp, "dsmc", name)),
-            pd.read_csv(case_input(inp, "dsmc_size", name)),
+            case_dsmc(case_input(inp, "dsmc", name), settings),
+            case_dsmc(case_input(inp, "dsmc_size", name), settings),
             attribution_times(settings["case"]["t_max"]),
         )
     )

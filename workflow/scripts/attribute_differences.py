@@ -5,7 +5,7 @@ import pandas as pd
 from hcs_pipeline.analysis.attribution import attribution
 from hcs_pipeline.config.settings import case_input
 from hcs_pipeline.engine.job import start
-from hcs_pipeline.rundata.tables import case_ensemble
+from hcs_pipeline.rundata.tables import case_dsmc, case_ensemble
 
 start(snakemake.log[0])
 inp, params = snakemake.input, snakemake.params
@@ -14,7 +14,8 @@ tables = [
     attribution(
         name,
         case_ensemble(case_input(inp, "ensemble", name), settings, settings["case"]),
-        *(pd.read_csv(case_input(inp, kind, name)) for kind in ("theory", "dsmc_exact", "dsmc_series")),
+        pd.read_csv(case_input(inp, "theory", name)),
+        *(case_dsmc(case_input(inp, kind, name), settings) for kind in ("dsmc_exact", "dsmc_series")),
         family=pd.read_csv(case_input(inp, "family", name)) if name in params.families else None,  # base: its fit
         beyond=beyond[beyond["case"] == name],
     )

@@ -1,8 +1,6 @@
 """Rule extrapolate_family: one family's DEM values at fixed times, fitted against the soft contact and the
 density and extrapolated to the hard-sphere, dilute limit (hcs_pipeline.extrapolation)."""
 
-import pandas as pd
-
 from hcs_pipeline.analysis.attribution import attribution_times
 from hcs_pipeline.analysis.extrapolation import extrapolate, member_table
 from hcs_pipeline.analysis.timeseries import ensemble
@@ -11,7 +9,7 @@ from hcs_pipeline.config.settings import setup_of, steps_per_collision
 from hcs_pipeline.engine.job import start
 from hcs_pipeline.report.plots import plot_extrapolation
 from hcs_pipeline.rundata.homogeneity import homogeneous_until
-from hcs_pipeline.rundata.tables import case_timeseries
+from hcs_pipeline.rundata.tables import case_dsmc, case_timeseries
 
 start(snakemake.log[0])
 settings = snakemake.params.settings  # {member: case_settings}, the base first
@@ -27,7 +25,7 @@ axes = {name: v for name, v in values.items() if len(set(v)) > 1}  # the axes th
 t_max = min(float(r[0]["t_over_tauc0"].iloc[-1]) for r in runs.values())
 times = attribution_times(t_max)  # the attribution splits (iv) at the same times
 until = min(homogeneous_until(ensemble(runs[m]), setups[m].dimension) for m in settings)
-boltzmann = pd.read_csv(snakemake.input.dsmc)
+boltzmann = case_dsmc(snakemake.input.dsmc, next(iter(settings.values())))  # the base's
 table = extrapolate(snakemake.wildcards.family, members, axes, runs, times, boltzmann, until, timestep)
 table.to_csv(snakemake.output.table, index=False)
 plot_extrapolation(table, member_table(members, values, runs, times), list(axes), snakemake.output.plot)

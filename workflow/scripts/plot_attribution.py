@@ -5,7 +5,7 @@ import pandas as pd
 from hcs_pipeline.config.settings import setup_of
 from hcs_pipeline.engine.job import start
 from hcs_pipeline.report.plots import plot_attribution
-from hcs_pipeline.rundata.tables import case_ensemble
+from hcs_pipeline.rundata.tables import case_dsmc, case_ensemble
 
 start(snakemake.log[0])
 setup = setup_of(snakemake.params.settings)
@@ -14,8 +14,8 @@ settings = snakemake.params.settings
 plot_attribution(
     case_ensemble(inp.ensemble, settings, settings["case"]),
     pd.read_csv(inp.theory),
-    pd.read_csv(inp.dsmc_exact),
-    pd.read_csv(inp.dsmc_series),
+    case_dsmc(inp.dsmc_exact, settings),
+    case_dsmc(inp.dsmc_series, settings),
     f"{setup.name}: delta = {setup.delta:.3g}",
     snakemake.output[0],
 )

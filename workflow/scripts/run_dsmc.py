@@ -5,6 +5,8 @@ from hcs_pipeline.analysis.dsmc_reference import run_dsmc
 from hcs_pipeline.config.settings import setup_of
 from hcs_pipeline.engine.job import start
 from hcs_pipeline.engine.restitution_sweep import realised_epsilon
+from hcs_pipeline.rundata.provenance import stamp
+from hcs_pipeline.rundata.tables import case_origin
 
 start(snakemake.log[0])
 settings = snakemake.params.settings
@@ -20,4 +22,5 @@ out = run_dsmc(
     epsilon=realised_epsilon(snakemake.input.restitution[0]) if snakemake.input.restitution else None,
     diagnosed=snakemake.params.diagnosed,
 )
-out.to_csv(snakemake.output[0], index=False)
+out.to_csv(snakemake.output.table, index=False)
+stamp(snakemake.output.table, case_origin(settings, settings["case"]))

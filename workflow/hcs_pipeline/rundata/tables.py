@@ -115,3 +115,10 @@ def read_ensemble(path, setup, n_seeds):
 def at(table, column, times):
     """``table``'s ``column`` interpolated linearly onto ``times`` on its t_over_tauc0 axis."""
     return np.interp(times, table["t_over_tauc0"].to_numpy(), table[column].to_numpy())
+
+
+def case_dsmc(path, settings):
+    """A DSMC reference of ``settings``'s case (dsmc_<law>.csv, dsmc_size.csv), its stamp checked: an edited
+    value or a table copied from another case is refused with the file named (run_dsmc stamps it)."""
+    verify(path, case_origin(settings, settings["case"]))
+    return pd.read_csv(path)
