@@ -76,7 +76,7 @@ from .hcs import cooling_rate, van_noije_ernst_a2
 from .laws import ConstantLaw, ExactLaw
 from .structure import carnahan_starling, collision_units, henderson
 from .transport import cooling_equivalent_restitution, enskog_viscosity_factor, reduced_coefficient
-from .transport_quadrature import first_sonine
+from .transport_quadrature import adiabatic_a2, first_sonine
 
 __all__ = [
     "COEFFICIENTS",
@@ -166,7 +166,7 @@ class CoolingGas:
         dp = self.delta_prime(theta)
         if self.coefficients in ("first_sonine", "dilute_elastic") and dp > 0:
             law = ExactLaw()
-            a2 = float(first_sonine("a2", dp, law, self.dim))
+            a2 = adiabatic_a2(dp, law, self.dim)
             return 2 / self.dim * B * float(mu(2, dp, a2, law, dim=self.dim))
         return float(cooling_rate(B, dp, self.dim))
 

@@ -47,7 +47,7 @@ from scipy.optimize import brentq
 from scipy.special import roots_genlaguerre, roots_hermitenorm
 
 from ._checks import dimension, non_negative
-from .collision_quadrature import _outer_rule, _sonine, mu
+from .collision_quadrature import _outer_rule, _sonine, moment_basis, mu
 
 __all__ = ["omega_integrals", "adiabatic_a2", "first_sonine"]
 
@@ -110,8 +110,12 @@ def adiabatic_a2(delta_prime, law, dim=3):
     if non_negative("delta_prime", delta_prime) == 0.0:
         return 0.0
 
+    # mu_p = a^T M_p a (collision_quadrature.mu): the quadrature once, not at every step of the root search
+    M2, M4 = (moment_basis(p, delta_prime, law, dim) for p in (2, 4))
+
     def balance(a2):
-        return (dim + 2) * mu(2, delta_prime, a2, law, dim=dim) * (1 + a2) - mu(4, delta_prime, a2, law, dim=dim)
+        a = np.array([1.0, a2, 0.0])
+        return (dim + 2) * (a @ M2 @ a) * (1 + a2) - a @ M4 @ a
 
     return brentq(balance, -0.2, 0.2, xtol=1e-15)
 

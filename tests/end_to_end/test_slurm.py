@@ -86,7 +86,8 @@ def test_default_study_with_two_ranks_through_slurm(cluster, tmp_path):
     # every rule of the default study, made cheaper where only the physics would change: one case of each
     # kind (restitution law and dimension: every rule runs), two seeds a case instead of four, at most 600
     # particles, 25 tau_c(0) instead of 60 (the late window still starts at 20) and a DSMC of 20,000
-    # particles instead of 200,000 (the test took 11 minutes at 30 tau_c(0) and N up to 2000)
+    # particles instead of 200,000 (the test took 11 minutes at 30 tau_c(0) and N up to 2000), and the box DSMC
+    # at two seeds instead of 12 (at 12 the test took 22 minutes)
     config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
     kinds = {(case.get("restitution", "viscoelastic"), case.get("dimension", 3)): case for case in config["cases"]}
     assert len(kinds) == 3 < len(config["cases"])
@@ -95,6 +96,7 @@ def test_default_study_with_two_ranks_through_slurm(cluster, tmp_path):
         for case in kinds.values()
     ]
     config["dsmc"] = {"particles": 20000}
+    config["box_dsmc"] = {"seeds": 2}
     (tmp_path / "config.yaml").write_text(yaml.safe_dump(config))
     proc = _slurm_snakemake(tmp_path, "--configfile", str(tmp_path / "config.yaml"), "--config", "mpi_ranks=2")
     output = proc.stdout + proc.stderr
