@@ -25,6 +25,7 @@ wildcard_constraints:
 include: "workflow/rules/contact.smk"
 include: "workflow/rules/hcs.smk"
 include: "workflow/rules/transport.smk"
+include: "workflow/rules/instability.smk"
 include: "workflow/rules/report.smk"
 
 

@@ -161,6 +161,36 @@ properties:
         maxItems: 10
         items: {type: number, minimum: 10, maximum: 10000}
         default: [25, 50, 100]
+  instability:
+    type: object
+    additionalProperties: false
+    required: [boxes]
+    description: >
+      The instability study (config/instability.yaml; absent: none): cubic periodic boxes just above the
+      critical size L_c(0) of the shear mode, declared unstable on purpose, each seeded with the largest
+      shear mode u_y = U v_T(0) sin(2 pi x / L) (in.shear_wave); its amplitude over the thermal speed
+      grows while the box is unstable and decays once the viscoelastic gas's L_c(t) has outgrown L
+      (hcs_pipeline.instability, theory.hydrodynamics)
+    properties:
+      packing_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.3, default: 0.1}
+      seeds: {type: integer, minimum: 2, maximum: 256, default: 8, description: "independent runs per box (the error is their standard error)"}
+      amplitude: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.25, description: "U [v_T(0)]"}
+      boxes:
+        type: array
+        minItems: 1
+        maxItems: 20
+        items:
+          type: object
+          additionalProperties: false
+          required: [name, size, t_max]
+          properties:
+            name: {type: string, pattern: "^[A-Za-z][A-Za-z0-9_]{0,39}$"}
+            size: {type: number, minimum: 0.5, maximum: 3, description: "L / L_c(0), L_c of the paper's coefficients (Table I; a constant epsilon: the first-Sonine eta(alpha) and Haff's cooling)"}
+            t_max: {type: number, minimum: 5, maximum: 5000, description: "[tau_c(0)]"}
+            amplitude: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "U [v_T(0)] of this box (default: the study's; a box at a smaller U tests linearity)"}
+            delta: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "delta at T0 (viscoelastic; the case's restitution otherwise)"}
+            restitution: {enum: [viscoelastic, constant], default: viscoelastic}
+            epsilon: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "the constant restitution (restitution: constant)"}
   transport:
     type: object
     additionalProperties: false

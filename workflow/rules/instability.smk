@@ -1,0 +1,38 @@
+# The instability study (config key instability, config/instability.yaml): the seeded longest shear mode of
+# cubic boxes just above the critical size, in LIGGGHTS, against linear hydrodynamics (theory.hydrodynamics).
+from hcs_pipeline.config.wave_box import instability_settings
+
+INSTABILITY = config.get("instability")
+INSTABILITY_BOXES = [b["name"] for b in INSTABILITY["boxes"]] if INSTABILITY else []
+INSTABILITY_SEEDS = list(range(1, INSTABILITY["seeds"] + 1)) if INSTABILITY else []
+INSTABILITY_OUTPUTS = (
+    ["results/instability/growth.csv", "results/instability/summary.csv", "results/instability/growth.png"]
+    if INSTABILITY
+    else []
+)
+
+
+rule run_instability_wave:
+    input:
+        liggghts=liggghts_input("in.shear_wave"),
+    output:
+        "results/instability/{box}/seed{seed}.csv",
+    wildcard_constraints:
+        box="|".join(INSTABILITY_BOXES) or "no_instability_study",
+        seed=r"\d+",
+    params:
+        settings=lambda wc: instability_settings(config, wc.box),
+        code=code_of("run_instability_wave.py"),
+    log:
+        "logs/run_instability_wave/{box}_seed{seed}.log",
+    benchmark:
+        "results/benchmarks/run_instability_wave/{box}_seed{seed}.tsv"
+    conda:
+        "../envs/pipeline.yaml"
+    script:
+        "../scripts/run_instability_wave.py"
+
+
+rule instability:
+    input:
+        [f"results/instability/{box}/seed{seed}.csv" for box in INSTABILITY_BOXES for seed in INSTABILITY_SEEDS],

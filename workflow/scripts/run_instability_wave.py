@@ -1,0 +1,11 @@
+"""Rule run_instability_wave: one LIGGGHTS run of an instability box's seeded shear mode (config.wave_box)."""
+
+from hcs_pipeline.config.wave_box import instability_wave
+from hcs_pipeline.engine.job import start
+from hcs_pipeline.engine.shear_wave_run import run_wave
+
+start(snakemake.log[0])
+wc = snakemake.wildcards
+run_wave(
+    snakemake.input.liggghts[0], instability_wave(snakemake.params.settings, wc.box), int(wc.seed), snakemake.output[0]
+)
