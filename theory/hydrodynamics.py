@@ -69,14 +69,14 @@ from scipy.optimize import brentq
 
 from ._checks import dimension, open_interval, positive
 from .collision import delta_prime_reduced
-from .collision_quadrature import MomentTable, mu
+from .collision_quadrature import MomentTable
 from .dsmc_space import elastic_units
 from .fourier_shells import SHELLS, modes
 from .hcs import cooling_rate, van_noije_ernst_a2
 from .laws import ConstantLaw, ExactLaw
 from .structure import carnahan_starling, collision_units, henderson
 from .transport import cooling_equivalent_restitution, enskog_viscosity_factor, reduced_coefficient
-from .transport_quadrature import adiabatic_a2, first_sonine
+from .transport_quadrature import adiabatic_a2_of, first_sonine
 
 __all__ = [
     "COEFFICIENTS",
@@ -90,6 +90,8 @@ __all__ = [
     "critical_wavenumber",
     "critical_size",
     "restabilisation",
+    "restabilisation_time",
+    "shear_amplitude",
     "scaled_time",
     "mode_excess",
     "shell_excess",
@@ -158,6 +160,11 @@ class CoolingGas:
             0.0, van_noije_ernst_a2(self.epsilon, self.dim)
         )[0]
 
+    @cached_property
+    def _exact_moments(self):
+        """The exact law's mu_2 and mu_4 matrices tabulated up to delta'(T0) (the gas only cools)."""
+        return MomentTable(ExactLaw(), self.delta_prime(1.0), orders=(2, 4), dim=self.dim)
+
     def cooling_rate(self, theta):
         r""":math:`\zeta\tau_c(0)` at T/T0 = theta (Eq. ``zetavisco``; first Sonine: :math:`\frac2d B\mu_2`)."""
         B = collision_units(self.dim) * sqrt(theta)
@@ -165,9 +172,9 @@ class CoolingGas:
             return 2 / self.dim * B * self._constant_mu2
         dp = self.delta_prime(theta)
         if self.coefficients in ("first_sonine", "dilute_elastic") and dp > 0:
-            law = ExactLaw()
-            a2 = adiabatic_a2(dp, law, self.dim)
-            return 2 / self.dim * B * float(mu(2, dp, a2, law, dim=self.dim))
+            M2, M4 = self._exact_moments.basis(dp)
+            a2 = adiabatic_a2_of(M2, M4, self.dim)
+            return 2 / self.dim * B * float(np.array([1.0, a2, 0.0]) @ M2 @ np.array([1.0, a2, 0.0]))
         return float(cooling_rate(B, dp, self.dim))
 
     def _reduced(self, name, theta):
@@ -319,6 +326,43 @@ def restabilisation(gas, box, mode="shear", theta_min=1e-8):
     return float(
         np.exp(brentq(lambda x: critical_size(gas, np.exp(x), mode) - box, np.log(theta_min), 0.0, xtol=1e-10))
     )
+
+
+def restabilisation_time(gas, box, mode="shear", t_max=1e6):
+    """t*/tau_c(0) at which the gas, cooling by its own rate from T0, reaches :func:`restabilisation`'s T*
+    (0 if the box never grew, inf if it still grows at ``t_max``)."""
+    theta_star = restabilisation(gas, box, mode)
+    if theta_star == 1.0:
+        return 0.0
+    if theta_star == 0.0:
+        return float("inf")
+    reached = lambda _, y: y[0] - np.log(theta_star)  # noqa: E731
+    reached.terminal = True
+    ode = solve_ivp(lambda _, y: [-gas.cooling_rate(np.exp(y[0]))], (0.0, t_max), [0.0], events=reached, rtol=1e-10)
+    return float(ode.t_events[0][0]) if ode.t_events[0].size else float("inf")
+
+
+def shear_amplitude(gas, k, t, theta=None):
+    r"""ln of a shear mode's amplitude over the thermal speed, :math:`\int_{t_0}^t(\zeta/2 - \nu k^2)dt'`
+    from the first time :math:`t_0` of ``t`` (deterministic: no noise), along ``theta`` (T/T0 at t) or the
+    gas's own cooling.  Along a given curve the cooling is the curve's (:math:`\zeta = -d\ln T/dt`), so only
+    :math:`\nu` is the theory's."""
+    t = np.asarray(t, dtype=float)
+    if theta is None:
+        ode = solve_ivp(
+            lambda _, y: [-gas.cooling_rate(np.exp(y[0])), shear_rate(gas, k, np.exp(y[0]))],
+            (0.0, t[-1]),
+            [0.0, 0.0],
+            t_eval=np.concatenate([[0.0], t]) if t[0] > 0 else t,
+            rtol=1e-10,
+            atol=1e-12,
+        )
+        log_amplitude = ode.y[1][-t.size :]
+        return log_amplitude - log_amplitude[0]
+    theta = np.asarray(theta, dtype=float)
+    nu = np.array([gas.viscosity(x) for x in theta])
+    viscous = np.concatenate([[0.0], np.cumsum(np.diff(t) * (nu[1:] + nu[:-1]) / 2)]) * k * k
+    return -0.5 * np.log(theta / theta[0]) - viscous
 
 
 def scaled_time(t, theta):

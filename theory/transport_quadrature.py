@@ -49,7 +49,7 @@ from scipy.special import roots_genlaguerre, roots_hermitenorm
 from ._checks import dimension, non_negative
 from .collision_quadrature import _outer_rule, _sonine, moment_basis, mu
 
-__all__ = ["omega_integrals", "adiabatic_a2", "first_sonine"]
+__all__ = ["omega_integrals", "adiabatic_a2", "adiabatic_a2_of", "first_sonine"]
 
 _N_T, _N_Z = 5, 6  # Gauss-Hermite nodes per transverse component and for Z: exact for the degrees (<= 9, <= 10)
 _NODES = 32  # Chebyshev nodes in delta'
@@ -111,7 +111,12 @@ def adiabatic_a2(delta_prime, law, dim=3):
         return 0.0
 
     # mu_p = a^T M_p a (collision_quadrature.mu): the quadrature once, not at every step of the root search
-    M2, M4 = (moment_basis(p, delta_prime, law, dim) for p in (2, 4))
+    return adiabatic_a2_of(*(moment_basis(p, delta_prime, law, dim) for p in (2, 4)), dim)
+
+
+def adiabatic_a2_of(M2, M4, dim):
+    """:func:`adiabatic_a2` from the moment matrices M_2 and M_4 (collision_quadrature.moment_basis or a
+    MomentTable's basis) at one delta'."""
 
     def balance(a2):
         a = np.array([1.0, a2, 0.0])

@@ -8,7 +8,7 @@ from paths import ROOT
 
 PACKAGE = ROOT / "workflow" / "hcs_pipeline"
 #: From the bottom up: a module may import its own subpackage's modules and those of the layers below.
-LAYERS = ("config", "rundata", "engine", "analysis", "transport", "report")
+LAYERS = ("config", "rundata", "engine", "analysis", "transport", "instability", "report")
 
 
 def _module(path, package):

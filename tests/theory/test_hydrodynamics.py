@@ -5,6 +5,7 @@ import math
 
 import numpy as np
 import pytest
+from scipy.integrate import solve_ivp
 
 from theory import hydrodynamics as hd
 from theory.dsmc_space import elastic_units
@@ -111,3 +112,33 @@ def test_bad_gases_are_refused_by_name():
         hd.CoolingGas(3, 0.05, delta=0.1, coefficients="burnett")
     with pytest.raises(ValueError, match="kappa and mu"):
         hd.longitudinal_matrix(hd.CoolingGas(3, 0.05, epsilon=0.9), 0.3, 1.0)
+
+
+def test_the_seeded_mode_peaks_when_the_box_restabilises():
+    gas = hd.CoolingGas(3, 0.1, delta=0.3)
+    box = 1.1 * hd.critical_size(gas)
+    t_star = hd.restabilisation_time(gas, box)
+    t = np.linspace(0.0, 2 * t_star, 801)
+    growth = hd.shear_amplitude(gas, 2 * math.pi / box, t)
+    assert t[np.argmax(growth)] == pytest.approx(t_star, abs=t[1])
+    # along the gas's own T(t) given as a curve the same growth (only nu is taken from the gas then), to the
+    # trapezoid rule's error on this 0.27 tau_c(0) grid (the runs sample every 0.25): 0.04 % of ln G
+    theta = np.exp(
+        solve_ivp(lambda _, y: [-gas.cooling_rate(np.exp(y[0]))], (0, t[-1]), [0.0], t_eval=t, rtol=1e-11).y[0]
+    )
+    assert hd.shear_amplitude(gas, 2 * math.pi / box, t, theta) == pytest.approx(growth, rel=1e-3, abs=1e-4)
+    assert theta[np.argmin(np.abs(t - t_star))] == pytest.approx(hd.restabilisation(gas, box), rel=0.01)
+
+
+def test_the_constant_restitution_mode_grows_at_a_fixed_rate_in_scaled_time_and_the_elastic_one_not_at_all():
+    gas = hd.CoolingGas(3, 0.1, epsilon=0.9)
+    box = 1.1 * hd.critical_size(gas)
+    assert hd.restabilisation_time(gas, box) == math.inf
+    t = np.linspace(0.0, 100.0, 401)
+    growth = hd.shear_amplitude(gas, 2 * math.pi / box, t)
+    tau = hd.scaled_time(t, (1 + gas.cooling_rate(1.0) * t / 2) ** -2)  # Haff's law
+    slope = np.diff(growth) / np.diff(tau)
+    assert slope == pytest.approx(hd.shear_rate(gas, 2 * math.pi / box, 1.0), rel=1e-3)
+    assert hd.restabilisation_time(gas, 0.9 * hd.critical_size(gas)) == 0.0
+    elastic = hd.CoolingGas(3, 0.1, delta=0.0)
+    assert hd.shear_amplitude(elastic, 2 * math.pi / box, t, np.ones_like(t))[-1] < 0

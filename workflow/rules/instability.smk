@@ -35,4 +35,39 @@ rule run_instability_wave:
 
 rule instability:
     input:
-        [f"results/instability/{box}/seed{seed}.csv" for box in INSTABILITY_BOXES for seed in INSTABILITY_SEEDS],
+        INSTABILITY_OUTPUTS,
+
+
+rule analyze_instability:
+    input:
+        **{
+            box: [f"results/instability/{box}/seed{seed}.csv" for seed in INSTABILITY_SEEDS]
+            for box in INSTABILITY_BOXES
+        },
+    output:
+        growth="results/instability/growth.csv",
+        summary="results/instability/summary.csv",
+    params:
+        settings={box: instability_settings(config, box) for box in INSTABILITY_BOXES},
+        seeds=INSTABILITY_SEEDS,
+        code=code_of("analyze_instability.py"),
+    log:
+        "logs/analyze_instability/growth.log",
+    conda:
+        "../envs/pipeline.yaml"
+    script:
+        "../scripts/analyze_instability.py"
+
+
+rule plot_instability:
+    input:
+        growth="results/instability/growth.csv",
+        summary="results/instability/summary.csv",
+    output:
+        report("results/instability/growth.png", caption="../report/instability.rst", category="Instability"),
+    log:
+        "logs/plot_instability/growth.log",
+    conda:
+        "../envs/pipeline.yaml"
+    script:
+        "../scripts/plot_instability.py"
