@@ -176,4 +176,4 @@ def all_outputs():
     return ["results/report/index.html", "results/hcs/comparison.csv", "results/hcs/attribution.csv",
             "results/hcs/beyond.csv", "results/hcs/beyond_limits.csv", "results/hcs/summary.csv",
             "results/contact/restitution.csv", "results/contact/timestep.csv",
-            *TRANSPORT_OUTPUTS]
+            *TRANSPORT_OUTPUTS, *INSTABILITY_OUTPUTS]

@@ -49,6 +49,7 @@ rule render_report:
         claims="results/hcs/claims.csv",
         extrapolation="results/hcs/extrapolation.csv",
         transport=TRANSPORT_OUTPUTS,
+        instability=INSTABILITY_OUTPUTS,
     output:
         "results/report/index.html",
     params:

@@ -63,6 +63,9 @@ sections = {
     "claims": b.table(pd.read_csv(inp.claims), 3),
     "contact_energy": b.contact_energy_section(b.contact_energy_table(config, ensembles)),
     "transport": b.transport_section(pd.read_csv(inp.transport[0]), inp.transport[1]) if inp.transport else None,
+    "instability": (
+        b.instability_section(pd.read_csv(inp.instability[1]), inp.instability[2]) if inp.instability else None
+    ),
     "verdict": b.verdict_section(config["comparison"], pd.read_csv(inp.comparison)),
     "cases": b.cases_section(cases),
     "contact": b.contact_section(pd.read_csv(inp.restitution), inp.restitution_png, pd.read_csv(inp.timestep)),

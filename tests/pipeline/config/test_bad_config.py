@@ -196,6 +196,23 @@ BAD = {
         _set(["transport"], {"k_lambda": [0.1, 0.1 + 1e-13], "gases": [{"name": "g", "delta": 0.1}]}),
         ["transport.k_lambda[1]", "coincides"],
     ),
+    # the instability study
+    "instability boxes named twice": (
+        _set(["instability"], {"boxes": [{"name": "b", "delta": 0.3, "size": 1.1, "t_max": 50}] * 2}),
+        ["instability.boxes", "unique"],
+    ),
+    "instability box with delta and epsilon": (
+        _set(["instability"], {"boxes": [{"name": "b", "delta": 0.3, "epsilon": 0.9, "size": 1.1, "t_max": 50}]}),
+        ["instability.boxes[0] (b)", "takes delta and no epsilon"],
+    ),
+    "instability constant box without epsilon": (
+        _set(["instability"], {"boxes": [{"name": "b", "restitution": "constant", "size": 1.1, "t_max": 50}]}),
+        ["instability.boxes[0] (b)", "restitution: constant takes epsilon"],
+    ),
+    "instability box too large": (
+        _set(["instability"], {"boxes": [{"name": "b", "delta": 0.3, "size": 5, "t_max": 50}]}),
+        ["instability", "size", "5"],
+    ),
     # the transport study
     "transport without gases": (_set(["transport"], {}), ["gases"]),
     "transport cells under-filled": (

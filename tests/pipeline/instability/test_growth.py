@@ -11,6 +11,8 @@ from scipy.integrate import solve_ivp
 from hcs_pipeline.config.validation import validate_config
 from hcs_pipeline.config.wave_box import instability_settings, instability_wave
 from hcs_pipeline.instability import growth as g
+from hcs_pipeline.instability.plot import plot_growth
+from hcs_pipeline.report.builder import instability_section
 
 from factories import valid_config
 
@@ -82,15 +84,23 @@ def test_the_control_grows_on_and_has_no_restabilisation(study):
     assert row["peak_t"] > 0.9 * box["t_max"] and abs(row["final_z_first_sonine"]) < 3
 
 
-def test_twin_boxes_are_paired_and_a_nonlinear_twin_is_found(study):
+def test_twin_boxes_are_paired_and_a_nonlinear_twin_is_found_and_the_report_says_so(study, tmp_path):
     runs = {
         name: synthetic_runs(box, wave, "table_I", rng=np.random.default_rng(i))
         for i, (name, (box, wave)) in enumerate(study.items())
     }
-    _, summary = g.study_tables(study, runs)
+    growth, summary = g.study_tables(study, runs)
     half = summary.set_index("box").loc["visco_half"]
     assert half["paired_with"] == "visco" and abs(half["paired_difference"]) < 3 * half["paired_difference_err"]
     assert summary.set_index("box")["paired_with"].isna().sum() == 2
+    plot_growth(growth, summary, tmp_path / "growth.png")
+    section = instability_section(summary, tmp_path / "growth.png")
+    assert section["figure"]["name"] == "growth.png" and section["figure"]["data"]
+    visco, twin, control = section["sentences"]
+    assert f"t* = {summary['t_star_table_I'][0]:.0f} τc(0)" in visco and "Against" not in visco
+    assert "Against visco (the same seeds at the larger U)" in twin
+    assert "L_c does not move" in control and f"G = {summary['final_growth'][2]:.3f}" in control
+    assert instability_section(None, None) is None
     # the same seeds with the large amplitude's mode damped 5 % more by t_max: the pairing sees it
     damped = [run.assign(amplitude=run["amplitude"] * np.linspace(1, 0.95, len(run))) for run in runs["visco"]]
     _, summary = g.study_tables(study, {**runs, "visco": damped})

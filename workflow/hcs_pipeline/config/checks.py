@@ -243,6 +243,24 @@ def transport_is_resolved(s):
         return "transport.gases: the name 'dem' is taken by the LIGGGHTS runs' folder results/transport/dem"
 
 
+def instability_boxes_are_well_defined(s):
+    """Each instability box names one restitution law (delta, or restitution: constant with its epsilon) and
+    has its own name."""
+    study = s.config.get("instability")
+    if not study:
+        return
+    names = [box["name"] for box in study["boxes"]]
+    if len(set(names)) < len(names):
+        return f"instability.boxes: names {names!r} must be unique"
+    for i, box in enumerate(study["boxes"]):
+        where = f"instability.boxes[{i}] ({box['name']})"
+        if box.get("restitution") == "constant":
+            if "epsilon" not in box or "delta" in box:
+                return f"{where}: restitution: constant takes epsilon and no delta, got {box!r}"
+        elif "delta" not in box or "epsilon" in box:
+            return f"{where}: a viscoelastic box takes delta and no epsilon, got {box!r}"
+
+
 def dem_shear_wave_fits(s):
     """The DEM shear wave (transport.dem) runs 3D gases of transport.gases in a box at least
     initial_state.MIN_CELLS diameters across, and its first window fits in its runs."""
@@ -503,6 +521,7 @@ CHECKS = (
     Check(the_gas_cools, "written"),
     Check(transport_is_resolved, "written"),
     Check(dem_shear_wave_fits, "written"),
+    Check(instability_boxes_are_well_defined, "written"),
     Check(names_are_safe_and_unique, "study"),
     Check(binary_speeds_are_ordered, "study"),
     Check(comparison_windows_are_ordered, "study"),

@@ -32,6 +32,7 @@ from ..rundata.homogeneity import FALSE_ALARM, homogeneous_until, limits
 from ..rundata.provenance import verify_run
 
 __all__ = [
+    "instability_section",
     "liggghts_version",
     "git_commit",
     "run_statistics",
@@ -521,6 +522,57 @@ def transport_section(coefficients, figure):
     }
 
 
+def _against(row, name):
+    """'theory G (z), along the measured T G (z)' at the last sample, for coefficient set ``name``."""
+    own, along = row[f"final_growth_{name}"], row[f"final_growth_{name}_along"]
+    return (
+        f"{own:.3f} ({row[f'final_z_{name}']:+.1f} σ), with its viscosity along the measured T {along:.3f} "
+        f"({row[f'final_z_{name}_along']:+.1f} σ)"
+    )
+
+
+def _instability_sentence(row):
+    measured = f"G = {row['final_growth']:.3f} ± {row['final_growth_err']:.3f}"
+    head = f"{row['box']} ({row['seeds']} seeds, N = {row['particles']}, U = {row['amplitude']:g} v_T(0)"
+    if row["law"] == "constant":
+        return (
+            f"{head}, constant ε = {row['epsilon']:g}, L = {row['size_first_sonine']:.3f} L_c): L_c does not move, "
+            f"and the mode grew to {measured} at t = {row['t_max']:.0f} τc(0); first Sonine with Haff's cooling "
+            f"{_against(row, 'first_sonine')}"
+        )
+    fell = row["peak_growth"] - row["final_growth"]
+    fell_err = math.hypot(row["peak_growth_err"], row["final_growth_err"])
+    text = (
+        f"{head}, δ = {row['delta']:g}, L = {row['size_table_I']:.3f} L_c(0) by Table I, "
+        f"{row['size_first_sonine']:.3f} by the first-Sonine coefficients): the mode peaked at "
+        f"t = {row['peak_t']:.0f} τc(0) (16–84 % of the seeds' resamples: {row['peak_t_low']:.0f}–"
+        f"{row['peak_t_high']:.0f}; T/T0 = {row['peak_T']:.3g}) at G = {row['peak_growth']:.3f} ± "
+        f"{row['peak_growth_err']:.3f} and fell by {fell:.3f} ± {fell_err:.3f} to {measured} at "
+        f"t = {row['t_max']:.0f}; Table I puts the restabilisation at t* = {row['t_star_table_I']:.0f} τc(0) "
+        f"(T*/T0 = {row['T_star_table_I']:.3g}), the first-Sonine coefficients at {row['t_star_first_sonine']:.0f} "
+        f"(T*/T0 = {row['T_star_first_sonine']:.3g}). At t = {row['t_max']:.0f}: Table I "
+        f"{_against(row, 'table_I')}; first Sonine {_against(row, 'first_sonine')}"
+    )
+    if isinstance(row.get("paired_with"), str):
+        text += (
+            f". Against {row['paired_with']} (the same seeds at the larger U), G at t_max differs by "
+            f"{row['paired_difference']:+.3f} ± {row['paired_difference_err']:.3f} (paired jackknife)"
+        )
+    return text
+
+
+def instability_section(summary, figure):
+    """The instability section: one sentence per box (results/instability/summary.csv), the figure and the
+    table; None without an instability study."""
+    if summary is None:
+        return None
+    return {
+        "sentences": [_instability_sentence(row) for _, row in summary.iterrows()],
+        "figure": embedded_figure(figure),
+        "table": table(summary, 4),
+    }
+
+
 def _dem_sentence(row, dem):
     """One LIGGGHTS row at the main amplitude: against the DSMC at its k lambda, Table I, and its U/2 run."""
     half = dem[
@@ -630,6 +682,7 @@ _TOC = (
     ("claims", "The paper's claims", None),
     ("contacts", "Energy in contacts", None),
     ("transport", "Transport coefficients", "transport"),
+    ("instability", "Hydrodynamic instability", "instability"),
     ("details", "Details", None),
 )
 
