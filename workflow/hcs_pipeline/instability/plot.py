@@ -33,9 +33,9 @@ def plot_growth(growth, summary, path):
             t_star = getattr(row, f"t_star_{name}")
             if np.isfinite(t_star) and t_star <= table["t_over_tauc0"].iloc[-1]:
                 ax.axvline(at_time(t_star), color=colour, lw=0.8, ls=":")
-        ax.set_title(
-            f"{row.box}: L = {row.size_first_sonine:.3g} L_c(0) (first Sonine), N = {row.particles}", fontsize=8
-        )
+        viscoelastic = row.law == "viscoelastic"
+        size = f"{row.size_table_I:.3g} L_c(0) (Table I)" if viscoelastic else f"{row.size_first_sonine:.3g} L_c"
+        ax.set_title(f"{row.box}: L = {size}, N = {row.particles}", fontsize=8)
         ax.set_xlabel(r"scaled time $\tau$ (collisions / those at $T_0$)")
         ax.set_ylabel(r"$G = \langle A\rangle / (U\sqrt{T/T_0})$ from $t = 5\,\tau_c(0)$")
         ax.legend(fontsize=6)
