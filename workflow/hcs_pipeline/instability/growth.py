@@ -21,7 +21,14 @@ import math
 import numpy as np
 import pandas as pd
 
-from theory.hydrodynamics import critical_size, restabilisation, restabilisation_time, scaled_time, shear_amplitude
+from theory.hydrodynamics import (
+    critical_size,
+    mode_excess,
+    restabilisation,
+    restabilisation_time,
+    scaled_time,
+    shear_amplitude,
+)
 
 from ..config.wave_box import box_gas, box_law
 
@@ -109,6 +116,15 @@ def _peak(runs, wave, seed=0):
     return _smoothed_peak(t, r, 0), *np.percentile(spread, [16, 84])
 
 
+def _unseeded_peak(gas, box, t_max):
+    """When the same box, not seeded, holds most energy in its longest shear mode beyond equipartition
+    (theory.hydrodynamics.mode_excess: fluctuation-dissipation noise at the local T) within 4 t_max [tau_c(0)]:
+    noise keeps feeding the mode after T*, so its energy peaks long after t*, if at all (then 4 t_max)."""
+    t = np.linspace(0.0, 4 * t_max, 801)
+    excess = mode_excess(gas, 2 * math.pi / box, t, longitudinal=False)["transverse"].to_numpy()
+    return float(t[np.argmax(excess)])
+
+
 def box_summary(runs, wave, box, growth):
     """One row per box: its N, L/L_c(0) of each theory, the predicted T* and t*, the measured peak (time,
     16-84 % band, T/T0 there, G there) and, at the last sample, G against each theory (z: in G's error)."""
@@ -141,6 +157,7 @@ def box_summary(runs, wave, box, growth):
         row[f"size_{name}"] = L / critical_size(gas)
         row[f"T_star_{name}"] = restabilisation(gas, L) if row["law"] == "viscoelastic" else float("nan")
         row[f"t_star_{name}"] = restabilisation_time(gas, L) if row["law"] == "viscoelastic" else float("inf")
+        row[f"unseeded_peak_t_{name}"] = _unseeded_peak(gas, L, row["t_max"])
         for variant in ("", "_along"):
             column = f"growth_{name}{variant}"
             row[f"final_{column}"] = last[column]

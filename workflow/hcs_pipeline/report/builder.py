@@ -551,7 +551,9 @@ def _instability_sentence(row):
         f"t = {row['t_max']:.0f}; Table I puts the restabilisation at t* = {row['t_star_table_I']:.0f} τc(0) "
         f"(T*/T0 = {row['T_star_table_I']:.3g}), the first-Sonine coefficients at {row['t_star_first_sonine']:.0f} "
         f"(T*/T0 = {row['T_star_first_sonine']:.3g}). At t = {row['t_max']:.0f}: Table I "
-        f"{_against(row, 'table_I')}; first Sonine {_against(row, 'first_sonine')}"
+        f"{_against(row, 'table_I')}; first Sonine {_against(row, 'first_sonine')}. Unseeded, the box's longest "
+        f"mode would hold its largest energy beyond equipartition only at t = {row['unseeded_peak_t_table_I']:.0f} "
+        f"(fluctuating hydrodynamics, Table I): the noise feeds it on after t*"
     )
     if isinstance(row.get("paired_with"), str):
         text += (
