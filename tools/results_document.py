@@ -27,7 +27,7 @@ sys.path[:0] = [str(ROOT), str(ROOT / "workflow")]
 
 from hcs_pipeline.analysis.beyond import SHARES  # noqa: E402
 from hcs_pipeline.config.validation import validate_config  # noqa: E402
-from hcs_pipeline.report.builder import beyond_section, summary_table, table  # noqa: E402
+from hcs_pipeline.report.builder import beyond_section, instability_sentences, summary_table, table  # noqa: E402
 from hcs_pipeline.rundata.columns import column  # noqa: E402
 
 _ELAPSED = re.compile(r"Elapsed time: (\d+):(\d\d):(\d\d)")
@@ -89,7 +89,26 @@ def study_section(results, config_path, runs_commit=None):
         lines += _cooling_lines(results / "hcs", checked)
     if (results / "transport" / "coefficients.csv").exists():
         lines += _transport_lines(pd.read_csv(results / "transport" / "coefficients.csv"))
+    if (results / "instability" / "summary.csv").exists():
+        lines += _instability_lines(pd.read_csv(results / "instability" / "summary.csv"))
     return "\n".join(lines)
+
+
+def _instability_lines(summary):
+    shown = ["box", "law", "particles", "amplitude", "seeds", "size_table_I", "size_first_sonine", "t_max"]
+    shown += ["peak_t", "peak_t_low", "peak_t_high", "peak_growth", "peak_growth_err", "final_growth"]
+    shown += ["final_growth_err", "t_star_table_I", "t_star_first_sonine", "final_z_table_I", "final_z_table_I_along"]
+    shown += ["final_z_first_sonine", "final_z_first_sonine_along", "unseeded_peak_t_table_I"]
+    return [
+        "### Hydrodynamic instability: the seeded shear mode of boxes above the critical size",
+        "",
+        "![G against scaled time, the DEM's band and each theory, t* marked](instability.png)",
+        "",
+        *[f"- {sentence}" for sentence in instability_sentences(summary)],
+        "",
+        _markdown(table(summary[[c for c in shown if c in summary]], 4)),
+        "",
+    ]
 
 
 def _transport_lines(coefficients):
@@ -315,6 +334,8 @@ def main(argv=None):
         fresh[config] = study_section(Path(results).resolve(), config, *runs_commit)
         if i == 0 and (Path(results) / "report" / "summary.png").exists():
             shutil.copy(Path(results) / "report" / "summary.png", Path(args.output).parent / "summary.png")
+        if (Path(results) / "instability" / "growth.png").exists():
+            shutil.copy(Path(results) / "instability" / "growth.png", Path(args.output).parent / "instability.png")
         if (Path(results) / "transport" / "transport.png").exists():
             shutil.copy(Path(results) / "transport" / "transport.png", Path(args.output).parent / "transport.png")
     kept = study_sections(Path(args.keep).read_text()) if args.keep else {}

@@ -33,6 +33,7 @@ from ..rundata.provenance import verify_run
 
 __all__ = [
     "instability_section",
+    "instability_sentences",
     "liggghts_version",
     "git_commit",
     "run_statistics",
@@ -563,16 +564,17 @@ def _instability_sentence(row):
     return text
 
 
+def instability_sentences(summary):
+    """One sentence per instability box (results/instability/summary.csv)."""
+    return [_instability_sentence(row) for _, row in summary.iterrows()]
+
+
 def instability_section(summary, figure):
     """The instability section: one sentence per box (results/instability/summary.csv), the figure and the
     table; None without an instability study."""
     if summary is None:
         return None
-    return {
-        "sentences": [_instability_sentence(row) for _, row in summary.iterrows()],
-        "figure": embedded_figure(figure),
-        "table": table(summary, 4),
-    }
+    return {"sentences": instability_sentences(summary), "figure": embedded_figure(figure), "table": table(summary, 4)}
 
 
 def _dem_sentence(row, dem):
