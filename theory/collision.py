@@ -17,8 +17,9 @@ from math import gamma, pi, sqrt
 
 import numpy as np
 from scipy.integrate import solve_ivp
+from scipy.special import roots_genlaguerre, roots_legendre
 
-from ._checks import non_negative, open_interval, positive
+from ._checks import dimension, non_negative, open_interval, positive
 from .coefficients import C1
 
 __all__ = [
@@ -29,6 +30,8 @@ __all__ = [
     "epsilon_exact",
     "hertz_contact_time",
     "collision_duration_exact",
+    "oblique_restitution",
+    "oblique_loss_ratio",
     "delta",
     "delta_prime",
     "delta_prime_reduced",
@@ -248,6 +251,72 @@ def _head_on(g, material, which):
     unique, inverse = np.unique(b, return_inverse=True)
     out = np.array([_epsilon_reduced(value)[which] for value in unique])[inverse]
     return float(out[0]) if np.ndim(g) == 0 else out.reshape(np.shape(g))
+
+
+def _oblique_reduced(b, c, s):
+    """Normal restitution of x'' = -(x^1.5 + 1.5 b x^0.5 x') - c / (1 - s x)^3, x(0)=0, x'(0)=1: the head-on
+    equation (:func:`_epsilon_reduced`) with the centrifugal push of the pair's turning normal."""
+
+    def rhs(_, y):
+        x = max(y[0], 0.0)
+        return [y[1], -(x**1.5 + 1.5 * b * np.sqrt(x) * y[1]) - c / (1 - s * y[0]) ** 3]
+
+    def separated(_, y):
+        return y[0]
+
+    separated.terminal, separated.direction = True, -1
+    sol = solve_ivp(rhs, (0.0, 50.0), [0.0, 1.0], method="DOP853", events=separated, rtol=1e-12, atol=1e-14)
+    if not sol.t_events[0].size:
+        raise RuntimeError(f"collision did not end (reduced damping b={b}, centrifugal c={c})")
+    return -sol.y_events[0][0][1]
+
+
+def oblique_restitution(g_n, g_t, material):
+    r"""Normal restitution of a frictionless oblique collision of finite duration.
+
+    The pair's relative motion in a central force: with angular momentum :math:`\ell = \sigma g_t`
+    conserved, the overlap obeys :math:`\ddot\xi = -F(\xi,\dot\xi)/m^{\rm eff} - \ell^2/(\sigma-\xi)^3`,
+    the viscoelastic force of :func:`epsilon_exact` and the centrifugal push of the turning normal, from
+    :math:`\xi = 0, \dot\xi = g_n` until :math:`\xi` returns to 0.  Since the tangential speed is the same at
+    both ends (:math:`\ell` at distance :math:`\sigma`), the collision removes
+    :math:`(m/4)g_n^2(1-\varepsilon^2)`.  The push lowers the compression and so the damping: ε rises above
+    the head-on value by a relative amount of the order of :math:`(g_t/g_n)^2\,\xi_{\max}/\sigma`, which
+    vanishes for hard spheres.
+
+    Parameters
+    ----------
+    g_n, g_t : float
+        Normal and tangential relative speed at contact [m/s], g_n > 0.
+    material : Material
+    """
+    g_n, g_t = positive("g_n", g_n), non_negative("g_t", g_t)
+    b = float(_checked_damping(material, g_n)[0])
+    scale = (material.effective_mass * g_n**2 / material.rho_hertz) ** 0.4  # xi* of the reduced units
+    return _oblique_reduced(b, (g_t / g_n) ** 2 * scale / material.diameter, scale / material.diameter)
+
+
+def oblique_loss_ratio(T, material, dim=3, nodes=8):
+    r"""The energy frictionless collisions of finite duration remove at temperature T [J], over what head-on
+    collisions at the same normal speeds remove, averaged over molecular chaos's collisions: Maxwell
+    velocities, the relative speed v weighted by :math:`v^{d}e^{-mv^2/4T}` (its distribution times the flux),
+    the impact parameter uniform in :math:`(b/\sigma)^{d-1}`, :math:`g_n = v\sqrt{1-b^2/\sigma^2}`.  Gauss
+    quadrature with ``nodes`` points in each (8 agree with 16 to 4e-6 at the default study's delta = 0.3).
+    ``dim`` = 2: spheres confined to a plane (the paper's Section VI)."""
+    if material.A == 0:
+        raise ValueError("oblique_loss_ratio: the material is elastic (A = 0): its collisions remove no energy")
+    x, wx = roots_genlaguerre(nodes, (dimension(dim) - 1) / 2)  # x = m v^2 / (4 T)
+    u, wu = roots_legendre(nodes)
+    u, wu = (u + 1) / 2, wu / 2  # (b / sigma)^(d - 1) on [0, 1]
+    b2 = u ** (2 / (dim - 1))
+    v = np.sqrt(4 * positive("T", T) / material.mass * x)
+    oblique = head_on = 0.0
+    for v_k, w_k in zip(v, wx, strict=True):
+        for b2_j, w_j in zip(b2, wu, strict=True):
+            g_n, g_t = v_k * np.sqrt(1 - b2_j), v_k * np.sqrt(b2_j)
+            weight = w_k * w_j * g_n**2
+            oblique += weight * (1 - oblique_restitution(g_n, g_t, material) ** 2)
+            head_on += weight * (1 - epsilon_exact(g_n, material) ** 2)
+    return float(oblique / head_on)
 
 
 def hertz_contact_time(g, material):

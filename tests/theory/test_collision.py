@@ -19,6 +19,7 @@ from theory import (
     thermal_speed,
 )
 from theory.coefficients import C1
+from theory.collision import oblique_loss_ratio, oblique_restitution
 
 GLASS = Material(63e9, 0.23, 2500.0, 1e-3, 2e-8)
 
@@ -143,3 +144,27 @@ def test_an_impact_beyond_the_models_range_is_refused_before_integrating(g):
 def test_a_material_constant_that_is_not_a_real_number_is_refused(value):
     with pytest.raises(ValueError, match=f"youngs_modulus must be a real number, got {re.escape(repr(value))}"):
         Material(youngs_modulus=value, poisson_ratio=0.3, density=2500.0, diameter=1e-3)
+
+
+def test_an_oblique_collision_is_the_head_on_one_at_zero_tangential_speed_and_rebounds_more_when_oblique():
+    m = GLASS.with_A(2e-6)
+    assert oblique_restitution(0.7, 0.0, m) == pytest.approx(epsilon_exact(0.7, m), rel=1e-10)
+    rebounds = [oblique_restitution(0.7, 0.7 * ratio, m) for ratio in (0.5, 1.0, 2.0)]
+    assert epsilon_exact(0.7, m) < rebounds[0] < rebounds[1] < rebounds[2] < 1
+
+
+def test_the_oblique_loss_deficit_vanishes_like_the_overlap_in_the_hard_sphere_limit():
+    """At the same reduced damping (A ~ Y^(-2/5)) the deficit scales as xi_max / sigma ~ Y^(-2/5)."""
+    soft = Material(1e9, 0.3, 2500.0, 1e-3, 1e-6)
+    hard = Material(32e9, 0.3, 2500.0, 1e-3, 1e-6 * 32**-0.4)
+    T = temperature_from_thermal_speed(1.0, soft.mass)
+    deficits = [1 - oblique_loss_ratio(T, m) for m in (soft, hard)]
+    assert deficits[0] > 1e-3
+    assert deficits[1] / deficits[0] == pytest.approx(32**-0.4, rel=0.03)
+    assert 0 < 1 - oblique_loss_ratio(T, soft, dim=2) < deficits[0]  # in a plane fewer grazing impacts
+
+
+@pytest.mark.fault("theory input")
+def test_the_oblique_loss_ratio_of_an_elastic_material_is_refused():
+    with pytest.raises(ValueError, match="A = 0"):
+        oblique_loss_ratio(1e-9, Material(1e9, 0.3, 2500.0, 1e-3))

@@ -6,7 +6,7 @@ import pandas as pd
 
 from hcs_pipeline.analysis.attribution import attribution_times
 from hcs_pipeline.analysis.beyond import beyond_boltzmann, beyond_limits, timestep_series
-from hcs_pipeline.config.settings import case_input
+from hcs_pipeline.config.settings import case_input, setup_of
 from hcs_pipeline.engine.job import start
 from hcs_pipeline.rundata.tables import case_dsmc, case_ensemble
 
@@ -22,6 +22,7 @@ for name, settings in snakemake.params.settings.items():
             case_dsmc(case_input(inp, "dsmc_size", name), settings),
             attribution_times(settings["case"]["t_max"]),
             case_dsmc(case_input(inp, "box", name), settings),
+            setup=setup_of(settings),
         )
     )
 beyond = pd.concat(tables, ignore_index=True)

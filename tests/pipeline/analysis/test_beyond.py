@@ -5,7 +5,9 @@ import pandas as pd
 import pytest
 
 from hcs_pipeline.analysis.beyond import SHARES, beyond_boltzmann, timestep_series
-from hcs_pipeline.config.settings import case_settings
+from hcs_pipeline.analysis.molecular_chaos import chaos_cooling_rate, predicted_contact_loss, propagate
+from hcs_pipeline.config.settings import case_settings, setup_of
+from theory.collision import oblique_loss_ratio
 
 from factories import valid_config
 
@@ -83,3 +85,21 @@ def test_the_time_step_series_extrapolates_each_share_to_a_zero_step_and_sees_a_
     assert uncounted["at_zero_step"] == pytest.approx(-0.002) and uncounted["slope"] == pytest.approx(0.05)
     flat = table[table["quantity"] == "beyond"].iloc[0]
     assert flat["slope"] == pytest.approx(0.0, abs=1e-12) and flat["at_zero_step"] == pytest.approx(0.001)
+
+
+def test_the_contact_loss_share_is_predicted_from_isolated_collisions_without_the_dem_runs():
+    config = valid_config()
+    setup = setup_of(case_settings(config, config["cases"][0]))
+    ensemble = _dem(1.0, 0.0).assign(a2=0.0, a3=0.0, flow=0.0)  # a gas held at T0
+    share = predicted_contact_loss(ensemble, setup)
+    flat = np.ones(len(TIMES))
+    zeta, beta = chaos_cooling_rate(flat, 0 * flat, 0 * flat, 3, setup.restitution.law(), setup.delta)
+    defect = oblique_loss_ratio(setup.T0, setup.material, nodes=6) - 1
+    assert defect < -1e-3  # the softer a contact, the more its turning normal spares
+    assert share == pytest.approx(propagate(TIMES, zeta, beta, np.full(3, defect)), rel=1e-9)
+    row = beyond_boltzmann("c", ensemble, _frame(1.0, {}), _size(1.0), [20.0], setup=setup).iloc[0]
+    assert row["contact_loss_predicted"] == pytest.approx(share[-1])
+    assert row["contact_loss_beyond"] == pytest.approx(row["contact_loss"] - share[-1])
+    control = {**config["cases"][0], "restitution": "constant", "epsilon": 0.9}
+    control.pop("delta")
+    assert np.isnan(predicted_contact_loss(ensemble, setup_of(case_settings(config, control)))).all()

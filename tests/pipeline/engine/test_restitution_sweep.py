@@ -11,7 +11,8 @@ from hcs_pipeline.config.contact import time_step
 from hcs_pipeline.engine.liggghts import LiggghtsError, check_log, liggghts_command, require_liggghts, run_liggghts
 from hcs_pipeline.engine.liggghts_contact import contact_parameters
 from hcs_pipeline.engine.restitution_sweep import RESTITUTION_TOLERANCE, restitution_from_final_state, run_binary, sweep
-from theory import Material, dissipation_for_delta, hertz_contact_time, temperature_from_thermal_speed
+from theory import Material, dissipation_for_delta, epsilon_exact, hertz_contact_time, temperature_from_thermal_speed
+from theory.collision import oblique_restitution
 
 from paths import IN_BINARY
 
@@ -143,3 +144,16 @@ def test_constant_restitution_contact_is_constant(tmp_path):
     df = constant_restitution_sweep(IN_BINARY, m, 0.9, [0.05, 0.5, 5.0], tmp_path)
     assert df["spread"].abs().max() <= RESTITUTION_TOLERANCE
     assert df["eps_liggghts"].mean() == pytest.approx(0.9, abs=2e-3)
+
+
+@pytest.mark.liggghts
+def test_liggghts_oblique_impacts_converge_to_the_theorys_finite_duration_collision(tmp_path):
+    # theory.collision.oblique_restitution (the turning normal's centrifugal push) is the integrated
+    # force law's dt -> 0 limit: at 800 steps per collision LIGGGHTS gives it to 1e-4 (measured: 4e-5
+    # head-on, 8e-5 at b = 0.8); at the studies' 50 steps it is 1e-3 off (the per-contact time-step bias)
+    m = _material()
+    for b in (0.5, 0.8):
+        found = run_binary(IN_BINARY, m, 1.0, tmp_path / f"b{b}", offset=b, steps_per_collision=800)[0]
+        expected = oblique_restitution(1.0, b / math.sqrt(1 - b * b), m)
+        assert found == pytest.approx(expected, rel=1e-4)
+        assert expected > epsilon_exact(1.0, m) * (1 + 5e-4)  # the effect (8e-4 at b = 0.5) is 5-30 times that

@@ -35,6 +35,7 @@ from ..config.settings import setup_of
 from ..rundata.columns import DSMC_SHARE_COLUMNS, err
 from ..rundata.tables import at
 from .fluctuations import box_ensemble
+from .molecular_chaos import predicted_contact_loss
 
 __all__ = ["SHARES", "beyond_boltzmann", "hard_sphere_dilute_limit", "softness", "LIMIT_AXES"]
 
@@ -60,7 +61,7 @@ _FROM_ENSEMBLE = {
 _AGAINST_SIZE = tuple(stem for stem, column in _FROM_ENSEMBLE.items() if column in DSMC_SHARE_COLUMNS)
 
 
-def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None):
+def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=None):
     """One row per time: (iv) and its shares (:data:`SHARES`) with standard errors, the remainder, and
     the diagnostics' ratios over the interval up to it (collision rate over Enskog's, impact moments
     over molecular chaos, loss per contact over a head-on collision's).
@@ -72,6 +73,9 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None):
     ``beyond_box`` (T_DEM over the Boltzmann gas in the box, whose T carries its flow share, - 1) and
     ``beyond_predicted`` (T_DEM over the Boltzmann gas of the DEM's N in the DEM's box, the DSMC at the DEM's
     N times the box's flow share, - 1: what the predicted shares leave to the collision-side ones).
+    ``setup`` (the case's CaseSetup) adds ``contact_loss_predicted``, the contact-loss share isolated
+    frictionless collisions of finite duration give (molecular_chaos.predicted_contact_loss), and
+    ``contact_loss_beyond``, the measured share minus it.
     """
     times = np.asarray(times, dtype=float)
     dem, dem_err = at(ensemble, "T_over_T0", times), at(ensemble, "T_over_T0_err", times)
@@ -95,6 +99,9 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None):
     out["sum_of_shares"] = sum(out[s] for s in SHARES)
     for ratio in ("rate_ratio", "g1_ratio", "g2_ratio", "g3_ratio", "realised_ratio"):
         out[ratio] = _window_mean(ensemble, ratio, times)
+    if setup is not None:
+        out["contact_loss_predicted"] = at(ensemble.assign(p=predicted_contact_loss(ensemble, setup)), "p", times)
+        out["contact_loss_beyond"] = out["contact_loss"] - out["contact_loss_predicted"]
     if box is not None:
         boxed = box_ensemble(box)
         share, share_err = at(boxed, "share_flow", times), at(boxed, err("share_flow"), times)
@@ -201,7 +208,14 @@ TIMESTEP_COLUMNS = (
     "at_zero_step_err",
     "slope",
     "slope_err",
+    "predicted",
 )
+
+
+def _predicted(rows, quantity):
+    """The share's independent prediction (the same for every time step), where beyond.csv has one."""
+    column = f"{quantity}_predicted"
+    return float(rows[column].mean()) if column in rows else float("nan")
 
 
 def timestep_series(beyond, settings_by_case):
@@ -235,6 +249,7 @@ def timestep_series(beyond, settings_by_case):
                     "at_zero_step_err": float(np.sqrt(cov[0, 0])),
                     "slope": float(coef[1]),
                     "slope_err": float(np.sqrt(cov[1, 1])),
+                    "predicted": _predicted(last.loc[cases], quantity),
                 }
             )
     return pd.DataFrame(rows, columns=list(TIMESTEP_COLUMNS))

@@ -28,11 +28,19 @@ import numpy as np
 import pandas as pd
 
 from theory import delta_prime_reduced
+from theory.collision import oblique_loss_ratio
 from theory.collision_quadrature import impact_statistics
 
 from ..rundata.columns import DEFECTS, DSMC_SHARE_COLUMNS, RATIO_COLUMNS, SHARE_COLUMNS
 
-__all__ = ["chaos_ratios", "chaos_cooling_rate", "propagate", "run_diagnostics", "dsmc_diagnostics"]
+__all__ = [
+    "chaos_ratios",
+    "chaos_cooling_rate",
+    "propagate",
+    "run_diagnostics",
+    "dsmc_diagnostics",
+    "predicted_contact_loss",
+]
 
 _DELTA_T = 1e-4  # relative step in T of beta's finite difference
 
@@ -186,3 +194,29 @@ def dsmc_diagnostics(samples, particles, dim, law, delta):
     gas = samples.assign(flow=0.0, contact_energy_fraction=0.0, binary_loss=samples["energy_removed"])
     out = run_diagnostics(gas, particles, dim, law, delta)
     return {c: out[c].to_numpy() for c in (*DSMC_SHARE_COLUMNS, "T_rebuilt_over_T0")}
+
+
+#: Temperatures (log-spaced over a run's range) at which :func:`predicted_contact_loss` solves the collisions.
+_CONTACT_LOSS_NODES = 5
+
+
+def predicted_contact_loss(ensemble, setup):
+    """The contact-loss share predicted without the DEM's collisions: isolated frictionless collisions of
+    finite duration (theory.collision.oblique_loss_ratio: the pair's normal turns during the contact) over
+    head-on ones, averaged over molecular chaos at the ensemble's thermal T(t), propagated through the
+    cooling as the measured ``share_realised`` is (:func:`propagate`).  What the DEM's measured share has
+    beyond it: contacts with a third sphere, the integration's error per contact, and the velocity
+    correlations of the real gas.  NaN for a constant restitution (the prediction is the viscoelastic law's).
+    Returns the share on the ensemble's grid."""
+    t = ensemble["t_over_tauc0"].to_numpy()
+    if setup.restitution.constant:
+        return np.full(t.size, np.nan)
+    thermal = ensemble["T_over_T0"].to_numpy() * (1 - ensemble["flow"].to_numpy())
+    grid = np.geomspace(thermal.min(), thermal.max(), _CONTACT_LOSS_NODES)
+    ratio = [oblique_loss_ratio(T * setup.T0, setup.material, setup.dimension, nodes=6) for T in grid]
+    defect = np.interp(np.log(_interval_mean(thermal)), np.log(grid), ratio) - 1
+    law = setup.restitution.law()
+    zeta, beta = chaos_cooling_rate(
+        thermal, ensemble["a2"].to_numpy(), ensemble["a3"].to_numpy(), setup.dimension, law, setup.delta
+    )
+    return propagate(t, zeta, beta, defect)
