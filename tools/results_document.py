@@ -19,6 +19,7 @@ import sys
 from datetime import UTC, datetime
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import yaml
 
@@ -196,6 +197,23 @@ def _cooling_lines(hcs, checked):
         _markdown(context["table"]),
         "",
     ]
+    if "contact_loss_predicted" in beyond:
+        contact = beyond.groupby("case", sort=False).tail(1)
+        contact = contact[np.isfinite(contact["contact_loss_predicted"])]
+        shown = contact[["case", "t_over_tauc0", "contact_loss", "contact_loss_err", "contact_loss_predicted"]].copy()
+        shown["measured - predicted"] = contact["contact_loss"] - contact["contact_loss_predicted"]
+        shown["z"] = shown["measured - predicted"] / contact["contact_loss_err"]
+        shown[shown.columns[2:6]] = 100 * shown[shown.columns[2:6]]
+        lines += [
+            "### The contact-loss share predicted [% of the Boltzmann T, last time]",
+            "",
+            "contact_loss_predicted: isolated frictionless collisions of finite duration (the turning normal spares "
+            "part of the damping; theory.collision.oblique_loss_ratio) averaged over molecular chaos at the measured "
+            "T, propagated through the cooling; no number from the DEM's collisions. z in the measured share's error.",
+            "",
+            _markdown(table(shown, 3)),
+            "",
+        ]
     if context["limits"]:
         heading = "### The hard-sphere, dilute limit of (iv) and its shares (last time; linear in phi and softness)"
         lines += [heading, "", _markdown(context["limits"]), ""]

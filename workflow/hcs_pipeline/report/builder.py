@@ -238,6 +238,11 @@ def _points(value, err=None, digits=2):
     return text if err is None or not np.isfinite(err) else f"{text} ± {100 * err:.{digits}f}"
 
 
+def _optional_points(value):
+    """:func:`_points` of a value that may be missing (NaN): None then."""
+    return _points(value) if np.isfinite(value) else None
+
+
 _PART_NAMES = {
     "eps_series": "(i) the ε(g) series",
     "delta_expansion": "(ii) the δ′ expansion",
@@ -305,6 +310,8 @@ def beyond_section(beyond, limits, timestep=None):
                 "rarer": bool(r["rate_ratio"] < 1),
                 "remainder": _points(r["remainder"], r["remainder_err"]),
                 "remainder_z": f"{z:+.1f}",
+                "contact_measured": _points(r["contact_loss"], r[err("contact_loss")]),
+                "contact_predicted": _optional_points(r.get("contact_loss_predicted", np.nan)),
             }
         )
     rows = [
@@ -331,6 +338,7 @@ def beyond_section(beyond, limits, timestep=None):
                 "at dt -> 0 [%]": _points(r["at_zero_step"], r["at_zero_step_err"]),
                 "slope [% per 0.01 t_col]": f"{r['slope']:+.3g} ± {r['slope_err']:.2g}",
                 "slope z": f"{r['slope'] / r['slope_err']:+.1f}",
+                "predicted [%]": _optional_points(r.get("predicted", np.nan)) or "",
             }
             for _, r in timestep.iterrows()
         ]
