@@ -26,8 +26,8 @@ def plot_growth(growth, summary, path):
         ax.fill_between(tau, g - err, g + err, color="0.6", alpha=0.6, lw=0, label="LIGGGHTS (1 s.e.)")
         at_time = interp1d(table["t_over_tauc0"], tau, bounds_error=False, fill_value=np.nan)
         for name, (label, colour) in _THEORY.items():
-            if f"growth_{name}" not in table:
-                continue
+            if f"growth_{name}" not in table or table[f"growth_{name}"].isna().all():
+                continue  # a constant restitution has no Table I (and the study's table its column for others)
             ax.plot(tau, table[f"growth_{name}"], color=colour, lw=1.2, label=label)
             ax.plot(tau, table[f"growth_{name}_along"], color=colour, lw=1.0, ls="--")
             t_star = getattr(row, f"t_star_{name}")
