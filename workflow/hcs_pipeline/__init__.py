@@ -3,6 +3,7 @@
 Subpackages by responsibility, each importing only those below it (tests/pipeline/test_layers.py):
 
     report/     the HTML report: builder (tables and sentences from the analysis's tables), plots
+    instability/ the instability study: the seeded shear mode's growth against linear hydrodynamics, its figure
     transport/  the transport study: decaying modes in the space DSMC (study), the DEM shear wave's fit
     analysis/   what the data say: timeseries (per run and seed mean), molecular_chaos (counted collisions
                 against the Boltzmann equation), compare, attribution, beyond (part (iv)), extrapolation,
