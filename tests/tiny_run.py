@@ -34,11 +34,21 @@ TINY = {
             "window": 1.5,
         },
     },
+    # an instability study of a few seconds: a viscoelastic box and a constant-restitution one, below L_c
+    # (about 300 and 900 spheres), so that its rules, tables and report section run end to end
+    "instability": {
+        "seeds": 2,
+        "boxes": [
+            {"name": "visco_box", "delta": 0.3, "size": 0.6, "t_max": 16},
+            {"name": "control_box", "restitution": "constant", "epsilon": 0.9, "size": 0.6, "t_max": 16},
+        ],
+    },
 }
 
 
-#: TINY without its transport study, for the tests of the cooling runs alone (interruptions, families)
-TINY_COOLING = {key: value for key, value in TINY.items() if key != "transport"}
+#: TINY without its transport and instability studies, for the tests of the cooling runs alone (interruptions,
+#: families)
+TINY_COOLING = {key: value for key, value in TINY.items() if key not in ("transport", "instability")}
 
 
 def snakemake_run(workdir, config, *args):

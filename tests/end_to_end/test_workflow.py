@@ -92,6 +92,12 @@ def test_tiny_workflow_outputs(tiny_run):
     )
     stats = json.loads((results / "hcs/tiny/seed1/run.json").read_text())
     assert stats["particle_steps_per_s"] > 0
+    instability = pd.read_csv(results / "instability/summary.csv").set_index("box")
+    assert list(instability.index) == ["visco_box", "control_box"] and (instability["seeds"] == 2).all()
+    assert instability.loc["visco_box", "size_table_I"] == pytest.approx(0.6, rel=0.02)
+    growth = pd.read_csv(results / "instability/growth.csv")
+    assert (growth.groupby("box")["growth"].first() == 1).all() and (growth["growth_err"].iloc[1:] > 0).any()
+    assert "Hydrodynamic instability" in html and "control_box (2 seeds, N = " in html
 
 
 @pytest.mark.fault("run data")

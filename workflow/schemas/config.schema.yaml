@@ -186,7 +186,7 @@ properties:
           properties:
             name: {type: string, pattern: "^[A-Za-z][A-Za-z0-9_]{0,39}$"}
             size: {type: number, minimum: 0.5, maximum: 3, description: "L / L_c(0), L_c of the paper's coefficients (Table I; a constant epsilon: the first-Sonine eta(alpha) and Haff's cooling)"}
-            t_max: {type: number, minimum: 10, maximum: 5000, description: "[tau_c(0)] (the growth is measured from 5 on)"}
+            t_max: {type: number, minimum: 15, maximum: 5000, description: "[tau_c(0)] (the growth is measured from 5 on, its peak through a running mean over 10)"}
             amplitude: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "U [v_T(0)] of this box (default: the study's; a box at a smaller U tests linearity)"}
             delta: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "delta at T0 (viscoelastic; the case's restitution otherwise)"}
             restitution: {enum: [viscoelastic, constant], default: viscoelastic}

@@ -6,9 +6,10 @@ import math
 import numpy as np
 import pandas as pd
 import pytest
+import yaml
 from scipy.integrate import solve_ivp
 
-from hcs_pipeline.config.validation import validate_config
+from hcs_pipeline.config.validation import SCHEMA, validate_config
 from hcs_pipeline.config.wave_box import instability_settings, instability_wave
 from hcs_pipeline.instability import growth as g
 from hcs_pipeline.instability.plot import plot_growth
@@ -114,3 +115,9 @@ def test_seeds_on_different_time_grids_are_refused(study):
     runs[1] = runs[1].assign(t_over_tauc0=runs[1]["t_over_tauc0"] * 1.01)
     with pytest.raises(ValueError, match="time grid"):
         g.box_growth(runs, wave, box)
+
+
+def test_the_schema_keeps_each_run_longer_than_the_growths_start_and_its_smoothing_window():
+    schema = yaml.safe_load(SCHEMA.read_text())
+    box = schema["properties"]["instability"]["properties"]["boxes"]["items"]["properties"]
+    assert box["t_max"]["minimum"] == g.START + g.SMOOTH
