@@ -78,6 +78,8 @@ def test_the_time_step_series_extrapolates_each_share_to_a_zero_step_and_sees_a_
         for q in ("beyond", *SHARES, "remainder"):
             row[q], row[f"{q}_err"] = 0.001, 1e-4
         row["uncounted_loss"] = -0.002 + 0.05 / c["steps_per_collision"]
+        # beyond.csv's predictions: the contact loss's, and beyond_predicted, which is no prediction of (iv)
+        row["contact_loss_predicted"], row["beyond_predicted"] = 0.004, 0.5
         rows.append(row)
     table = timestep_series(pd.DataFrame(rows), settings)
     assert set(table["cases"]) == {"n25, n50, n100"}
@@ -85,6 +87,8 @@ def test_the_time_step_series_extrapolates_each_share_to_a_zero_step_and_sees_a_
     assert uncounted["at_zero_step"] == pytest.approx(-0.002) and uncounted["slope"] == pytest.approx(0.05)
     flat = table[table["quantity"] == "beyond"].iloc[0]
     assert flat["slope"] == pytest.approx(0.0, abs=1e-12) and flat["at_zero_step"] == pytest.approx(0.001)
+    predicted = table.set_index("quantity")["predicted"]
+    assert predicted["contact_loss"] == pytest.approx(0.004) and predicted.drop("contact_loss").isna().all()
 
 
 def test_the_contact_loss_share_is_predicted_from_isolated_collisions_without_the_dem_runs():

@@ -212,9 +212,13 @@ TIMESTEP_COLUMNS = (
 )
 
 
+#: The shares beyond.csv predicts independently of the DEM runs, and the column of each prediction.
+PREDICTED = {"contact_loss": "contact_loss_predicted"}
+
+
 def _predicted(rows, quantity):
     """The share's independent prediction (the same for every time step), where beyond.csv has one."""
-    column = f"{quantity}_predicted"
+    column = PREDICTED.get(quantity)
     return float(rows[column].mean()) if column in rows else float("nan")
 
 
