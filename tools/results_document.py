@@ -64,6 +64,16 @@ def _commit(workdir):
         return "unknown"
 
 
+def _command(results, config_path):
+    """The command that made ``results``: a study of its own target alone (transport, instability) when it has
+    no cooling cases' results."""
+    if not (results / "hcs").exists():
+        for target in ("instability", "transport"):
+            if (results / target).exists():
+                return f"snakemake {target} --configfile {config_path}"
+    return f"snakemake --configfile {config_path}"
+
+
 def study_section(results, config_path, runs_commit=None):
     """The Markdown of one study: its homogeneous cooling cases, and its transport study if it ran one.
     ``runs_commit``: the commit whose checkout made its LIGGGHTS runs, when they were carried over (the same
@@ -82,7 +92,7 @@ def study_section(results, config_path, runs_commit=None):
     lines = [
         f"## `{config_path}`",
         "",
-        f"The study `snakemake --configfile {config_path}` {made}; the Snakemake runs that made its results took "
+        f"The study `{_command(results, config_path)}` {made}; the Snakemake runs that made its results took "
         f"**{_elapsed(results.parent)}** on a 2-core machine (with other work beside them).",
         "",
     ]
