@@ -152,9 +152,13 @@ class _Chebyshev:
         matrix[-1, -1], rhs[-1] = a[-1], b[-1]
         return np.linalg.solve(matrix, rhs)
 
-    def interpolate(self, values, delta_prime):
-        t = np.asarray(delta_prime, dtype=float) * self.scale - 1
-        return chebyshev.chebval(t, chebyshev.chebfit(self.t, values, _NODES - 1))
+    def fit(self, values):
+        """The Chebyshev coefficients of the interpolant through ``values`` at the nodes."""
+        return chebyshev.chebfit(self.t, values, _NODES - 1)
+
+    def interpolate(self, coefficients, delta_prime):
+        """The interpolant of :meth:`fit`'s ``coefficients`` at ``delta_prime``."""
+        return chebyshev.chebval(np.asarray(delta_prime, dtype=float) * self.scale - 1, coefficients)
 
 
 @cache
@@ -177,7 +181,7 @@ def _solution(law, delta_prime_max, dim):
     E = grid.solve(c_eta * W - Z / 2, drift, np.full_like(Z, c_eta * W0))
     K = grid.solve(2 / (dim + 2) * U - 2 * Z - rate * grid.x * (grid.D @ Z), drift, 8 / (dim * (dim + 2) ** 2) * U0 * P)
     M = grid.solve(2 / (dim + 2) * U - 1.5 * Z, drift, 2 / (dim + 2) * U0 * a2 + Z * K)
-    return grid, {"eta": E, "kappa": K, "mu": M, "a2": a2}
+    return grid, {name: grid.fit(values) for name, values in {"eta": E, "kappa": K, "mu": M, "a2": a2}.items()}
 
 
 def first_sonine(name, delta_prime, law, dim=3, delta_prime_max=0.5):
@@ -197,7 +201,7 @@ def first_sonine(name, delta_prime, law, dim=3, delta_prime_max=0.5):
         raise ValueError(f"delta_prime must lie in [0, {delta_prime_max}], got {delta_prime!r}")
     if not 0 < delta_prime_max <= _DELTA_PRIME_MAX:
         raise ValueError(f"delta_prime_max must lie in (0, {_DELTA_PRIME_MAX}], got {delta_prime_max!r}")
-    grid, values = _solution(law, 2 * float(delta_prime_max), dim)
-    if name not in values:
-        raise ValueError(f"name must be one of {sorted(values)}, got {name!r}")
-    return grid.interpolate(values[name], dp)
+    grid, fits = _solution(law, 2 * float(delta_prime_max), dim)  # cached: fitted once per law
+    if name not in fits:
+        raise ValueError(f"name must be one of {sorted(fits)}, got {name!r}")
+    return grid.interpolate(fits[name], dp)
