@@ -109,7 +109,9 @@ def _instability_lines(summary):
     shown = ["box", "law", "particles", "amplitude", "seeds", "size_table_I", "size_first_sonine", "t_max"]
     shown += ["peak_t", "peak_t_low", "peak_t_high", "peak_growth", "peak_growth_err", "final_growth"]
     shown += ["final_growth_err", "t_star_table_I", "t_star_first_sonine", "final_z_table_I", "final_z_table_I_along"]
-    shown += ["final_z_first_sonine", "final_z_first_sonine_along", "unseeded_peak_t_table_I"]
+    shown += ["final_z_first_sonine", "final_z_first_sonine_along", "viscosity_factor_table_I"]
+    shown += ["viscosity_factor_table_I_err", "viscosity_factor_first_sonine", "viscosity_factor_first_sonine_err"]
+    shown += ["unseeded_peak_t_table_I"]
     return [
         "### Hydrodynamic instability: the seeded shear mode of boxes above the critical size",
         "",

@@ -72,6 +72,8 @@ def test_the_growth_of_runs_that_follow_table_I_is_table_I_and_not_first_sonine(
         row["t_star_table_I"], abs=1.0
     )
     assert row["size_table_I"] == pytest.approx(1.1, rel=0.01)
+    assert row["viscosity_factor_table_I"] == pytest.approx(1.0, abs=3 * row["viscosity_factor_table_I_err"])
+    assert 0 < row["viscosity_factor_table_I_err"] < 0.05
     other = g.box_summary(synth := synthetic_runs(box, wave, "first_sonine"), wave, box, g.box_growth(synth, wave, box))
     assert abs(other["final_z_first_sonine"]) < 3 and other["final_z_table_I"] > 10
 
@@ -121,3 +123,15 @@ def test_the_schema_keeps_each_run_longer_than_the_growths_start_and_its_smoothi
     schema = yaml.safe_load(SCHEMA.read_text())
     box = schema["properties"]["instability"]["properties"]["boxes"]["items"]["properties"]
     assert box["t_max"]["minimum"] == g.START + g.SMOOTH
+
+
+def test_a_mode_damped_more_than_the_theorys_viscosity_gives_a_factor_above_one(study):
+    box, wave = study["visco"]
+    runs = synthetic_runs(box, wave, "table_I")
+    t, theta = runs[0]["t_over_tauc0"].to_numpy(), runs[0]["T_over_T0"].to_numpy()
+    along = g.shear_amplitude(g._gas(box, wave, "table_I"), g._wavenumber(wave), t, theta)
+    viscous = -0.5 * np.log(theta / theta[0]) - along  # k^2 int nu dt
+    damped = [run.assign(amplitude=run["amplitude"] * np.exp(-0.1 * viscous)) for run in runs]
+    row = g.box_summary(damped, wave, box, g.box_growth(damped, wave, box))
+    assert row["viscosity_factor_table_I"] == pytest.approx(1.1, abs=3 * row["viscosity_factor_table_I_err"])
+    assert row["viscosity_factor_table_I"] > 1 + 5 * row["viscosity_factor_table_I_err"]

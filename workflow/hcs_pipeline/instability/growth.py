@@ -125,9 +125,31 @@ def _unseeded_peak(gas, box, t_max):
     return float(t[np.argmax(excess)])
 
 
+def _viscosity_factor(runs, wave, growth, name):
+    """The factor on the theory's viscosity that makes its growth along the measured T fit the DEM's: ln G =
+    -ln(T/T(t0))/2 - f V(t), V = k^2 int nu dt (from ``growth_<name>_along``), f by least squares through the
+    origin over the samples, and its jackknife error over the seeds.  1: the theory's nu; above 1: the DEM's
+    mode is damped more."""
+    t, r, T = _ratios(runs, wave)
+    keep = t >= START - 1e-9
+    r, T = r[keep], T[keep]
+    theta = growth["T_over_T0"].to_numpy()
+    viscous = -0.5 * np.log(theta / theta[0]) - np.log(growth[f"growth_{name}_along"].to_numpy())
+
+    def fit(r_, T_):
+        mean_T = T_.mean(axis=1)
+        y = -0.5 * np.log(mean_T / mean_T[0]) - np.log(_growth(r_, 0))
+        return float(y @ viscous / (viscous @ viscous))
+
+    n = r.shape[1]
+    leave_out = np.array([fit(np.delete(r, j, 1), np.delete(T, j, 1)) for j in range(n)])
+    return fit(r, T), math.sqrt((n - 1) / n * ((leave_out - leave_out.mean()) ** 2).sum())
+
+
 def box_summary(runs, wave, box, growth):
     """One row per box: its N, L/L_c(0) of each theory, the predicted T* and t*, the measured peak (time,
-    16-84 % band, T/T0 there, G there) and, at the last sample, G against each theory (z: in G's error)."""
+    16-84 % band, T/T0 there, G there), at the last sample G against each theory (z: in G's error), and the
+    factor on each theory's viscosity that fits the DEM's growth along its measured cooling."""
     L = 2 * math.pi / _wavenumber(wave)  # the box edge in l0
     row = {
         "box": box["name"],
@@ -158,6 +180,9 @@ def box_summary(runs, wave, box, growth):
         row[f"T_star_{name}"] = restabilisation(gas, L) if row["law"] == "viscoelastic" else float("nan")
         row[f"t_star_{name}"] = restabilisation_time(gas, L) if row["law"] == "viscoelastic" else float("inf")
         row[f"unseeded_peak_t_{name}"] = _unseeded_peak(gas, L, row["t_max"])
+        row[f"viscosity_factor_{name}"], row[f"viscosity_factor_{name}_err"] = _viscosity_factor(
+            runs, wave, growth, name
+        )
         for variant in ("", "_along"):
             column = f"growth_{name}{variant}"
             row[f"final_{column}"] = last[column]

@@ -532,11 +532,14 @@ def transport_section(coefficients, figure):
 
 
 def _against(row, name):
-    """'theory G (z), along the measured T G (z)' at the last sample, for coefficient set ``name``."""
+    """'theory G (z), along the measured T G (z), fitted with f nu' at the last sample, for coefficient set
+    ``name``."""
     own, along = row[f"final_growth_{name}"], row[f"final_growth_{name}_along"]
+    factor, factor_err = row[f"viscosity_factor_{name}"], row[f"viscosity_factor_{name}_err"]
     return (
         f"{own:.3f} ({row[f'final_z_{name}']:+.1f} σ), with its viscosity along the measured T {along:.3f} "
-        f"({row[f'final_z_{name}_along']:+.1f} σ)"
+        f"({row[f'final_z_{name}_along']:+.1f} σ; the DEM's growth fits {factor:.3f} ± {factor_err:.3f} times "
+        "that viscosity)"
     )
 
 
