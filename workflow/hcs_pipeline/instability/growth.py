@@ -116,6 +116,11 @@ def _peak(runs, wave, seed=0):
     return _smoothed_peak(t, r, 0), *np.percentile(spread, [16, 84])
 
 
+def _z(difference, error):
+    """The difference in units of its error; NaN without one (runs that agree seed for seed)."""
+    return difference / error if error > 0 else float("nan")
+
+
 def _unseeded_peak(gas, box, t_max):
     """When the same box, not seeded, holds most energy in its longest shear mode beyond equipartition
     (theory.hydrodynamics.mode_excess: fluctuation-dissipation noise at the local T) within 4 t_max [tau_c(0)]:
@@ -186,7 +191,7 @@ def box_summary(runs, wave, box, growth):
         for variant in ("", "_along"):
             column = f"growth_{name}{variant}"
             row[f"final_{column}"] = last[column]
-            row[f"final_z_{name}{variant}"] = (last["growth"] - last[column]) / last["growth_err"]
+            row[f"final_z_{name}{variant}"] = _z(last["growth"] - last[column], last["growth_err"])
     return row
 
 
