@@ -164,12 +164,14 @@ def series_epsilon(x):
     return 1 - C1 * x + 0.6 * (C1 * x) ** 2
 
 
-def _epsilon_reduced(b):
-    """Exact restitution of x'' = -(x^1.5 + 1.5 b x^0.5 x'), x(0)=0, x'(0)=1 (b = (2/3) A alpha^0.4 g^0.2)."""
+def _epsilon_reduced(b, c=0.0, s=0.0):
+    """Exact restitution and reduced duration of x'' = -(x^1.5 + 1.5 b x^0.5 x') - c / (1 - s x)^3, x(0)=0,
+    x'(0)=1 (b = (2/3) A alpha^0.4 g^0.2): a head-on collision, and with c > 0 an oblique one, whose turning
+    normal adds the centrifugal push (:func:`oblique_restitution`)."""
 
     def rhs(_, y):
         x = max(y[0], 0.0)
-        return [y[1], -(x**1.5 + 1.5 * b * np.sqrt(x) * y[1])]
+        return [y[1], -(x**1.5 + 1.5 * b * np.sqrt(x) * y[1]) - c / (1 - s * y[0]) ** 3]
 
     def separated(_, y):
         return y[0]
@@ -177,7 +179,7 @@ def _epsilon_reduced(b):
     separated.terminal, separated.direction = True, -1
     sol = solve_ivp(rhs, (0.0, 50.0), [0.0, 1.0], method="DOP853", events=separated, rtol=1e-12, atol=1e-14)
     if not sol.t_events[0].size:
-        raise RuntimeError(f"collision did not end (reduced damping b={b})")
+        raise RuntimeError(f"collision did not end (reduced damping b={b}, centrifugal c={c})")
     return -sol.y_events[0][0][1], sol.t_events[0][0]
 
 
@@ -253,24 +255,6 @@ def _head_on(g, material, which):
     return float(out[0]) if np.ndim(g) == 0 else out.reshape(np.shape(g))
 
 
-def _oblique_reduced(b, c, s):
-    """Normal restitution of x'' = -(x^1.5 + 1.5 b x^0.5 x') - c / (1 - s x)^3, x(0)=0, x'(0)=1: the head-on
-    equation (:func:`_epsilon_reduced`) with the centrifugal push of the pair's turning normal."""
-
-    def rhs(_, y):
-        x = max(y[0], 0.0)
-        return [y[1], -(x**1.5 + 1.5 * b * np.sqrt(x) * y[1]) - c / (1 - s * y[0]) ** 3]
-
-    def separated(_, y):
-        return y[0]
-
-    separated.terminal, separated.direction = True, -1
-    sol = solve_ivp(rhs, (0.0, 50.0), [0.0, 1.0], method="DOP853", events=separated, rtol=1e-12, atol=1e-14)
-    if not sol.t_events[0].size:
-        raise RuntimeError(f"collision did not end (reduced damping b={b}, centrifugal c={c})")
-    return -sol.y_events[0][0][1]
-
-
 def oblique_restitution(g_n, g_t, material):
     r"""Normal restitution of a frictionless oblique collision of finite duration.
 
@@ -292,7 +276,7 @@ def oblique_restitution(g_n, g_t, material):
     g_n, g_t = positive("g_n", g_n), non_negative("g_t", g_t)
     b = float(_checked_damping(material, g_n)[0])
     scale = (material.effective_mass * g_n**2 / material.rho_hertz) ** 0.4  # xi* of the reduced units
-    return _oblique_reduced(b, (g_t / g_n) ** 2 * scale / material.diameter, scale / material.diameter)
+    return _epsilon_reduced(b, (g_t / g_n) ** 2 * scale / material.diameter, scale / material.diameter)[0]
 
 
 def oblique_loss_ratio(T, material, dim=3, nodes=8):
