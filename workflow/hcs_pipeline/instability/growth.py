@@ -70,26 +70,32 @@ def _ratios(runs, wave):
     return t, A / (wave.amplitude * np.sqrt(T)), T
 
 
+def _from_start(runs, wave):
+    """:func:`_ratios` from START on: t, r, T."""
+    t, r, T = _ratios(runs, wave)
+    keep = t >= START - 1e-9
+    return t[keep], r[keep], T[keep]
+
+
+def _jackknife(statistic, *per_seed):
+    """The jackknife error over the seeds (the columns of each array of ``per_seed``) of ``statistic``."""
+    n = per_seed[0].shape[1]
+    leave_out = np.array([statistic(*(np.delete(a, j, axis=1) for a in per_seed)) for j in range(n)])
+    return np.sqrt((n - 1) / n * ((leave_out - leave_out.mean(axis=0)) ** 2).sum(axis=0))
+
+
 def _growth(r, i0):
     """G = <r(t)> / <r(t0)> over the seeds (columns) of r."""
     return r.mean(axis=1) / r[i0].mean()
 
 
-def _jackknife(r, i0):
-    n = r.shape[1]
-    leave_out = np.stack([_growth(np.delete(r, j, axis=1), i0) for j in range(n)], axis=1)
-    return np.sqrt((n - 1) / n * ((leave_out - leave_out.mean(axis=1, keepdims=True)) ** 2).sum(axis=1))
-
-
 def box_growth(runs, wave, box):
     """The box's table per sample from START on: t, tau (scaled time, collisions per particle over those at T0),
     T/T0 (seed mean), G and its error, and each theory's G, own cooling and along the measured T."""
-    t, r, T = _ratios(runs, wave)
-    keep = t >= START - 1e-9
-    t, r, T = t[keep], r[keep], T[keep]
+    t, r, T = _from_start(runs, wave)
     theta = T.mean(axis=1)
     out = {"t_over_tauc0": t, "tau": scaled_time(t, theta), "T_over_T0": theta}
-    out["growth"], out["growth_err"] = _growth(r, 0), _jackknife(r, 0)
+    out["growth"], out["growth_err"] = _growth(r, 0), _jackknife(lambda r_: _growth(r_, 0), r)
     k = _wavenumber(wave)
     for name in theories(box):
         gas = _gas(box, wave, name)
@@ -107,9 +113,7 @@ def _smoothed_peak(t, r, i0):
 
 def _peak(runs, wave, seed=0):
     """The measured peak time and its 16 and 84 % points over bootstrap resamples of the seeds."""
-    t, r, _ = _ratios(runs, wave)
-    keep = t >= START - 1e-9
-    t, r = t[keep], r[keep]
+    t, r, _ = _from_start(runs, wave)
     rng = np.random.default_rng(seed)
     n = r.shape[1]
     spread = [_smoothed_peak(t, r[:, rng.integers(0, n, n)], 0) for _ in range(RESAMPLES)]
@@ -135,9 +139,7 @@ def _viscosity_factor(runs, wave, growth, name):
     -ln(T/T(t0))/2 - f V(t), V = k^2 int nu dt (from ``growth_<name>_along``), f by least squares through the
     origin over the samples, and its jackknife error over the seeds.  1: the theory's nu; above 1: the DEM's
     mode is damped more."""
-    t, r, T = _ratios(runs, wave)
-    keep = t >= START - 1e-9
-    r, T = r[keep], T[keep]
+    _, r, T = _from_start(runs, wave)
     theta = growth["T_over_T0"].to_numpy()
     viscous = -0.5 * np.log(theta / theta[0]) - np.log(growth[f"growth_{name}_along"].to_numpy())
 
@@ -146,9 +148,7 @@ def _viscosity_factor(runs, wave, growth, name):
         y = -0.5 * np.log(mean_T / mean_T[0]) - np.log(_growth(r_, 0))
         return float(y @ viscous / (viscous @ viscous))
 
-    n = r.shape[1]
-    leave_out = np.array([fit(np.delete(r, j, 1), np.delete(T, j, 1)) for j in range(n)])
-    return fit(r, T), math.sqrt((n - 1) / n * ((leave_out - leave_out.mean()) ** 2).sum())
+    return fit(r, T), float(_jackknife(fit, r, T))
 
 
 def box_summary(runs, wave, box, growth):
@@ -198,13 +198,10 @@ def box_summary(runs, wave, box, growth):
 def paired_amplitudes(runs_a, runs_b, wave_a, wave_b):
     """Two boxes alike but for U, seed by seed (a seed starts from the same positions and thermal velocities
     in both): the difference of their G at the last sample and its paired jackknife error."""
-    t, ra, _ = _ratios(runs_a, wave_a)
-    _, rb, _ = _ratios(runs_b, wave_b)
-    i0 = int(np.argmin(np.abs(t - START)))
-    diff = lambda a, b: _growth(a, i0)[-1] - _growth(b, i0)[-1]  # noqa: E731
-    n = ra.shape[1]
-    leave_out = np.array([diff(np.delete(ra, j, 1), np.delete(rb, j, 1)) for j in range(n)])
-    return diff(ra, rb), math.sqrt((n - 1) / n * ((leave_out - leave_out.mean()) ** 2).sum())
+    _, ra, _ = _from_start(runs_a, wave_a)
+    _, rb, _ = _from_start(runs_b, wave_b)
+    diff = lambda a, b: _growth(a, 0)[-1] - _growth(b, 0)[-1]  # noqa: E731
+    return diff(ra, rb), float(_jackknife(diff, ra, rb))
 
 
 def _twin(box, boxes):
