@@ -71,10 +71,14 @@ def instability_settings(config, name):
     (config.CASE_KEYS), the study's packing fraction and amplitude, and the box; a rule's params (so that
     adding a box or seeds reruns nothing)."""
     study = config["instability"]
-    box = next(b for b in study["boxes"] if b["name"] == name)
+    box = _box(study, name)
     amplitude = box.get("amplitude", study["amplitude"])
     own = {"packing_fraction": study["packing_fraction"], "amplitude": amplitude, "boxes": [box]}
     return {**{key: config[key] for key in CASE_KEYS}, "instability": own}
+
+
+def _box(study, name):
+    return next(b for b in study["boxes"] if b["name"] == name)
 
 
 def box_law(box):
@@ -91,12 +95,10 @@ def instability_wave(settings, name):
     """The :class:`ShearWave` of instability box ``name``: the cube of N spheres whose edge is closest to
     ``size`` L_c(0) (Table I's, or a constant epsilon's first-Sonine one), the wave its longest shear mode."""
     study = settings["instability"]
-    box = next(b for b in study["boxes"] if b["name"] == name)
+    box = _box(study, name)
     phi = study["packing_fraction"]
     particles = round((box["size"] * critical_size(box_gas(box, phi)) / box_edge(1, phi)) ** 3)
-    law = (
-        {"restitution": "constant", "epsilon": box["epsilon"]} if "epsilon" in box_law(box) else {"delta": box["delta"]}
-    )
+    law = {key: box[key] for key in ("delta", "restitution", "epsilon") if key in box}  # as a case takes it
     case = {"name": name, "packing_fraction": phi, "particles": particles, "t_max": box["t_max"], **law}
     setup = case_setup({**settings, "adaptive_time_step": False}, case)  # the gas only cools: dt stays safe
     v_T = math.sqrt(2 * setup.T0 / setup.material.mass)
