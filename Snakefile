@@ -26,6 +26,7 @@ include: "workflow/rules/contact.smk"
 include: "workflow/rules/hcs.smk"
 include: "workflow/rules/transport.smk"
 include: "workflow/rules/instability.smk"
+include: "workflow/rules/engines.smk"
 include: "workflow/rules/report.smk"
 
 

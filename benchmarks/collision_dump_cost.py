@@ -26,7 +26,7 @@ from hcs_pipeline.config.settings import case_setup  # noqa: E402
 from hcs_pipeline.config.validation import validate_config  # noqa: E402
 from hcs_pipeline.engine.hcs_run import run_variables  # noqa: E402
 from hcs_pipeline.engine.initial_state import make_initial_state  # noqa: E402
-from hcs_pipeline.engine.liggghts import liggghts_command, loop_timing  # noqa: E402
+from hcs_pipeline.engine.process import engine_command, loop_timing  # noqa: E402
 from hcs_pipeline.rundata.moments import read_moments  # noqa: E402
 from hcs_pipeline.rundata.rebuilt_collisions import (  # noqa: E402
     ContactForce,
@@ -57,7 +57,7 @@ def main():
     loops = {name: [] for name in runs}
     for k in range(args.rounds):
         for name in list(runs) if k % 2 == 0 else list(runs)[::-1]:
-            argv = liggghts_command(script, {"inputs": script.parent, **runs[name]})
+            argv = engine_command(script, {"inputs": script.parent, **runs[name]})
             subprocess.run(argv, cwd=args.dir, capture_output=True, check=True)
             loops[name].append(loop_timing((args.dir / "log.liggghts").read_text())[0])
         print(f"round {k + 1}: " + ", ".join(f"{n} {loops[n][-1]:.2f} s" for n in runs), flush=True)
@@ -65,12 +65,12 @@ def main():
     spread = f"min {min(ratios):.3f}, max {max(ratios):.3f}"
     print(f"LIGGGHTS loop, dump / no dump: median {statistics.median(ratios):.3f} ({spread})")
     subprocess.run(
-        liggghts_command(script, {"inputs": script.parent, **variables}), cwd=args.dir, capture_output=True, check=True
+        engine_command(script, {"inputs": script.parent, **variables}), cwd=args.dir, capture_output=True, check=True
     )
     moments = read_moments(args.dir / "moments.txt", setup, initial)
     force = ContactForce.of(setup)
     start = time.perf_counter()
-    sightings = read_contact_dump(args.dir / "contacts.txt", setup.box, setup.dimension, force, step_lengths(moments))
+    sightings = read_contact_dump(args.dir / "contacts.txt", setup.box, force, step_lengths(moments))
     read = time.perf_counter() - start
     start = time.perf_counter()
     table = collisions(sightings, step_times(moments), force, setup.material, variables["contact_stride"])

@@ -4,7 +4,7 @@ side by side, in rotating order, for several rounds.
     python benchmarks/hcs_cost.py DIR [--case delta01] [--rounds 3] [--configfile config/config.yaml]
 
 - ``bare``: LIGGGHTS alone on in.hcs, with the -var arguments the rule passes, at the fixed time step
-  (``liggghts_command``; no Python around it);
+  (``engine_command``; no Python around it);
 - ``fixed``: the pipeline's rule run_hcs through Snakemake (``--forcerun run_hcs``), with
   ``adaptive_time_step: false``;
 - ``adaptive``: the same rule with the adaptive time step (the default).
@@ -36,7 +36,7 @@ sys.path[:0] = [str(ROOT), str(ROOT / "workflow")]
 from hcs_pipeline.config.settings import case_setup  # noqa: E402
 from hcs_pipeline.config.validation import validate_config  # noqa: E402
 from hcs_pipeline.engine.hcs_run import run_variables  # noqa: E402
-from hcs_pipeline.engine.liggghts import liggghts_command, loop_timing  # noqa: E402
+from hcs_pipeline.engine.process import engine_command, loop_timing  # noqa: E402
 
 MODES = ("bare", "fixed", "adaptive")
 
@@ -73,7 +73,7 @@ def run_bare(folder, config, name):
     (work / "initial.data").write_bytes((seed / "initial.data").read_bytes())
     initial = json.loads((seed / "initial.json").read_text())
     variables = {**run_variables(setup, initial), "adaptive": 0, "first": 1, "last": setup.samples}
-    argv = liggghts_command(ROOT / "liggghts_inputs/in.hcs", {"inputs": ROOT / "liggghts_inputs", **variables})
+    argv = engine_command(ROOT / "liggghts_inputs/in.hcs", {"inputs": ROOT / "liggghts_inputs", **variables})
     subprocess.run(argv, cwd=work, check=True, capture_output=True)
     loop, steps, atoms, _ = loop_timing((work / "log.liggghts").read_text())
     return steps, atoms * steps / loop, math.nan, loop

@@ -17,6 +17,8 @@ A follows from the material and one of: A itself, the paper's δ at a thermal sp
 or one restitution coefficient measured at one impact speed (the exact law, :func:`dissipation_for_restitution`).
 """
 
+import math
+
 from scipy.optimize import brentq
 
 from ._checks import open_interval, positive
@@ -24,6 +26,7 @@ from .collision import B_MAX, epsilon_exact, hertz_contact_time
 
 __all__ = [
     "contact_constants",
+    "tsuji_argument",
     "dissipation_for_restitution",
     "liggghts_lines",
     "lammps_lines",
@@ -36,6 +39,29 @@ def contact_constants(material):
     """(k_n [Pa], gamma [1/(m s)]) of the module docstring: LIGGGHTS's kn and gamman, LAMMPS's eta_n0."""
     kn = 2 / 3 * material.youngs_modulus / (1 - material.poisson_ratio**2)
     return kn, 1.5 * material.A * kn / material.effective_mass
+
+
+#: LAMMPS's ``damping tsuji`` turns its restitution argument c into the damping prefactor
+#: alpha(c) = sum_k TSUJI[k] c^k (pair_granular.cpp; Tsuji et al., Powder Technol. 71, 239 (1992)).
+TSUJI = (1.2728, -4.2783, 11.087, -22.348, 27.467, -18.022, 4.8218)
+
+
+def tsuji_argument(epsilon):
+    """The argument c of LAMMPS's ``hertz/material ... damping tsuji`` that gives LIGGGHTS's ``model hertz`` at
+    restitution ``epsilon`` (the project's constant-restitution control) the same damping force.
+
+    LIGGGHTS damps with 2 sqrt(5/6) |beta| sqrt(2 E* a M*), beta = ln e / sqrt(ln^2 e + pi^2), a = sqrt(R* xi);
+    LAMMPS with alpha(c) sqrt((4/3) E* a M*).  They are equal when alpha(c) = sqrt(5) |beta|.  alpha falls
+    monotonically from 1.27 at c = 0 to 3e-4 at c = 1, so c is its root there."""
+    epsilon = open_interval("epsilon", epsilon, 0.0, 1.0)
+    wanted = math.sqrt(5) * abs(math.log(epsilon)) / math.hypot(math.log(epsilon), math.pi)
+
+    def alpha(c):
+        return sum(a * c**k for k, a in enumerate(TSUJI))
+
+    if not alpha(1.0) < wanted < alpha(0.0):
+        raise ValueError(f"epsilon = {epsilon!r}: LAMMPS's tsuji damping cannot give LIGGGHTS's damping")
+    return brentq(lambda c: alpha(c) - wanted, 0.0, 1.0, xtol=1e-15)
 
 
 def dissipation_for_restitution(material, epsilon, speed):

@@ -16,9 +16,9 @@ import pytest
 from hcs_pipeline.analysis.attribution import PARTS
 from hcs_pipeline.analysis.timeseries import timeseries
 from hcs_pipeline.config.settings import case_setup
+from hcs_pipeline.engine.engines import EngineError
 from hcs_pipeline.engine.hcs_run import run_hcs
 from hcs_pipeline.engine.initial_state import make_initial_state
-from hcs_pipeline.engine.liggghts import LiggghtsError
 from hcs_pipeline.engine.restitution_sweep import RESTITUTION_TOLERANCE
 from hcs_pipeline.rundata.moments import read_moments
 from theory.hcs import VARIANTS, hcs_reduced
@@ -199,7 +199,7 @@ def test_liggghts_failure_quotes_log_and_leaves_nothing(tmp_path):
     make_initial_state(setup, 1, tmp_path / "initial.data", tmp_path / "initial.json")
     initial = json.loads((tmp_path / "initial.json").read_text())
     too_coarse = dataclasses.replace(setup, dt=setup.dt * 40, steps=setup.sample_every)  # trips the dt guard
-    with pytest.raises(LiggghtsError, match="ERROR: Fix check/timestep/gran"):
+    with pytest.raises(EngineError, match="ERROR: Fix check/timestep/gran"):
         run_hcs(
             IN_HCS,
             too_coarse,

@@ -15,12 +15,13 @@ from snakemake.exceptions import WorkflowError
 
 from hcs_pipeline.analysis.dsmc_reference import size_reference
 from hcs_pipeline.config.settings import ConfigError, base_material, binary_material, binary_speeds, case_setup
+from hcs_pipeline.config.settings import engine_of, in_engine
 from hcs_pipeline.config.settings import case_settings as settings_of_case
 from hcs_pipeline.config.settings import run_settings as settings_of_run
 from hcs_pipeline.config.config_file import check_config_file
 from hcs_pipeline.engine.initial_state import SUMMARY_FORMAT
 from hcs_pipeline.engine.interrupts import forward_interrupt_to_jobs
-from hcs_pipeline.engine.liggghts import INPUT_FILES
+from hcs_pipeline.engine.engines import ENGINES, LIGGGHTS
 from hcs_pipeline.config.cost_model import liggghts_bytes, runtime_minutes
 from hcs_pipeline.config.config_file import duplicate_keys
 from hcs_pipeline.config.preflight import preflight
@@ -86,15 +87,46 @@ def dsmc_files(case):
     return [f"results/hcs/{case}/dsmc_{law}.csv" for law in dsmc_laws(case)]
 
 
-def control_sweep_of(case):
-    """The binary-collision sweep that measures a control case's realised epsilon (none for the others)."""
+def control_sweep_of(case, engine=None):
+    """The binary-collision sweep that measures a control case's realised epsilon in ``engine`` (default: the
+    case's; LIGGGHTS's in results/contact/, another's in results/contact/<engine>/; none for the others)."""
     restitution = Restitution.of_case(CASES[case])
-    return [f"results/contact/constant_eps{restitution.epsilon:.12g}.csv"] if restitution.constant else []
+    engine = engine or engine_of(CASES[case])
+    folder = "" if engine == LIGGGHTS.name else f"{engine}/"
+    return [f"results/contact/{folder}constant_eps{restitution.epsilon:.12g}.csv"] if restitution.constant else []
 
 
 def control_sweep(wildcards):
     """Input function: :func:`control_sweep_of` the case of the job."""
     return control_sweep_of(wildcards.case)
+
+
+# the cross-check of the engines (engines.smk): these cases run in the other engine too, from the same states
+CROSS_CHECKED = (
+    [name for name, case in CASES.items() if engine_of(case) != LIGGGHTS.name]
+    if config["cross_check"] == "auto"
+    else list(config["cross_check"])
+)
+
+
+def twin_engine(case):
+    """The engine of a cross-checked case's twin runs: LAMMPS for a LIGGGHTS case, LIGGGHTS for a LAMMPS one."""
+    return "lammps" if engine_of(CASES[case]) == LIGGGHTS.name else LIGGGHTS.name
+
+
+def twin_settings(wildcards):
+    """Params entry of the twin runs: the case's run settings in :func:`twin_engine`."""
+    return settings_of_run(config, in_engine(CASES[wildcards.case], twin_engine(wildcards.case)))
+
+
+def case_deck(script):
+    """Input function: the input ``script`` of the case's engine and its include files (the script first)."""
+    return lambda wildcards: engine_input(script, engine_of(CASES[wildcards.case]))
+
+
+def twin_deck(script):
+    """Input function: :func:`case_deck` in the twin's engine."""
+    return lambda wildcards: engine_input(script, twin_engine(wildcards.case))
 
 
 def restitution_study():
@@ -105,10 +137,10 @@ def restitution_study():
     return sweeps
 
 
-def liggghts_input(script):
-    """The checkout's LIGGGHTS input script and its include files (the script first): rule inputs, so
+def engine_input(script, engine=LIGGGHTS.name):
+    """The checkout's input script of ``engine`` and its include files (the script first): rule inputs, so
     that editing any of them reruns what depends on it."""
-    return [str(ROOT / "liggghts_inputs" / name) for name in INPUT_FILES[script]]
+    return ENGINES[engine].inputs(ROOT, script)
 
 
 def code_of(script):
@@ -176,4 +208,4 @@ def all_outputs():
     return ["results/report/index.html", "results/hcs/comparison.csv", "results/hcs/attribution.csv",
             "results/hcs/beyond.csv", "results/hcs/beyond_limits.csv", "results/hcs/summary.csv",
             "results/contact/restitution.csv", "results/contact/timestep.csv",
-            *TRANSPORT_OUTPUTS, *INSTABILITY_OUTPUTS]
+            *TRANSPORT_OUTPUTS, *INSTABILITY_OUTPUTS, *ENGINE_OUTPUTS]

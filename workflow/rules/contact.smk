@@ -1,6 +1,6 @@
 rule sweep_restitution:
     input:
-        liggghts=liggghts_input("in.binary"),
+        deck=engine_input("in.binary"),
     output:
         "results/contact/sweep{dim}d_ndt{ndt}.csv",
     params:
@@ -18,19 +18,34 @@ rule sweep_restitution:
 
 rule sweep_constant_restitution:
     input:
-        liggghts=liggghts_input("in.binary"),
+        deck=engine_input("in.binary"),
     output:
         "results/contact/constant_eps{eps}.csv",
     params:
         material=base_material(config),
         speeds=[float(g) for g in binary_speeds(config)],
         ndt=NDT_DEFAULT,
+        engine="liggghts",
     conda:
         "../envs/pipeline.yaml"
     log:
         "logs/sweep_constant_restitution/eps{eps}.log",
     script:
         "../scripts/sweep_constant_restitution.py"
+
+
+use rule sweep_constant_restitution as sweep_constant_restitution_lammps with:
+    input:
+        deck=engine_input("in.binary", "lammps"),
+    output:
+        "results/contact/lammps/constant_eps{eps}.csv",
+    params:
+        material=base_material(config),
+        speeds=[float(g) for g in binary_speeds(config)],
+        ndt=NDT_DEFAULT,
+        engine="lammps",
+    log:
+        "logs/sweep_constant_restitution/lammps_eps{eps}.log",
 
 
 rule summarize_restitution:

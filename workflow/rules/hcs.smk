@@ -17,10 +17,10 @@ rule run_hcs:
     input:
         data="results/hcs/{case}/seed{seed}/initial.data",
         initial="results/hcs/{case}/seed{seed}/initial.json",
-        liggghts=liggghts_input("in.hcs"),
+        deck=case_deck("in.hcs"),
     output:
         moments="results/hcs/{case}/seed{seed}/moments.txt",
-        log="results/hcs/{case}/seed{seed}/log.liggghts",
+        log="results/hcs/{case}/seed{seed}/engine.log",
         stats="results/hcs/{case}/seed{seed}/run.json",
         collisions="results/hcs/{case}/seed{seed}/collisions.csv.gz",
     params:

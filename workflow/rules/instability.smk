@@ -14,7 +14,7 @@ INSTABILITY_OUTPUTS = (
 
 rule run_instability_wave:
     input:
-        liggghts=liggghts_input("in.shear_wave"),
+        deck=engine_input("in.shear_wave"),
     output:
         "results/instability/{box}/seed{seed}.csv",
     wildcard_constraints:

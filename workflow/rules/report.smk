@@ -31,7 +31,7 @@ rule render_report:
         unpack(
             by_run(
                 stats="results/hcs/{case}/seed{seed}/run.json",
-                log="results/hcs/{case}/seed{seed}/log.liggghts",
+                log="results/hcs/{case}/seed{seed}/engine.log",
                 benchmark="results/benchmarks/run_hcs/{case}_seed{seed}.tsv",
             )
         ),

@@ -40,7 +40,7 @@ rule run_transport_dsmc:
 
 rule run_shear_wave_dem:
     input:
-        liggghts=liggghts_input("in.shear_wave"),
+        deck=engine_input("in.shear_wave"),
     output:
         "results/transport/dem/{gas}/shear_k{kl}_U{amp}/seed{seed}.csv",
     wildcard_constraints:

@@ -52,6 +52,7 @@ properties:
         epsilon: {type: number, exclusiveMinimum: 0.05, maximum: 1, description: "constant restitution coefficient (LIGGGHTS: above 0.05; 1 does not cool)"}
         youngs_modulus: {type: number, minimum: 5.0e+6, maximum: 2.0e+12, description: "this case's Young's modulus [Pa] (default: material's)"}
         steps_per_collision: {type: number, minimum: 10, maximum: 10000, description: "this case's time steps per collision at g_max (default: steps_per_collision)"}
+        engine: {enum: [liggghts, lammps], description: "this case's DEM engine (default: engine)"}
         family:
           type: object
           additionalProperties: false
@@ -108,7 +109,17 @@ properties:
     maximum: 20
     default: 5.0
     description: "fastest normal impact the time step must resolve, in units of v_T(0)"
-  mpi_ranks: {type: integer, minimum: 1, maximum: 1024, default: 1, description: "MPI ranks per LIGGGHTS run"}
+  engine:
+    enum: [liggghts, lammps]
+    default: liggghts
+    description: "DEM engine of the cooling runs: LIGGGHTS 3.8 (pair gran hertz/stiffness) or LAMMPS (pair granular hertz/material, damping viscoelastic)"
+  cross_check:
+    oneOf:
+      - {const: auto}
+      - {type: array, maxItems: 64, uniqueItems: true, items: {type: string}}
+    default: auto
+    description: "cases also run in the other engine, from the same initial states, and compared pairwise (auto: the cases not run in LIGGGHTS)"
+  mpi_ranks: {type: integer, minimum: 1, maximum: 1024, default: 1, description: "MPI ranks per engine run"}
   families: {type: object, description: "internal: filled in by the check from the cases' family (a user's own is refused)"}
   checkpoint_minutes: {type: number, exclusiveMinimum: 0, maximum: 1440, default: 5, description: "predicted LIGGGHTS run time between two checkpoints (restart files) of a cooling run [min]"}
   vtk_every: {type: integer, minimum: 0, maximum: 2147483647, default: 0, description: "VTK dump interval in steps (0: none)"}

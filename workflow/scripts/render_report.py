@@ -38,7 +38,7 @@ run_table = b.run_statistics(
 )
 sections = {
     "commit": b.git_commit(Path(snakemake.scriptdir)),
-    "liggghts": b.liggghts_version(Path(case_input(inp, "log", runs[0][2])).read_text(errors="replace")),
+    "engines": b.engine_versions(Path(case_input(inp, "log", run)).read_text(errors="replace") for _, _, run in runs),
     "warnings": [*params.warnings, *b.homogeneity_warnings(cases)],
     "summary": b.summary_table(pd.read_csv(inp.summary)),
     "summary_figure": b.embedded_figure(inp.summary_figure),

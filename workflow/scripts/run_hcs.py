@@ -1,4 +1,5 @@
-"""Rule run_hcs: one LIGGGHTS homogeneous-cooling run (through MPI when tasks > 1), checkpointed."""
+"""Rules run_hcs and run_twin: one homogeneous-cooling run in the case's engine (through MPI when tasks > 1),
+checkpointed."""
 
 import json
 from pathlib import Path
@@ -15,7 +16,7 @@ seed = int(snakemake.wildcards.seed)
 setup = setup_of(settings)
 initial = json.loads(Path(snakemake.input.initial).read_text())
 stats = run_hcs(
-    snakemake.input.liggghts[0],
+    snakemake.input.deck[0],
     setup,
     snakemake.input.data,
     initial,

@@ -7,5 +7,5 @@ from hcs_pipeline.engine.shear_wave_run import run_wave
 start(snakemake.log[0])
 wc = snakemake.wildcards
 run_wave(
-    snakemake.input.liggghts[0], instability_wave(snakemake.params.settings, wc.box), int(wc.seed), snakemake.output[0]
+    snakemake.input.deck[0], instability_wave(snakemake.params.settings, wc.box), int(wc.seed), snakemake.output[0]
 )

@@ -7,4 +7,4 @@ from hcs_pipeline.engine.shear_wave_run import run_wave
 start(snakemake.log[0])
 wc = snakemake.wildcards
 wave = shear_wave(snakemake.params.settings, wc.gas, snakemake.params.delta, float(wc.kl), float(wc.amp))
-run_wave(snakemake.input.liggghts[0], wave, int(wc.seed), snakemake.output[0])
+run_wave(snakemake.input.deck[0], wave, int(wc.seed), snakemake.output[0])

@@ -10,7 +10,7 @@ start(snakemake.log[0])
 ndt, dim = float(snakemake.wildcards.ndt), int(snakemake.wildcards.dim)
 output = Path(snakemake.output[0])
 with tempfile.TemporaryDirectory(prefix="sweep_", dir=output.parent) as scratch:
-    df = sweep(snakemake.input.liggghts[0], snakemake.params.material, snakemake.params.speeds, scratch, ndt, dim)
+    df = sweep(snakemake.input.deck[0], snakemake.params.material, snakemake.params.speeds, scratch, ndt, dim)
 df.insert(0, "steps_per_collision", ndt)
 df.insert(0, "dimension", dim)
 df.to_csv(output, index=False)

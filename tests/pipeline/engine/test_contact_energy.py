@@ -11,7 +11,7 @@ from hcs_pipeline.config.contact import elastic_energy, head_on_overlap
 from hcs_pipeline.config.settings import case_setup
 from hcs_pipeline.engine.hcs_run import OVERLAP_RANGE_SPEEDS, run_variables
 from hcs_pipeline.engine.initial_state import make_initial_state
-from hcs_pipeline.engine.liggghts import run_liggghts
+from hcs_pipeline.engine.process import run_engine
 from hcs_pipeline.rundata.moments import read_moments
 
 from factories import valid_config
@@ -42,7 +42,7 @@ def test_the_overlap_histogram_gives_the_elastic_energy_of_the_dumped_overlaps(t
     make_initial_state(setup, 5, tmp_path / "initial.data", tmp_path / "initial.json")
     initial = json.loads((tmp_path / "initial.json").read_text())
     variables = {**run_variables(setup, initial), "first": 1, "last": setup.samples, "resume": 0}
-    run_liggghts(IN_HCS, {**variables, "overlap_dumps": 1}, tmp_path)
+    run_engine(IN_HCS, {**variables, "overlap_dumps": 1}, tmp_path)
     moments = read_moments(tmp_path / "moments.txt", setup, initial)
 
     start_speed = np.concatenate([[initial["speed_max"]], moments["speed_max"].to_numpy()[:-1]])
@@ -83,7 +83,7 @@ def test_the_elastic_share_scales_with_the_time_spent_in_contacts(tmp_path):
             make_initial_state(setup, seed, run / "initial.data", run / "initial.json")
             initial = json.loads((run / "initial.json").read_text())
             variables = {**run_variables(setup, initial), "first": 1, "last": setup.samples, "resume": 0}
-            run_liggghts(IN_HCS, variables, run)
+            run_engine(IN_HCS, variables, run)
             ts = timeseries(read_moments(run / "moments.txt", setup, initial), initial, setup)
             shares[youngs] += ts["contact_energy_fraction"].iloc[1:].mean()
     assert ratios[1.6e10] / ratios[1e9] == pytest.approx(16**-0.4, rel=1e-9)

@@ -8,8 +8,9 @@ import numpy as np
 import pytest
 
 from hcs_pipeline.config.contact import time_step
-from hcs_pipeline.engine.liggghts import LiggghtsError, check_log, liggghts_command, require_liggghts, run_liggghts
+from hcs_pipeline.engine.engines import EngineError
 from hcs_pipeline.engine.liggghts_contact import contact_parameters
+from hcs_pipeline.engine.process import check_log, engine_command, require_engine, run_engine
 from hcs_pipeline.engine.restitution_sweep import RESTITUTION_TOLERANCE, restitution_from_final_state, run_binary, sweep
 from theory import Material, dissipation_for_delta, epsilon_exact, hertz_contact_time, temperature_from_thermal_speed
 from theory.collision import oblique_restitution
@@ -41,12 +42,12 @@ def test_time_step_from_hertz_time():
             time_step(m, 5.0, bad)
 
 
-def test_liggghts_command_accepts_only_numbers_and_plain_paths():
-    argv = liggghts_command(Path("/x/in.hcs"), {"dt": 1e-7, "steps": 10, "inputs": Path("/a/b_c-1")})
+def test_engine_command_accepts_only_numbers_and_plain_paths():
+    argv = engine_command(Path("/x/in.hcs"), {"dt": 1e-7, "steps": 10, "inputs": Path("/a/b_c-1")})
     i = argv.index("liggghts")
     # dies with its parent (util-linux setpriv); line-buffered stdout (coreutils stdbuf)
     assert argv[:i] == ["setpriv", "--pdeathsig", "KILL", "stdbuf", "-oL"]
-    mpi = liggghts_command(Path("/x/in.hcs"), {}, mpi="mpirun", tasks=2)
+    mpi = engine_command(Path("/x/in.hcs"), {}, mpi="mpirun", tasks=2)
     assert mpi[: mpi.index("liggghts")] == ["setpriv", "--pdeathsig", "KILL", "mpirun", "-n", "2", *argv[:i]]
     assert argv[i : i + 3] == ["liggghts", "-in", "/x/in.hcs"]
     assert ["-var", "dt", "1e-07"] == argv[i + 7 : i + 10] and ["-var", "steps", "10"] == argv[i + 10 : i + 13]
@@ -59,13 +60,13 @@ def test_liggghts_command_accepts_only_numbers_and_plain_paths():
         ("inputs", Path("/tmp/$(x)")),
     ]:
         with pytest.raises(ValueError):
-            liggghts_command(Path("in.hcs"), {name: value})
+            engine_command(Path("in.hcs"), {name: value})
 
 
 def test_check_log_quotes_the_offending_line():
-    with pytest.raises(LiggghtsError, match=r"ERROR: Lost atoms: original 200 current 199"):
+    with pytest.raises(EngineError, match=r"ERROR: Lost atoms: original 200 current 199"):
         check_log("Setting up run\nERROR: Lost atoms: original 200 current 199 (src/thermo.cpp:389)\n")
-    with pytest.raises(LiggghtsError, match="no 'Loop time' line"):
+    with pytest.raises(EngineError, match="no 'Loop time' line"):
         check_log("Setting up run\n")
     check_log("Loop time of 0.1 on 1 procs for 10 steps with 2 atoms\n")
 
@@ -73,8 +74,8 @@ def test_check_log_quotes_the_offending_line():
 @pytest.mark.fault("pre-flight")
 def test_missing_liggghts_says_how_to_install(monkeypatch):
     monkeypatch.setenv("PATH", "/nonexistent")
-    with pytest.raises(LiggghtsError, match="apt-get install liggghts"):
-        require_liggghts()
+    with pytest.raises(EngineError, match="apt-get install liggghts"):
+        require_engine()
 
 
 def test_restitution_from_final_state_traces_back_to_contact():
@@ -86,7 +87,7 @@ def test_restitution_from_final_state_traces_back_to_contact():
     r12 = sigma * n + v12 * 3e-4
     values = [0, 0, 0, *r12, 0, 0, 0, *v12]
     assert restitution_from_final_state(values, sigma, g_in) == pytest.approx(eps, rel=1e-12)
-    with pytest.raises(LiggghtsError, match="did not separate"):
+    with pytest.raises(EngineError, match="did not separate"):
         restitution_from_final_state([0, 0, 0, 0.9 * sigma, 0, 0, 0, 0, 0, -1, 0, 0], sigma, g_in)
 
 
@@ -123,15 +124,15 @@ def test_a_killed_liggghts_says_which_signal(tmp_path, monkeypatch, logged):
     fake.chmod(0o755)
     monkeypatch.setenv("PATH", f"{fake.parent}:{os.environ['PATH']}")
     logged.clear()
-    with pytest.raises(LiggghtsError, match=r"killed by signal SIGKILL \(9\)"):
-        run_liggghts(IN_BINARY, {}, tmp_path / "run")
+    with pytest.raises(EngineError, match=r"killed by signal SIGKILL \(9\)"):
+        run_engine(IN_BINARY, {}, tmp_path / "run")
     assert "started" in logged() and "about to die" in logged()  # stdout and stderr reach the log
 
 
 @pytest.mark.liggghts
 def test_an_mpi_launch_failure_quotes_mpirun(tmp_path):
-    with pytest.raises(LiggghtsError, match="exited with code .*slots"):
-        run_liggghts(IN_BINARY, {}, tmp_path, mpi="mpirun", tasks=64)
+    with pytest.raises(EngineError, match="exited with code .*slots"):
+        run_engine(IN_BINARY, {}, tmp_path, mpi="mpirun", tasks=64)
 
 
 @pytest.mark.liggghts

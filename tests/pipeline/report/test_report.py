@@ -4,7 +4,7 @@ import json
 
 import pytest
 
-from hcs_pipeline.report.builder import errata_table, liggghts_version, run_statistics, theory_table
+from hcs_pipeline.report.builder import engine_versions, errata_table, run_statistics, theory_table
 from hcs_pipeline.rundata.provenance import RUN_FILES, seal_run
 
 
@@ -42,9 +42,12 @@ def test_run_statistics(tmp_path):
     assert row["steps_saved"] == pytest.approx(0.2)
 
 
-def test_liggghts_version_from_log_header():
-    assert liggghts_version("LIGGGHTS (Version LIGGGHTS-PUBLIC 3.8.0, compiled ...)\nmore").startswith("LIGGGHTS")
-    assert liggghts_version("") == "unknown"
+def test_engine_versions_from_log_headers_each_once():
+    liggghts = "LIGGGHTS (Version LIGGGHTS-PUBLIC 3.8.0, compiled ...)\nmore"
+    assert engine_versions([liggghts, liggghts]) == "LIGGGHTS (Version LIGGGHTS-PUBLIC 3.8.0, compiled ...)"
+    both = engine_versions([liggghts, "LAMMPS (29 Sep 2021 - Update 2)\n", liggghts])
+    assert both == "LIGGGHTS (Version LIGGGHTS-PUBLIC 3.8.0, compiled ...) and LAMMPS (29 Sep 2021 - Update 2)"
+    assert engine_versions([""]) == "unknown"
 
 
 def test_the_beyond_sentence_says_which_way_the_collision_frequency_goes():

@@ -12,7 +12,7 @@ import pytest
 from hcs_pipeline.config.settings import case_setup
 from hcs_pipeline.engine.hcs_run import run_variables
 from hcs_pipeline.engine.initial_state import make_initial_state
-from hcs_pipeline.engine.liggghts import run_liggghts
+from hcs_pipeline.engine.process import run_engine
 from hcs_pipeline.rundata.fourier_shells import include_file
 from hcs_pipeline.rundata.moments import MOMENT_COLUMNS
 from theory.fourier_shells import SHELLS, excess_fraction, modes, shell_columns, shell_sums
@@ -62,7 +62,7 @@ def test_liggghts_reduces_the_shells_as_numpy_computes_them(tmp_path, dim):
     make_initial_state(setup, 3, tmp_path / "initial.data", tmp_path / "initial.json")
     initial = json.loads((tmp_path / "initial.json").read_text())
     variables = {**run_variables(setup, initial), "dt": 1e-14, "sample_every": 1, "first": 1, "last": 1, "resume": 0}
-    run_liggghts(IN_HCS, variables, tmp_path)
+    run_engine(IN_HCS, variables, tmp_path)
     row = pd.read_csv(tmp_path / "moments.txt", sep=" ").iloc[0]
     assert list(row.index) == list(MOMENT_COLUMNS)
     for column in shell_columns():

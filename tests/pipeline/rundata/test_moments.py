@@ -184,13 +184,13 @@ def test_full_disk_during_a_liggghts_run_is_detected(tmp_path, monkeypatch):
     setup = dataclasses.replace(setup, steps=2 * setup.sample_every)
     make_initial_state(setup, 1, tmp_path / "initial.data", tmp_path / "initial.json")
     initial = json.loads((tmp_path / "initial.json").read_text())
-    run_liggghts = cooling.run_liggghts
+    run_engine = cooling.run_engine
 
     def onto_full_disk(script, variables, workdir, *args):
         (workdir / "moments.txt").symlink_to("/dev/full")
-        return run_liggghts(script, variables, workdir, *args)
+        return run_engine(script, variables, workdir, *args)
 
-    monkeypatch.setattr(cooling, "run_liggghts", onto_full_disk)
+    monkeypatch.setattr(cooling, "run_engine", onto_full_disk)
     with pytest.raises(MomentError, match="not a regular file"):
         run_hcs(
             IN_HCS,

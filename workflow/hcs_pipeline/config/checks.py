@@ -301,6 +301,20 @@ def names_are_safe_and_unique(s):
             return f"cases: duplicate name {name!r}"
 
 
+def cross_checks_name_cases(s):
+    names = [c["name"] for c in s.config["cases"]]
+    for i, name in enumerate(s.config["cross_check"] if s.config["cross_check"] != "auto" else []):
+        if name not in names:
+            return f"cross_check[{i}] = {name!r}: no case of that name (the cases: {', '.join(names)})"
+
+
+def engine_options_are_its_own(s):
+    """VTK dumps are LIGGGHTS's (dump custom/vtk; a cross-check's twin runs have none)."""
+    lammps = [case["name"] for case in s.config["cases"] if case.get("engine", s.config["engine"]) == "lammps"]
+    if s.config["vtk_every"] and lammps:
+        return f"vtk_every = {s.config['vtk_every']!r}: the LAMMPS runs ({', '.join(lammps)}) have no VTK dumps"
+
+
 def binary_speeds_are_ordered(s):
     config = s.config
     b = config["binary_collisions"]
@@ -523,6 +537,8 @@ CHECKS = (
     Check(dem_shear_wave_fits, "written"),
     Check(instability_boxes_are_well_defined, "written"),
     Check(names_are_safe_and_unique, "study"),
+    Check(cross_checks_name_cases, "study"),
+    Check(engine_options_are_its_own, "study"),
     Check(binary_speeds_are_ordered, "study"),
     Check(comparison_windows_are_ordered, "study"),
     Check(the_time_step_passes_the_rayleigh_guard, "study"),

@@ -9,6 +9,7 @@ realises (binary.realised_epsilon, measured in binary collisions), passed as ``r
 
 from dataclasses import dataclass
 
+from theory.contact_lines import tsuji_argument
 from theory.laws import ConstantLaw, ExactLaw
 
 __all__ = ["Restitution", "VISCOELASTIC", "VISCOELASTIC_DSMC_LAWS"]
@@ -37,8 +38,11 @@ class Restitution:
         return ("constant",) if self.constant else VISCOELASTIC_DSMC_LAWS
 
     def liggghts_variables(self):
-        """The -var values that select the contact model: contact_constant.in for the control."""
-        return {"constant_restitution": 1, "epsilon": self.epsilon} if self.constant else {}
+        """The -var values that select the contact model: contact_constant.in for the control (with the
+        argument of LAMMPS's tsuji damping that gives LIGGGHTS's damping, for its contact_constant.in)."""
+        if not self.constant:
+            return {}
+        return {"constant_restitution": 1, "epsilon": self.epsilon, "tsuji_epsilon": tsuji_argument(self.epsilon)}
 
     def law(self, realised=None):
         """The theory.laws law of the collisions: ExactLaw, or the control's ConstantLaw at the ``realised``

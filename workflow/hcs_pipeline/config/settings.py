@@ -35,6 +35,8 @@ __all__ = [
     "setup_of",
     "case_input",
     "RUN_KEYS",
+    "engine_of",
+    "in_engine",
 ]
 
 #: The global settings a case depends on: :func:`case_setup` reads these (and the case) and nothing else.
@@ -92,6 +94,7 @@ class CaseSetup:
     restitution: Restitution = VISCOELASTIC  # or the control's constant epsilon
     adaptive: bool | None = None  # dt follows the cooling (in.hcs); False: dt throughout; None: not given
     steps_per_collision: float = 50.0  # n_dt: dt = t_col(g_max) / n_dt
+    engine: str = "liggghts"  # the DEM engine of its runs (engine.engines)
 
     @property
     def samples(self):
@@ -151,6 +154,7 @@ def case_setup(config, case):
         Restitution.of_case(case),
         config.get("adaptive_time_step"),  # only in the configs of rules that run LIGGGHTS (run_settings)
         steps_per_collision(config, case),
+        engine_of(case),
     )
 
 
@@ -174,6 +178,17 @@ def case_input(inputs, kind, name):
 def run_settings(config, case):
     """What one LIGGGHTS run of ``case`` depends on: :func:`case_settings` and :data:`RUN_KEYS`."""
     return {**case_settings(config, case), **{key: config[key] for key in RUN_KEYS}}
+
+
+def engine_of(case):
+    """The engine of a validated case (validation writes ``engine`` into a case only when it is not LIGGGHTS)."""
+    return case.get("engine", "liggghts")
+
+
+def in_engine(case, engine):
+    """``case`` run in ``engine`` instead (a cross-check's twin), written as validation writes it."""
+    twin = {key: value for key, value in case.items() if key != "engine"}
+    return twin if engine == "liggghts" else {**twin, "engine": engine}
 
 
 def binary_material(config):

@@ -98,6 +98,9 @@ def validate_config(config):
         _run(check, study, warnings)
     config["cases"], families = expand_families(config["cases"], config["material"]["youngs_modulus"])
     config["families"] = {**config.get("families", {}), **families}  # validating twice keeps them
+    for case in config["cases"]:  # a LIGGGHTS case keeps the settings (and results) it had before engines
+        if case.setdefault("engine", config["engine"]) == "liggghts":
+            del case["engine"]
     for check in (c for c in CHECKS if c.over == "study" and not c.warns):
         _run(check, study, warnings)
     for i, case in enumerate(config["cases"]):

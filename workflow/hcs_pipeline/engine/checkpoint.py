@@ -1,12 +1,12 @@
 """Checkpoints of a cooling run, so that a killed run continues where it stopped.
 
-A run is a sequence of LIGGGHTS segments of a fixed number of samples; each ends with a restart file.
+A run is a sequence of engine runs, segments of a fixed number of samples; each ends with a restart file.
 The checkpoint folder (``results/hcs/<case>/seed<N>/checkpoint/``, not a declared output, so
 Snakemake's clean-up of incomplete outputs leaves it) holds:
 
-- ``moments.txt``, ``sightings.txt`` and ``log.liggghts``: the verified rows, the contacts seen
+- ``moments.txt``, ``sightings.txt`` and ``engine.log``: the verified rows, the contacts seen
   (collisions.py) and the logs of the finished segments;
-- ``restart.<sample>``: the LIGGGHTS state after a segment (the last :data:`KEEP` are kept);
+- ``restart.<sample>``: the engine's state after a segment (the last :data:`KEEP` are kept);
 - ``manifest.json``: the settings' fingerprint and, per checkpoint, its last sample, the restart file's size
   and SHA-256, how many bytes of each appended file belong to it and the SHA-256 of those bytes.
 
@@ -68,7 +68,7 @@ class CheckpointFolder:
 
     def __init__(self, folder, fingerprint, header):
         self.folder, self.fingerprint, self.header = Path(folder), fingerprint, header
-        self.moments, self.log_file = self.folder / "moments.txt", self.folder / "log.liggghts"
+        self.moments, self.log_file = self.folder / "moments.txt", self.folder / "engine.log"
         self.sightings = self.folder / "sightings.txt"
 
     def _appended(self, c=None):

@@ -1,4 +1,4 @@
-"""Homogeneous-cooling runs: the initial state and one LIGGGHTS run, with all-or-nothing outputs."""
+"""Homogeneous-cooling runs: the initial state and one run of the case's engine, with all-or-nothing outputs."""
 
 import io
 import os
@@ -16,7 +16,6 @@ from ..rundata.rebuilt_collisions import (
     ContactForce,
     collisions,
     contact_stride,
-    read_contact_dump,
     read_sightings,
     step_lengths,
     step_times,
@@ -24,9 +23,10 @@ from ..rundata.rebuilt_collisions import (
     write_sightings,
 )
 from .checkpoint import CheckpointFolder
+from .engines import EngineError, engine_named
 from .initial_state import check_initial_state
-from .liggghts import INPUT_FILES, loop_timing, run_liggghts
 from .liggghts_contact import contact_variables
+from .process import loop_timing, run_engine
 from .progress import PROGRESS_INTERVAL, Progress
 
 __all__ = ["run_hcs", "run_variables", "segment_samples"]
@@ -47,8 +47,13 @@ def segment_samples(setup: CaseSetup, minutes, tasks=1):
 
 def run_variables(setup: CaseSetup, initial, vtk_every=0):
     """The -var values of in.hcs for a run of ``setup`` from the state ``initial`` (initial.json) sums,
-    but for the segment's own (first, last, resume)."""
+    but for the segment's own (first, last, resume); in the case's engine (a LIGGGHTS-only option such
+    as VTK dumps is refused for another)."""
+    engine = engine_named(setup.engine)
+    if vtk_every and "vtk" not in engine.options:
+        raise EngineError(f"vtk_every = {vtk_every!r}: {engine.title} runs have no VTK dumps (set vtk_every: 0)")
     return {
+        **engine.run_variables(setup),
         **contact_variables(setup.material, setup.dimension, setup.restitution),
         "dt": setup.dt,
         "sample_every": setup.sample_every,
@@ -75,7 +80,7 @@ def run_hcs(
     checkpoint_minutes=5.0,
     collisions_path=None,
 ):
-    """Run the input ``script`` (in.hcs) in segments of :func:`segment_samples`, each ending with a
+    """Run the case's engine's input ``script`` (in.hcs) in segments of :func:`segment_samples`, each ending with a
     checkpoint (:mod:`checkpoint`), continuing from the last intact checkpoint of a killed run.
 
     moments.txt and the log are moved into place only when the run finished and its moments.txt
@@ -88,9 +93,10 @@ def run_hcs(
     check_initial_state(data_path, initial, setup.dimension)
     collisions_path = Path(collisions_path) if collisions_path else moments_path.parent / "collisions.csv.gz"
     variables = run_variables(setup, initial, vtk_every)
+    engine = engine_named(setup.engine)
     per_segment = segment_samples(setup, checkpoint_minutes, tasks)
     script = Path(script)
-    inputs = [script.parent / name for name in INPUT_FILES[script.name]]
+    inputs = [script.parent / name for name in engine.input_files[script.name]]
     key = fingerprint(*inputs, Path(data_path), variables, setup.samples, per_segment, tasks)
     folder = CheckpointFolder(moments_path.parent / "checkpoint", key, " ".join(MOMENT_COLUMNS))
     progress = Progress(setup, progress_interval)
@@ -111,21 +117,21 @@ def run_hcs(
             else:
                 shutil.copy(data_path, work / "initial.data")
             segment = {**variables, "first": done + 1, "last": done + n, "resume": int(done > 0)}
-            run_liggghts(script, segment, work, mpi, tasks, progress)
+            run_engine(script, segment, work, mpi, tasks, progress, engine)
             rows = read_segment(work / "moments.txt", done + 1, n)
             steps = pd.read_csv(io.StringIO(rows), sep=" ", header=None, names=list(MOMENT_COLUMNS))
-            seen = read_contact_dump(work / "contacts.txt", setup.box, setup.dimension, force, step_lengths(steps))
+            seen = engine.read_contacts(work, setup, force, step_lengths(steps))
             if vtk_every and (work / "post").exists():
                 (folder.folder / "vtk").mkdir(exist_ok=True)
                 for dump in (work / "post").iterdir():
                     os.replace(dump, folder.folder / "vtk" / dump.name)
-            log_text = (work / "log.liggghts").read_text()
+            log_text = (work / engine.log).read_text()
             latest = folder.commit(done + n, work / "state.restart", rows, log_text, write_sightings(seen))
             done += n
         try:
             wall, steps, atoms, procs = loop_timing(folder.log_file.read_text())
             if atoms != setup.particles:
-                raise RuntimeError(f"LIGGGHTS ran with {atoms} atoms, expected {setup.particles}")
+                raise RuntimeError(f"{engine.title} ran with {atoms} atoms, expected {setup.particles}")
             moments = read_moments(folder.moments, setup, initial)
             sightings = read_sightings(folder.sightings)
             table = collisions(sightings, step_times(moments), force, setup.material, variables["contact_stride"])

@@ -6,11 +6,11 @@
   below it, so the jobs stop now.
 - SIGTERM to a job script (from the above, from SLURM at its time limit, from ``kill``):
   :func:`exit_on_sigterm` turns it into SystemExit, which stops the LIGGGHTS child
-  (``liggghts.run_liggghts``) and leaves the checkpoint folder as it was after the last segment.
+  (``process.run_engine``) and leaves the checkpoint folder as it was after the last segment.
 - SIGKILL on Snakemake orphans its jobs.  :func:`stop_when_orphaned` watches the job script's
   ancestors up to the outermost Snakemake process and stops the job when one of them is gone.
 - SIGKILL on a job script: LIGGGHTS and its MPI launcher have the parent-death signal SIGKILL
-  (``liggghts.liggghts_command``), so they die too.
+  (``process.engine_command``), so they die too.
 """
 
 import os

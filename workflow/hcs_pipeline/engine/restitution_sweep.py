@@ -1,4 +1,4 @@
-"""Binary collisions in LIGGGHTS: set-up, restitution from the final state, and the sweep table."""
+"""Binary collisions in a DEM engine: set-up, restitution from the final state, and the sweep table."""
 
 import math
 from pathlib import Path
@@ -10,8 +10,9 @@ from theory import Material, collision_duration_exact, epsilon_exact, epsilon_se
 
 from ..config.contact import time_step
 from ..config.restitution import Restitution
-from .liggghts import LiggghtsError, loop_timing, run_liggghts
+from .engines import LIGGGHTS, EngineError
 from .liggghts_contact import contact_variables, liggghts_density
+from .process import loop_timing, run_engine
 
 __all__ = [
     "binary_variables",
@@ -21,6 +22,7 @@ __all__ = [
     "timestep_summary",
     "constant_restitution_sweep",
     "realised_epsilon",
+    "engine_pairs",
     "RESTITUTION_TOLERANCE",
 ]
 
@@ -59,13 +61,13 @@ def restitution_from_final_state(values, diameter, g):
     """Normal restitution from the final positions and velocities of the two spheres.
 
     The spheres fly freely after they separate, so the contact normal at separation is found by
-    tracing them back to distance = diameter.  Raises LiggghtsError if they have not separated.
+    tracing them back to distance = diameter.  Raises EngineError if they have not separated.
     """
     r1, r2, v1, v2 = (np.asarray(values[i : i + 3], dtype=float) for i in (0, 3, 6, 9))
     r, v = r2 - r1, v2 - v1
     distance = np.linalg.norm(r)
     if not (distance > diameter and r @ v > 0):
-        raise LiggghtsError(
+        raise EngineError(
             f"the pair did not separate within the run (distance {distance:.6g} m, "
             f"diameter {diameter:.6g} m, r.v = {r @ v:.3g})"
         )
@@ -75,15 +77,15 @@ def restitution_from_final_state(values, diameter, g):
     return float(v @ normal) / g
 
 
-def run_binary(script, material, g, workdir, offset=0.0, steps_per_collision=50, dim=3, epsilon=None):
-    """Run one collision with the input ``script`` (in.binary); returns (epsilon, LIGGGHTS wall time [s])."""
-    variables = binary_variables(material, g, offset, steps_per_collision, dim, epsilon)
+def run_binary(script, material, g, workdir, offset=0.0, steps_per_collision=50, dim=3, epsilon=None, engine=LIGGGHTS):
+    """Run one collision with ``engine``'s input ``script`` (in.binary); returns (epsilon, its wall time [s])."""
+    variables = {**binary_variables(material, g, offset, steps_per_collision, dim, epsilon), "mass": material.mass}
     workdir = Path(workdir)
     (workdir / "binary_result.txt").unlink(missing_ok=True)
-    text = run_liggghts(script, variables, workdir)
+    text = run_engine(script, variables, workdir, engine=engine)
     values = (workdir / "binary_result.txt").read_text().split()
     if len(values) != 12:
-        raise LiggghtsError(f"binary_result.txt has {len(values)} values, expected 12")
+        raise EngineError(f"binary_result.txt has {len(values)} values, expected 12")
     return restitution_from_final_state(values, material.diameter, g), loop_timing(text)[0]
 
 
@@ -111,30 +113,52 @@ def timestep_summary(sweeps):
     )
 
 
-def constant_restitution_sweep(script, material, epsilon, speeds, workdir, steps_per_collision=50):
-    """The control contact over impact speeds: g, eps_liggghts, eps_requested, spread, wall_s.
+def constant_restitution_sweep(script, material, epsilon, speeds, workdir, steps_per_collision=50, engine=LIGGGHTS):
+    """The control contact over impact speeds: g, eps_<engine>, eps_requested, spread, wall_s.
 
     ``spread`` is eps(g) / mean - 1: the contact must give one restitution coefficient at every speed, to
-    :data:`RESTITUTION_TOLERANCE`.  The mean is the value LIGGGHTS realises (not exactly the requested
+    :data:`RESTITUTION_TOLERANCE`.  The mean is the value the engine realises (not exactly the requested
     one, see liggghts_inputs/contact_constant.in); the theory of the control case uses it.  Raises
-    LiggghtsError when the spread exceeds the tolerance.
+    EngineError when the spread exceeds the tolerance.
     """
+    column = f"eps_{engine.name}"
     rows = []
     for i, g in enumerate(speeds):
         folder = Path(workdir) / f"g{i:02d}"
-        eps, wall = run_binary(script, material, float(g), folder, 0.0, steps_per_collision, 3, epsilon)
-        rows.append({"g": float(g), "eps_liggghts": eps, "eps_requested": float(epsilon), "wall_s": wall})
+        eps, wall = run_binary(script, material, float(g), folder, 0.0, steps_per_collision, 3, epsilon, engine)
+        rows.append({"g": float(g), column: eps, "eps_requested": float(epsilon), "wall_s": wall})
     df = pd.DataFrame(rows)
-    df["spread"] = df["eps_liggghts"] / df["eps_liggghts"].mean() - 1
+    df["spread"] = df[column] / df[column].mean() - 1
     worst = float(df["spread"].abs().max())
     if worst > RESTITUTION_TOLERANCE:
-        raise LiggghtsError(
+        raise EngineError(
             f"the constant-restitution contact (epsilon = {epsilon}) varies by {worst:.2e} over the "
-            f"impact speeds, more than {RESTITUTION_TOLERANCE}"
+            f"impact speeds in {engine.title}, more than {RESTITUTION_TOLERANCE}"
         )
-    return df[["g", "eps_liggghts", "eps_requested", "spread", "wall_s"]]
+    return df[["g", column, "eps_requested", "spread", "wall_s"]]
 
 
-def realised_epsilon(path):
-    """The restitution coefficient the control contact realises: the mean of its sweep (read from ``path``)."""
-    return float(pd.read_csv(path)["eps_liggghts"].mean())
+def realised_epsilon(sweep):
+    """The restitution coefficient the control contact realises: the mean of its sweep (a table, or the path of
+    one), in whichever engine it ran."""
+    sweep = sweep if isinstance(sweep, pd.DataFrame) else pd.read_csv(sweep)
+    (column,) = [c for c in sweep.columns if c.startswith("eps_") and c != "eps_requested"]
+    return float(sweep[column].mean())
+
+
+def engine_pairs(scripts, material, speeds, workdir, steps_per_collision=50, epsilon=None):
+    """The same binary collisions in every engine of ``scripts`` ({engine: its in.binary}): g, offset,
+    eps_<engine> each, and the largest difference between them, ``spread``.  Head-on and oblique
+    (offset 0.5), the viscoelastic contact or, with ``epsilon``, the control's."""
+    rows = []
+    for i, (g, offset) in enumerate((g, offset) for g in speeds for offset in (0.0, 0.5)):
+        row = {"g": float(g), "offset": offset}
+        for engine, script in scripts.items():
+            folder = Path(workdir) / engine.name / f"c{i:02d}"
+            row[f"eps_{engine.name}"] = run_binary(
+                script, material, float(g), folder, offset, steps_per_collision, 3, epsilon, engine
+            )[0]
+        rows.append(row)
+    df = pd.DataFrame(rows)
+    eps = df[[f"eps_{engine.name}" for engine in scripts]]
+    return df.assign(spread=eps.max(axis=1) - eps.min(axis=1))

@@ -32,8 +32,8 @@ from theory.sonine import velocities
 
 from ..config.wave_box import ShearWave
 from .initial_state import insert_spheres, write_data_file
-from .liggghts import run_liggghts
 from .liggghts_contact import contact_variables, liggghts_density
+from .process import run_engine
 
 __all__ = ["WAVE_COLUMNS", "ShearWave", "run_wave", "read_wave", "read_runs"]
 
@@ -101,7 +101,7 @@ def run_wave(script, wave: ShearWave, seed, output):
     work = Path(tempfile.mkdtemp(prefix=f".{output.name}.", dir=output.parent))
     try:
         _initial_state(wave, seed, work / "initial.data")
-        run_liggghts(script, variables, work)
+        run_engine(script, variables, work)
         table = read_wave((work / "wave.txt").read_text(), wave)
         table.assign(seed=int(seed)).to_csv(work / "wave.csv", index=False)
         os.replace(work / "wave.csv", output)

@@ -26,7 +26,7 @@ from ..analysis.attribution import FAMILY_PARTS, PARTS, attribution_times, summa
 from ..analysis.beyond import SHARES
 from ..analysis.compare import A2_Z_LIMIT, LIMIT_WINDOW, T_Z_LIMIT
 from ..config.settings import case_setup
-from ..engine.restitution_sweep import RESTITUTION_TOLERANCE
+from ..engine.restitution_sweep import RESTITUTION_TOLERANCE, realised_epsilon
 from ..rundata.columns import column, err
 from ..rundata.homogeneity import FALSE_ALARM, homogeneous_until, limits
 from ..rundata.provenance import verify_run
@@ -34,7 +34,7 @@ from ..rundata.provenance import verify_run
 __all__ = [
     "instability_section",
     "instability_sentences",
-    "liggghts_version",
+    "engine_versions",
     "git_commit",
     "run_statistics",
     "case_table",
@@ -66,9 +66,10 @@ __all__ = [
 TEMPLATES = Path(__file__).resolve().parents[2] / "templates"
 
 
-def liggghts_version(log_text):
-    first = log_text.splitlines()[0] if log_text else ""
-    return first.strip() or "unknown"
+def engine_versions(log_texts):
+    """The engines' own first log lines (their versions), each once: "LIGGGHTS (Version ...)", "LAMMPS (...)"."""
+    firsts = [text.splitlines()[0].strip() if text.strip() else "unknown" for text in log_texts]
+    return " and ".join(dict.fromkeys(firsts)) or "unknown"
 
 
 def git_commit(folder):
@@ -99,7 +100,7 @@ def run_statistics(stats_paths, benchmark_paths, origins):
                 "steps_fixed_dt": stats["steps_fixed_dt"],  # at the time step of t = 0
                 "steps_saved": 1 - stats["steps"] / stats["steps_fixed_dt"],  # by the adaptive time step
                 "ranks": stats["procs"],
-                "liggghts_s": stats["wall_s"],
+                "engine_s": stats["wall_s"],
                 "job_s": job_s,
                 "overhead_s": job_s - stats["wall_s"],
                 "particle_steps_per_s": stats["particle_steps_per_s"],
@@ -473,7 +474,7 @@ def control_section(comparison, sweeps):
         {
             "case": case,
             "epsilon requested": sweep["eps_requested"].iloc[0],
-            "epsilon realised (mean)": sweep["eps_liggghts"].mean(),
+            "epsilon realised (mean)": realised_epsilon(sweep),
             "max |eps(g)/mean - 1|": sweep["spread"].abs().max(),
             "speeds": len(sweep),
         }
@@ -612,14 +613,14 @@ def _dem_sentence(row, dem):
 
 
 def provenance_section(runs, adaptive):
-    totals = runs[["liggghts_s", "job_s"]].sum()
+    totals = runs[["engine_s", "job_s"]].sum()
     fixed = runs["steps_fixed_dt"].sum()
     return {
         "runs": len(runs),
-        "liggghts_s": f"{totals['liggghts_s']:.1f}",
+        "engine_s": f"{totals['engine_s']:.1f}",
         "job_s": f"{totals['job_s']:.1f}",
-        "overhead_s": f"{totals['job_s'] - totals['liggghts_s']:.1f}",
-        "overhead_pct": f"{100 * (totals['job_s'] / totals['liggghts_s'] - 1):.0f}",
+        "overhead_s": f"{totals['job_s'] - totals['engine_s']:.1f}",
+        "overhead_pct": f"{100 * (totals['job_s'] / totals['engine_s'] - 1):.0f}",
         "adaptive": adaptive,
         "steps": f"{runs['steps'].sum():.4g}",
         "fixed": f"{fixed:.4g}",

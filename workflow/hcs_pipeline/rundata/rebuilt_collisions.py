@@ -31,7 +31,9 @@ from theory import hertz_contact_time
 __all__ = [
     "ContactForce",
     "contact_stride",
+    "read_dump",
     "read_contact_dump",
+    "sightings_of_pairs",
     "write_sightings",
     "write_collisions",
     "read_collisions",
@@ -44,6 +46,7 @@ __all__ = [
     "COLLISION_COLUMNS",
     "SUM_COLUMNS",
     "SIGHTINGS_PER_CONTACT",
+    "PAIR_FIELDS",
 ]
 
 #: The stride is chosen so that a head-on impact at g_max (whose contact lasts n_dt steps) is seen
@@ -61,9 +64,10 @@ COLLISION_COLUMNS = (
     "sightings",  # how often the dump saw the contact
     "multiple",  # 1: a sphere of the pair touched a third one during the contact
 )
+#: Values per pair in contact: positions (6), velocities (6), the two ids and a periodic flag (3), the overlap.
+PAIR_FIELDS = 16
 #: Per-sample sums of :func:`sample_sums` (reduced units, as theory.dsmc.run's samples).
 SUM_COLUMNS = ("collisions", "sum_g1", "sum_g2", "sum_g3", "energy_removed", "binary_loss", "multiple", "seen_once")
-_FIELDS_PER_PAIR = 16  # pos (6), vel (6), id (3: two ids and a periodic flag), delta
 _STATE = ("overlap", "approach", "tangential")
 _RK4_STEPS_PER_CONTACT = 400
 _REFINE, _REFINEMENTS = 16, 3
@@ -133,8 +137,38 @@ class ContactForce:
         return contact - swirl**2 / (diameter - xi) ** 3
 
 
-def read_contact_dump(path, box, dimension, force, dt_of_step):
-    """The sightings of a LIGGGHTS ``dump local`` of ``compute pair/gran/local pos vel id delta``.
+def read_dump(path, fields):
+    """(step of each row, rows (n, ``fields``)) of a LIGGGHTS or LAMMPS text dump (``dump local`` or
+    ``dump custom``: each snapshot has 9 header lines, its count in the fourth)."""
+    lines = Path(path).read_text().split("\n")
+    steps, counts, data = [], [], []
+    i = 0
+    while i < len(lines):
+        if lines[i].startswith("ITEM: TIMESTEP"):
+            step, count = int(lines[i + 1]), int(lines[i + 3])
+            start = i + 9  # TIMESTEP, step, NUMBER OF ..., count, BOX BOUNDS + 3 lines, ENTRIES or ATOMS
+            if count:
+                steps.append(step)
+                counts.append(count)
+                data.append(" ".join(lines[start : start + count]))
+            i = start + count
+        else:
+            i += 1
+    values = np.array(" ".join(data).split(), dtype=float)
+    if values.size != fields * sum(counts):
+        raise ValueError(f"{path}: {values.size} values, the headers announce {sum(counts)} rows of {fields}")
+    return np.repeat(np.array(steps, dtype=np.int64), counts), values.reshape(-1, fields)
+
+
+def read_contact_dump(path, box, force, dt_of_step):
+    """The sightings of a LIGGGHTS ``dump local`` of ``compute pair/gran/local pos vel id delta``
+    (:func:`sightings_of_pairs`)."""
+    return sightings_of_pairs(*read_dump(path, PAIR_FIELDS), box, force, dt_of_step)
+
+
+def sightings_of_pairs(step, values, box, force, dt_of_step):
+    """The sightings of the pairs in contact: rows of :data:`PAIR_FIELDS` values (positions, velocities, the
+    two ids, a periodic flag, the overlap; LIGGGHTS's ``pair/gran/local pos vel id delta``) at ``step``.
 
     ``box``: the periodic box's edge [m] (positions are wrapped, so the pair vector is taken at its
     minimum image).  A pair across the periodic boundary (the dump's flag) has its second sphere as a
@@ -143,26 +177,8 @@ def read_contact_dump(path, box, dimension, force, dt_of_step):
     several MPI ranks, pairs across ranks have the same lag without the flag; they are not corrected.)
     Returns a DataFrame of :data:`SIGHTING_COLUMNS`, sorted by step and pair.
     """
-    lines = Path(path).read_text().split("\n")
-    steps, counts, data = [], [], []
-    i = 0
-    while i < len(lines):
-        if lines[i].startswith("ITEM: TIMESTEP"):
-            step, count = int(lines[i + 1]), int(lines[i + 3])
-            start = i + 9  # TIMESTEP, step, NUMBER OF ENTRIES, count, BOX BOUNDS + 3 lines, ENTRIES
-            if count:
-                steps.append(step)
-                counts.append(count)
-                data.append(" ".join(lines[start : start + count]))
-            i = start + count
-        else:
-            i += 1
-    if not counts:
+    if not len(values):
         return pd.DataFrame({c: np.array([], dtype=float) for c in SIGHTING_COLUMNS})
-    values = np.array(" ".join(data).split(), dtype=float).reshape(-1, _FIELDS_PER_PAIR)
-    if len(values) != sum(counts):
-        raise ValueError(f"{path}: {len(values)} contact rows, the headers announce {sum(counts)}")
-    step = np.repeat(steps, counts)
     x1, x2, v1, v2 = values[:, 0:3], values[:, 3:6], values[:, 6:9], values[:, 9:12]
     r = x2 - x1
     r -= box * np.round(r / box)
