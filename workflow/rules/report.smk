@@ -50,6 +50,7 @@ rule render_report:
         extrapolation="results/hcs/extrapolation.csv",
         transport=TRANSPORT_OUTPUTS,
         instability=INSTABILITY_OUTPUTS,
+        engines=ENGINE_OUTPUTS,
     output:
         "results/report/index.html",
     params:

@@ -38,7 +38,9 @@ run_table = b.run_statistics(
 )
 sections = {
     "commit": b.git_commit(Path(snakemake.scriptdir)),
-    "engines": b.engine_versions(Path(case_input(inp, "log", run)).read_text(errors="replace") for _, _, run in runs),
+    "engine_versions": b.engine_versions(
+        Path(case_input(inp, "log", run)).read_text(errors="replace") for _, _, run in runs
+    ),
     "warnings": [*params.warnings, *b.homogeneity_warnings(cases)],
     "summary": b.summary_table(pd.read_csv(inp.summary)),
     "summary_figure": b.embedded_figure(inp.summary_figure),
@@ -66,6 +68,7 @@ sections = {
     "instability": (
         b.instability_section(pd.read_csv(inp.instability[1]), inp.instability[2]) if inp.instability else None
     ),
+    "engines": (b.engines_section(pd.read_csv(inp.engines[1]), pd.read_csv(inp.engines[2])) if inp.engines else None),
     "verdict": b.verdict_section(config["comparison"], pd.read_csv(inp.comparison)),
     "cases": b.cases_section(cases),
     "contact": b.contact_section(pd.read_csv(inp.restitution), inp.restitution_png, pd.read_csv(inp.timestep)),

@@ -589,6 +589,55 @@ def instability_section(summary, figure):
     return {"sentences": instability_sentences(summary), "figure": embedded_figure(figure), "table": table(summary, 4)}
 
 
+def engine_sentences(summary, collisions):
+    """The engine cross-check in sentences: the binary collisions' largest difference, then per case whether the
+    paired differences of every quantity stay within Student's 95 % point in every window, which do not and by
+    how much, and what each engine cost."""
+    worst = collisions.loc[collisions["spread"].idxmax()]
+    contacts = ", ".join(collisions["contact"].unique())
+    sentences = [
+        f"The same binary collisions ({len(collisions)}: head-on and oblique, {contacts}) give the same restitution "
+        f"in both engines to {worst['spread']:.1e} (largest at g = {worst['g']:.3g} m/s, {worst['contact']})."
+    ]
+    for case, rows in summary.groupby("case", sort=False):
+        first = rows.iloc[0]
+        off = rows[rows["beyond"]]
+        t_row = rows[(rows["quantity"] == "T_over_T0") & (rows["window"] == "late")]
+        text = f"{case} ({first['seeds']:.0f} seeds, paired): "
+        if len(t_row):
+            r = t_row.iloc[0]
+            text += f"T(LAMMPS)/T(LIGGGHTS) − 1 = {100 * r['diff']:+.2f} ± {100 * r['err']:.2f} % in the late window; "
+        if off.empty:
+            text += (
+                f"every quantity ({rows['quantity'].nunique()}) agrees within |t| < {first['critical_t']:.2f} in every "
+                f"window; "
+            )
+        else:
+            listed = ", ".join(
+                f"{r['quantity']} ({r['window']}: {r['diff']:+.3g} ± {r['err']:.2g}, t = {r['t']:+.1f})"
+                for _, r in off.iterrows()
+            )
+            text += f"beyond |t| = {first['critical_t']:.2f}: {listed}; "
+        text += (
+            f"LAMMPS ran {first['particle_steps_per_s_ratio']:.2f} ± {first['particle_steps_per_s_ratio_err']:.2f} × "
+            f"LIGGGHTS's particle-steps per second, and its jobs took {first['job_s_ratio']:.2f} ± "
+            f"{first['job_s_ratio_err']:.2f} × as long."
+        )
+        sentences.append(text)
+    return sentences
+
+
+def engines_section(summary, collisions):
+    """The cross-check of the engines (results/engines/): sentences and the table; None without a cross-check."""
+    if summary is None:
+        return None
+    return {
+        "sentences": engine_sentences(summary, collisions),
+        "table": table(summary, 4),
+        "collisions": table(collisions, 10),
+    }
+
+
 def _dem_sentence(row, dem):
     """One LIGGGHTS row at the main amplitude: against the DSMC at its k lambda, Table I, and its U/2 run."""
     half = dem[
