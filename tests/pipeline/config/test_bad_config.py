@@ -88,6 +88,13 @@ BAD = {
     "g_max 100": (_set(["g_max_over_thermal_speed"], 100.0), ["g_max_over_thermal_speed", "100.0"]),
     "mpi_ranks 0": (_set(["mpi_ranks"], 0), ["mpi_ranks", "0"]),
     "negative vtk": (_set(["vtk_every"], -5), ["vtk_every", "-5"]),
+    "an unknown engine": (_set(["engine"], "yade"), ["engine", "yade"]),
+    "a case's unknown engine": (_case(engine="LAMMPS"), ["['cases'][0]['engine']", "LAMMPS"]),
+    "a cross-check of no case": (_set(["cross_check"], ["nope"]), ["cross_check[0] = 'nope'", "no case"]),
+    "VTK dumps of a LAMMPS run": (
+        lambda c: (c.update(vtk_every=100), c["cases"][0].update(engine="lammps")),
+        ["vtk_every = 100", "LAMMPS"],
+    ),
     "1000 binary speeds": (_set(["binary_collisions", "speeds"], 1000), ["speeds", "1000"]),
     "DSMC with 10 particles": (_set(["dsmc", "particles"], 10), ["particles", "10"]),
     "DSMC with one seed": (_set(["dsmc", "seeds"], 1), ["seeds", "1"]),
