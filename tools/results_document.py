@@ -28,7 +28,7 @@ sys.path[:0] = [str(ROOT), str(ROOT / "workflow")]
 
 from hcs_pipeline.analysis.beyond import SHARES  # noqa: E402
 from hcs_pipeline.config.validation import validate_config  # noqa: E402
-from hcs_pipeline.report.builder import beyond_section, instability_sentences, summary_table, table  # noqa: E402
+from hcs_pipeline.report.builder import beyond_section, engine_sentences, instability_sentences, summary_table, table  # noqa: E402
 from hcs_pipeline.rundata.columns import column  # noqa: E402
 
 _ELAPSED = re.compile(r"Elapsed time: (\d+):(\d\d):(\d\d)")
@@ -86,7 +86,7 @@ def study_section(results, config_path, runs_commit=None):
     made = f"at commit `{_commit(results.parent)}`"
     if runs_commit:
         made = (
-            f"with its LIGGGHTS runs made at commit `{runs_commit}` and carried over, with the same input decks, "
+            f"with its DEM runs made at commit `{runs_commit}` and carried over, with the same input decks, "
             f"to the analysis at commit `{_commit(results.parent)}`"
         )
     lines = [
@@ -102,7 +102,33 @@ def study_section(results, config_path, runs_commit=None):
         lines += _transport_lines(pd.read_csv(results / "transport" / "coefficients.csv"))
     if (results / "instability" / "summary.csv").exists():
         lines += _instability_lines(pd.read_csv(results / "instability" / "summary.csv"))
+    if (results / "engines" / "summary.csv").exists():
+        lines += _engine_lines(
+            pd.read_csv(results / "engines" / "summary.csv"), pd.read_csv(results / "engines" / "collisions.csv")
+        )
     return "\n".join(lines)
+
+
+def _engine_lines(summary, collisions):
+    per_case = summary.groupby("case", sort=False).first().reset_index()
+    cost = ["case", "lammps_particle_steps_per_s", "liggghts_particle_steps_per_s", "particle_steps_per_s_ratio"]
+    cost += ["particle_steps_per_s_ratio_err", "lammps_job_s", "liggghts_job_s", "job_s_ratio", "job_s_ratio_err"]
+    shown = ["case", "quantity", "window", "diff", "err", "t", "critical_t", "beyond", "fraction_of_times_beyond"]
+    return [
+        "### Two engines: LAMMPS against LIGGGHTS, paired by seed",
+        "",
+        *[f"- {sentence}" for sentence in engine_sentences(summary, collisions)],
+        "",
+        "Each engine's cost (the engine's particle-steps per second and the job's wall time, paired ratios "
+        "LAMMPS / LIGGGHTS; the jobs ran two at a time on 2 cores, beside other work):",
+        "",
+        _markdown(table(per_case[cost], 4)),
+        "",
+        "Every quantity and window (LAMMPS - LIGGGHTS; T relative, the shares in points of T):",
+        "",
+        _markdown(table(summary[shown], 3)),
+        "",
+    ]
 
 
 def _instability_lines(summary):
