@@ -27,6 +27,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT), str(ROOT / "workflow")]
 
 from hcs_pipeline.analysis.beyond import SHARES  # noqa: E402
+from hcs_pipeline.analysis.engine_check import PHASES  # noqa: E402
 from hcs_pipeline.config.validation import validate_config  # noqa: E402
 from hcs_pipeline.report.builder import beyond_section, engine_sentences, instability_sentences, summary_table, table  # noqa: E402
 from hcs_pipeline.rundata.columns import column  # noqa: E402
@@ -113,6 +114,9 @@ def _engine_lines(summary, collisions):
     per_case = summary.groupby("case", sort=False).first().reset_index()
     cost = ["case", "lammps_particle_steps_per_s", "liggghts_particle_steps_per_s", "particle_steps_per_s_ratio"]
     cost += ["particle_steps_per_s_ratio_err", "lammps_job_s", "liggghts_job_s", "job_s_ratio", "job_s_ratio_err"]
+    cost += [
+        f"{engine}_{part}" for engine in ("lammps", "liggghts") for part in ("overhead", *(f"{p}_s" for p in PHASES))
+    ]
     shown = ["case", "quantity", "window", "diff", "err", "t", "critical_t", "beyond", "fraction_of_times_beyond"]
     return [
         "### Two engines: LAMMPS against LIGGGHTS, paired by seed",
@@ -120,7 +124,9 @@ def _engine_lines(summary, collisions):
         *[f"- {sentence}" for sentence in engine_sentences(summary, collisions)],
         "",
         "Each engine's cost (the engine's particle-steps per second and the job's wall time, paired ratios "
-        "LAMMPS / LIGGGHTS; the jobs ran two at a time on 2 cores, beside other work):",
+        "LAMMPS / LIGGGHTS; the jobs ran two at a time on 2 cores, beside other work), and where a job's time "
+        "went: its overhead beyond the engine's loop (job / loop - 1) and the seconds of each phase of the rule "
+        "(the engine's process, reading its contact dump, checkpointing, rebuilding the collisions):",
         "",
         _markdown(table(per_case[cost], 4)),
         "",

@@ -46,9 +46,11 @@ def test_runs_on_different_time_grids_are_no_pair():
         paired(_runs(rng, seeds=1), _runs(rng, seeds=1))
 
 
-def test_costs_are_paired_ratios():
-    stats = [{"particle_steps_per_s": r} for r in (2.0, 4.0)]
-    half = [{"particle_steps_per_s": r} for r in (1.0, 2.0)]
+def test_costs_are_paired_ratios_and_the_overhead_beyond_the_loop():
+    stats = [{"particle_steps_per_s": r, "wall_s": 8.0, "phase_s": {"contact_dump": 1.0}} for r in (2.0, 4.0)]
+    half = [{"particle_steps_per_s": r, "wall_s": 10.0} for r in (1.0, 2.0)]
     cost = costs(half, stats, [20.0, 40.0], [10.0, 20.0])
     assert cost["particle_steps_per_s_ratio"] == 0.5 and cost["particle_steps_per_s_ratio_err"] == 0.0
     assert cost["job_s_ratio"] == 2.0 and cost["lammps_job_s"] == 30.0
+    assert cost["liggghts_overhead"] == pytest.approx(0.875) and cost["lammps_overhead"] == pytest.approx(2.0)
+    assert cost["liggghts_contact_dump_s"] == 1.0 and np.isnan(cost["lammps_contact_dump_s"])

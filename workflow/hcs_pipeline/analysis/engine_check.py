@@ -17,7 +17,7 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
-__all__ = ["QUANTITIES", "LEVEL", "paired", "summary", "costs"]
+__all__ = ["QUANTITIES", "LEVEL", "PHASES", "paired", "summary", "costs"]
 
 #: What is compared (timeseries.csv's columns): T relative, the others as differences.  The shares are part
 #: (iv)'s measured shares (analysis.molecular_chaos), in per cent of T.
@@ -105,23 +105,33 @@ def summary(lammps, liggghts, windows):
     return pd.DataFrame(rows)
 
 
+#: The phases of a run's job (run.json's phase_s, engine.hcs_run.Phases) beside the engine's own loop.
+PHASES = ("engine_process", "contact_dump", "checkpoint", "collisions")
+
+
 def costs(lammps_stats, liggghts_stats, lammps_jobs, liggghts_jobs):
     """The cost of each engine, paired by seed: particle-steps per second of the engine's own loop (run.json)
-    and the job's wall time (Snakemake's benchmark, seconds), means over the seeds, and the paired
-    ratios LAMMPS / LIGGGHTS with their standard errors."""
-    rate = np.array(
-        [[s["particle_steps_per_s"] for s in lammps_stats], [s["particle_steps_per_s"] for s in liggghts_stats]]
-    )
-    jobs = np.array([lammps_jobs, liggghts_jobs], dtype=float)
+    and the job's wall time (Snakemake's benchmark, seconds), means over the seeds, and the paired ratios
+    LAMMPS / LIGGGHTS with their standard errors; and per engine where the job's time beyond the loop went:
+    ``<engine>_overhead`` = job / loop - 1, and each phase's seconds (mean), of which ``engine_process``
+    holds the loop."""
+    stats = {"lammps": lammps_stats, "liggghts": liggghts_stats}
+    jobs = {"lammps": np.asarray(lammps_jobs, dtype=float), "liggghts": np.asarray(liggghts_jobs, dtype=float)}
+    rate = {engine: np.array([s["particle_steps_per_s"] for s in runs]) for engine, runs in stats.items()}
     out = {}
     for name, values in (("particle_steps_per_s", rate), ("job_s", jobs)):
-        ratio, ratio_err, _ = _mean_err(values[0] / values[1])
+        ratio, ratio_err, _ = _mean_err(values["lammps"] / values["liggghts"])
         out.update(
             {
-                f"lammps_{name}": float(values[0].mean()),
-                f"liggghts_{name}": float(values[1].mean()),
+                f"lammps_{name}": float(values["lammps"].mean()),
+                f"liggghts_{name}": float(values["liggghts"].mean()),
                 f"{name}_ratio": float(ratio),
                 f"{name}_ratio_err": float(ratio_err),
             }
         )
+    for engine, runs in stats.items():
+        loop = np.array([s["wall_s"] for s in runs])
+        out[f"{engine}_overhead"] = float(np.mean(jobs[engine] / loop - 1))
+        for phase in PHASES:
+            out[f"{engine}_{phase}_s"] = float(np.mean([s.get("phase_s", {}).get(phase, np.nan) for s in runs]))
     return out

@@ -3,6 +3,8 @@
 import io
 import os
 import shutil
+import time
+from contextlib import contextmanager
 from pathlib import Path
 
 import pandas as pd
@@ -35,6 +37,22 @@ __all__ = ["run_hcs", "run_variables", "segment_samples"]
 #: speed at the sample's start, v_max.  An impact in the sample is at most 2 v_max, or (1 + sqrt 2) v_max
 #: after a collision sped one particle up (to at most sqrt 2 v_max); 4 v_max needs several such speed-ups.
 OVERLAP_RANGE_SPEEDS = 4.0
+
+
+class Phases:
+    """Wall seconds per phase of a run (run.json's ``phase_s``): where a job's time goes besides the engine's
+    loop (the engine process as a whole, reading its contact dump, checkpointing, rebuilding the collisions)."""
+
+    def __init__(self):
+        self.seconds = {}
+
+    @contextmanager
+    def __call__(self, name):
+        start = time.perf_counter()
+        try:
+            yield
+        finally:
+            self.seconds[name] = self.seconds.get(name, 0.0) + time.perf_counter() - start
 
 
 def segment_samples(setup: CaseSetup, minutes, tasks=1):
@@ -101,6 +119,7 @@ def run_hcs(
     folder = CheckpointFolder(moments_path.parent / "checkpoint", key, " ".join(MOMENT_COLUMNS))
     progress = Progress(setup, progress_interval)
     force = ContactForce.of(setup)
+    phases = Phases()
     for stale in moments_path.parent.glob("run_*"):  # scratch folders of killed runs of earlier versions
         shutil.rmtree(stale, ignore_errors=True)
     with folder.owned():
@@ -117,24 +136,29 @@ def run_hcs(
             else:
                 shutil.copy(data_path, work / "initial.data")
             segment = {**variables, "first": done + 1, "last": done + n, "resume": int(done > 0)}
-            run_engine(script, segment, work, mpi, tasks, progress, engine)
-            rows = read_segment(work / "moments.txt", done + 1, n)
-            steps = pd.read_csv(io.StringIO(rows), sep=" ", header=None, names=list(MOMENT_COLUMNS))
-            seen = engine.read_contacts(work, setup, force, step_lengths(steps))
+            with phases("engine_process"):
+                run_engine(script, segment, work, mpi, tasks, progress, engine)
+            with phases("contact_dump"):
+                rows = read_segment(work / "moments.txt", done + 1, n)
+                steps = pd.read_csv(io.StringIO(rows), sep=" ", header=None, names=list(MOMENT_COLUMNS))
+                seen = engine.read_contacts(work, setup, force, step_lengths(steps))
+                sightings_text = write_sightings(seen)
             if vtk_every and (work / "post").exists():
                 (folder.folder / "vtk").mkdir(exist_ok=True)
                 for dump in (work / "post").iterdir():
                     os.replace(dump, folder.folder / "vtk" / dump.name)
             log_text = (work / engine.log).read_text()
-            latest = folder.commit(done + n, work / "state.restart", rows, log_text, write_sightings(seen))
+            with phases("checkpoint"):
+                latest = folder.commit(done + n, work / "state.restart", rows, log_text, sightings_text)
             done += n
         try:
             wall, steps, atoms, procs = loop_timing(folder.log_file.read_text())
             if atoms != setup.particles:
                 raise RuntimeError(f"{engine.title} ran with {atoms} atoms, expected {setup.particles}")
-            moments = read_moments(folder.moments, setup, initial)
-            sightings = read_sightings(folder.sightings)
-            table = collisions(sightings, step_times(moments), force, setup.material, variables["contact_stride"])
+            with phases("collisions"):
+                moments = read_moments(folder.moments, setup, initial)
+                sightings = read_sightings(folder.sightings)
+                table = collisions(sightings, step_times(moments), force, setup.material, variables["contact_stride"])
         except (RuntimeError, ValueError) as err:
             # kept, it would be resumed into the same failure on every attempt
             folder.remove()
@@ -143,7 +167,8 @@ def run_hcs(
                 "so the next attempt runs it again from t = 0)"
             ) from err
         moments_path.parent.mkdir(parents=True, exist_ok=True)
-        write_collisions(table, collisions_path)
+        with phases("collisions"):
+            write_collisions(table, collisions_path)
         if vtk_every and (folder.folder / "vtk").exists():
             shutil.rmtree(moments_path.parent / "vtk", ignore_errors=True)
             shutil.move(folder.folder / "vtk", moments_path.parent / "vtk")
@@ -159,4 +184,6 @@ def run_hcs(
         "segments": -(-setup.samples // per_segment),
         "resumed_at_sample": resumed.sample if resumed else 0,
         "particle_steps_per_s": atoms * steps / wall if wall > 0 else float("nan"),
+        "engine": engine.name,
+        "phase_s": phases.seconds,  # of this attempt (a resumed run's earlier segments are not in it)
     }

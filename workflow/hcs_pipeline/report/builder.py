@@ -621,7 +621,10 @@ def engine_sentences(summary, collisions):
         text += (
             f"LAMMPS ran {first['particle_steps_per_s_ratio']:.2f} ± {first['particle_steps_per_s_ratio_err']:.2f} × "
             f"LIGGGHTS's particle-steps per second, and its jobs took {first['job_s_ratio']:.2f} ± "
-            f"{first['job_s_ratio_err']:.2f} × as long."
+            f"{first['job_s_ratio_err']:.2f} × as long; a job's time beyond the engine's loop was "
+            f"{100 * first['lammps_overhead']:.0f} % of it in LAMMPS and {100 * first['liggghts_overhead']:.0f} % in "
+            f"LIGGGHTS (reading the contact dump: {first['lammps_contact_dump_s']:.1f} s and "
+            f"{first['liggghts_contact_dump_s']:.1f} s a run)."
         )
         sentences.append(text)
     return sentences
