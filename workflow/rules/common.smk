@@ -119,6 +119,26 @@ def twin_settings(wildcards):
     return settings_of_run(config, in_engine(CASES[wildcards.case], twin_engine(wildcards.case)))
 
 
+def engine_runs(case):
+    """{engine: (the folder of the case's runs in it, the job that made them)}: its own and its twin's."""
+    return {
+        engine_of(CASES[case]): (f"results/hcs/{case}", "run_hcs"),
+        twin_engine(case): (f"results/engines/{case}", "run_twin"),
+    }
+
+
+def engine_run_files():
+    """Named inputs "<kind>_<engine>/<case>/<seed>" of both engines' runs of every cross-checked case."""
+    paths = {}
+    for case in CROSS_CHECKED:
+        for engine, (folder, made_by) in engine_runs(case).items():
+            for seed in seeds_of(case):
+                paths[f"timeseries_{engine}/{case}/{seed}"] = f"{folder}/seed{seed}/timeseries.csv"
+                paths[f"stats_{engine}/{case}/{seed}"] = f"{folder}/seed{seed}/run.json"
+                paths[f"job_{engine}/{case}/{seed}"] = f"results/benchmarks/{made_by}/{case}_seed{seed}.tsv"
+    return paths
+
+
 def case_deck(script):
     """Input function: the input ``script`` of the case's engine and its include files (the script first)."""
     return lambda wildcards: engine_input(script, engine_of(CASES[wildcards.case]))

@@ -44,26 +44,6 @@ use rule extract_moments as extract_twin_moments with:
         "logs/extract_twin_moments/{case}_seed{seed}.log",
 
 
-def engine_runs(case):
-    """{engine: (the folder of the case's runs in it, the rule that ran them)}: its own and its twin's."""
-    return {
-        engine_of(CASES[case]): (f"results/hcs/{case}", "run_hcs"),
-        twin_engine(case): (f"results/engines/{case}", "run_twin"),
-    }
-
-
-def engine_run_files():
-    """Named inputs "<kind>_<engine>/<case>/<seed>" of both engines' runs of every cross-checked case."""
-    paths = {}
-    for case in CROSS_CHECKED:
-        for engine, (folder, rule) in engine_runs(case).items():
-            for seed in seeds_of(case):
-                paths[f"timeseries_{engine}/{case}/{seed}"] = f"{folder}/seed{seed}/timeseries.csv"
-                paths[f"stats_{engine}/{case}/{seed}"] = f"{folder}/seed{seed}/run.json"
-                paths[f"job_{engine}/{case}/{seed}"] = f"results/benchmarks/{rule}/{case}_seed{seed}.tsv"
-    return paths
-
-
 rule compare_engines:
     input:
         **engine_run_files(),
