@@ -16,7 +16,7 @@ import pytest
 from hcs_pipeline.analysis.attribution import PARTS
 from hcs_pipeline.analysis.timeseries import timeseries
 from hcs_pipeline.config.settings import case_setup
-from hcs_pipeline.engine.engines import EngineError
+from hcs_pipeline.engine.engines import LAMMPS, LIGGGHTS, EngineError
 from hcs_pipeline.engine.hcs_run import run_hcs
 from hcs_pipeline.engine.initial_state import make_initial_state
 from hcs_pipeline.engine.restitution_sweep import RESTITUTION_TOLERANCE
@@ -219,14 +219,16 @@ def test_snakemake_lint_is_clean():
 
 
 @pytest.mark.liggghts
-def test_two_mpi_ranks(tmp_path):
+@pytest.mark.lammps
+@pytest.mark.parametrize("engine", [LIGGGHTS, LAMMPS], ids=lambda engine: engine.name)
+def test_two_mpi_ranks(tmp_path, engine):
     config = valid_config()
     setup = case_setup(config, config["cases"][0])
-    short = dataclasses.replace(setup, steps=4 * setup.sample_every)
+    short = dataclasses.replace(setup, steps=4 * setup.sample_every, engine=engine.name)
     make_initial_state(short, 1, tmp_path / "initial.data", tmp_path / "initial.json")
     initial = json.loads((tmp_path / "initial.json").read_text())
     stats = run_hcs(
-        IN_HCS,
+        engine.inputs(ROOT, "in.hcs")[0],
         short,
         tmp_path / "initial.data",
         initial,
