@@ -12,6 +12,7 @@ from hcs_pipeline.config.restitution import VISCOELASTIC, Restitution
 from hcs_pipeline.config.settings import CASE_KEYS, RUN_KEYS, ConfigError, case_settings, case_setup, run_settings
 from hcs_pipeline.config.validation import SCHEMA, validate_config
 from hcs_pipeline.rundata.moments import steps_per_sample
+from theory.contact_lines import tsuji_argument
 from theory.laws import ConstantLaw, ExactLaw
 
 from factories import valid_config
@@ -150,7 +151,11 @@ def test_a_cases_restitution_gives_its_contact_dsmc_laws_and_law():
     viscoelastic = case_setup(valid_config(), valid_config()["cases"][0])
     assert control.restitution == Restitution(0.9) and viscoelastic.restitution == VISCOELASTIC
     assert control.restitution.dsmc_laws == ("constant",) and viscoelastic.restitution.dsmc_laws == ("exact", "series")
-    assert control.restitution.liggghts_variables() == {"constant_restitution": 1, "epsilon": 0.9}
+    assert control.restitution.liggghts_variables() == {
+        "constant_restitution": 1,
+        "epsilon": 0.9,
+        "tsuji_epsilon": tsuji_argument(0.9),  # LAMMPS's contact_constant.in
+    }
     assert viscoelastic.restitution.liggghts_variables() == {}
     # the control's theory and DSMC use the epsilon its contact realises, when measured
     assert control.restitution.law(0.897) == ConstantLaw(0.897) and control.restitution.law() == ConstantLaw(0.9)
