@@ -12,6 +12,8 @@ TINY = {
     "cases": [{"name": "tiny", "delta": 0.1, "packing_fraction": 0.05, "particles": 200, "seeds": [1, 2], "t_max": 3}],
     "comparison": {"early_window": 1.0, "late_window_start": 2.0},
     "binary_collisions": {"speeds": 3, "timestep_study": [50]},
+    # the case again in LAMMPS from the same initial states: the engine cross-check's rules, tables and section
+    "cross_check": ["tiny"],
     # a transport study of a few seconds, so that its rules, table and report section run end to end
     "transport": {
         "particles": 20000,

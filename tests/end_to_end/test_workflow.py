@@ -98,6 +98,14 @@ def test_tiny_workflow_outputs(tiny_run):
     growth = pd.read_csv(results / "instability/growth.csv")
     assert (growth.groupby("box")["growth"].first() == 1).all() and (growth["growth_err"].iloc[1:] > 0).any()
     assert "Hydrodynamic instability" in html and "control_box (2 seeds, N = " in html
+    engines = pd.read_csv(results / "engines/summary.csv")
+    assert set(engines["case"]) == {"tiny"} and (engines["seeds"] == 2).all()
+    assert set(engines["quantity"]) >= {"T_over_T0", "a2", "share_rate"} and (engines["lammps_job_s"] > 0).all()
+    # within 1 tau_c(0) the two engines' runs have not yet parted (the study measured 1e-11 to 5 tau_c(0))
+    early = engines[engines["window"] == "early"]
+    assert (early["diff"].abs() < 1e-6).all()
+    assert (pd.read_csv(results / "engines/collisions.csv")["spread"] < 1e-10).all()
+    assert "Two engines: LAMMPS against LIGGGHTS" in html and "tiny (2 seeds, paired)" in html
 
 
 @pytest.mark.fault("run data")

@@ -4,6 +4,7 @@ From one initial state both engines integrate the same force law with the same v
 gas has not yet amplified rounding (its first samples) their moments and the contacts they report agree to many
 digits; that checks LAMMPS's deck (reductions, overlaps, adaptive step) and the join of its two contact dumps."""
 
+import dataclasses
 import json
 
 import numpy as np
@@ -12,7 +13,7 @@ import pytest
 
 from hcs_pipeline.config.settings import case_setup
 from hcs_pipeline.engine.engines import LAMMPS, LIGGGHTS, EngineError, engine_named
-from hcs_pipeline.engine.hcs_run import run_variables
+from hcs_pipeline.engine.hcs_run import run_hcs, run_variables
 from hcs_pipeline.engine.initial_state import make_initial_state
 from hcs_pipeline.engine.process import run_engine
 from hcs_pipeline.engine.restitution_sweep import engine_pairs
@@ -93,3 +94,26 @@ def test_an_engine_is_named_or_refused():
         engine_named("yade")
     with pytest.raises(EngineError, match="LAMMPS has no input 'in.shear_wave'"):
         LAMMPS.inputs(ROOT, "in.shear_wave")
+
+
+def test_a_lammps_run_resumed_from_its_restart_files_is_the_uninterrupted_run(tmp_path):
+    # one segment against one segment per sample, each resumed from the restart file of the one before: the same
+    # moments.txt and collisions.csv.gz, byte for byte (as for LIGGGHTS, tests/pipeline/engine/test_checkpoint.py)
+    case = {"name": "c", "delta": 0.2, "packing_fraction": 0.05, "particles": 300, "seeds": [1], "t_max": 2.0}
+    setup = dataclasses.replace(case_setup(CONFIG, case), engine="lammps")
+    make_initial_state(setup, 3, tmp_path / "initial.data", tmp_path / "initial.json")
+    initial = json.loads((tmp_path / "initial.json").read_text())
+    files = {}
+    for name, minutes in (("whole", 1e6), ("segments", 1e-9)):
+        stats = run_hcs(
+            LAMMPS.inputs(ROOT, "in.hcs")[0],
+            setup,
+            tmp_path / "initial.data",
+            initial,
+            tmp_path / name / "moments.txt",
+            tmp_path / name / "engine.log",
+            checkpoint_minutes=minutes,
+        )
+        assert stats["engine"] == "lammps" and stats["segments"] == (1 if name == "whole" else setup.samples)
+        files[name] = [(tmp_path / name / f).read_bytes() for f in ("moments.txt", "collisions.csv.gz")]
+    assert files["whole"] == files["segments"]
