@@ -78,8 +78,8 @@ def test_two_checkouts_run_their_own_code(tmp_path):
     assert "< 0.99 at the thermal speed" in out_b and "< 0.99" not in out_a
     assert json.loads((b / TARGET).read_text())["procs"] == 101
     assert json.loads((a / TARGET).read_text())["procs"] == 1
-    assert "checkout-b" in (b / "results/hcs/tiny/seed1/log.liggghts").read_text()
-    assert "checkout-b" not in (a / "results/hcs/tiny/seed1/log.liggghts").read_text()
+    assert "checkout-b" in (b / "results/hcs/tiny/seed1/engine.log").read_text()
+    assert "checkout-b" not in (a / "results/hcs/tiny/seed1/engine.log").read_text()
 
 
 @pytest.mark.liggghts

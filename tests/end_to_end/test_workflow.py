@@ -164,7 +164,7 @@ def test_rerun_after_interruption_redoes_only_what_is_missing(tiny_copy):
     results = tiny_copy / "results"
     for path in [
         "hcs/tiny/seed2/moments.txt",
-        "hcs/tiny/seed2/log.liggghts",
+        "hcs/tiny/seed2/engine.log",
         "hcs/tiny/seed2/run.json",
         "hcs/tiny/ensemble.csv",
         "hcs/tiny/theory.csv",
