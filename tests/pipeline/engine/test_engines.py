@@ -21,18 +21,12 @@ from hcs_pipeline.rundata.moments import MOMENT_COLUMNS
 from hcs_pipeline.rundata.rebuilt_collisions import ContactForce, step_lengths
 from theory import Material
 
+from factories import valid_config
 from paths import ROOT
 
 pytestmark = [pytest.mark.liggghts, pytest.mark.lammps]
 
-CONFIG = {
-    "material": {"youngs_modulus": 1e9, "poisson_ratio": 0.3, "density": 2500.0, "diameter": 1e-3},
-    "initial_thermal_speed": 1.0,
-    "g_max_over_thermal_speed": 5.0,
-    "steps_per_collision": 50,
-    "sampling_interval": 0.25,
-    "adaptive_time_step": True,
-}
+CONFIG = valid_config()  # the material and defaults; each test gives its own case
 
 
 def _moments(path):
