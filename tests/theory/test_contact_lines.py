@@ -1,6 +1,7 @@
 """The contact lines for a user's own simulation: A from one measured restitution, and the printed LIGGGHTS and
 LAMMPS lines run for one head-on binary collision, which must give the exact law's epsilon (and each other's)."""
 
+import math
 import shutil
 import subprocess
 
@@ -8,7 +9,14 @@ import pytest
 
 from theory.cli import main
 from theory.collision import Material, epsilon_exact, hertz_contact_time
-from theory.contact_lines import contact_constants, dissipation_for_restitution, lammps_lines, liggghts_lines
+from theory.contact_lines import (
+    TSUJI,
+    contact_constants,
+    dissipation_for_restitution,
+    lammps_lines,
+    liggghts_lines,
+    tsuji_argument,
+)
 
 MATERIAL = Material(1e9, 0.3, 2500.0, 1e-3)
 SPEED = 1.0  # m/s
@@ -117,3 +125,14 @@ def test_the_printed_lammps_lines_give_the_exact_restitution_and_liggghts_epsilo
 def _folder(path):
     path.mkdir()
     return path
+
+
+def test_the_tsuji_argument_gives_liggghts_hertz_damping():
+    # alpha(c) = sqrt(5) |beta(e)|: LAMMPS's tsuji damping equals LIGGGHTS's model hertz at restitution e
+    for e in (0.3, 0.7, 0.9, 0.99):
+        c = tsuji_argument(e)
+        beta = math.log(e) / math.hypot(math.log(e), math.pi)
+        assert sum(a * c**k for k, a in enumerate(TSUJI)) == pytest.approx(math.sqrt(5) * abs(beta), rel=1e-12)
+        assert 0 < c < 1
+    with pytest.raises(ValueError, match="epsilon = 0.01"):
+        tsuji_argument(0.01)  # stronger damping than alpha(0) = 1.27 can give
