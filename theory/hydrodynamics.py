@@ -155,6 +155,8 @@ class CoolingGas:
 
     @cached_property
     def _constant_mu2(self):
+        if self.epsilon == 1:  # no loss: exactly 0, where the quadrature leaves roundoff of either sign
+            return 0.0
         law = ConstantLaw(self.epsilon)
         return MomentTable(law, 0.0, orders=(2, 4), dim=self.dim).moments(
             0.0, van_noije_ernst_a2(self.epsilon, self.dim)
