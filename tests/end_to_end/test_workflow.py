@@ -141,6 +141,52 @@ def test_an_edited_dsmc_reference_is_refused_where_it_is_read(tiny_copy):
     assert "dsmc_exact.csv: its SHA-256 is" in log
     comparison_path = work / "results/hcs/comparison.csv"
     assert not comparison_path.exists() or comparison_path.read_bytes() == comparison
+    # the refusal removed the reference's stamp: the next run makes the reference again, and all is as before
+    proc = _snakemake(work, TINY, "results/hcs/comparison.csv")
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert comparison_path.read_bytes() == comparison
+
+
+@pytest.mark.fault("run data")
+def test_an_edited_study_table_is_refused_by_the_report_and_made_again_by_the_next_run(tiny_copy):
+    # the tester's case: an edited number in comparison.csv was re-rendered into the report as it was (rc 0)
+    work = tiny_copy
+    path = work / "results/hcs/comparison.csv"
+    original = path.read_bytes()
+    table = pd.read_csv(path)
+    column = table.select_dtypes("number").columns[0]
+    table.loc[0, column] = 1.1 * table.loc[0, column] + 1.0
+    table.to_csv(path, index=False)
+    proc = _snakemake(work, TINY, "results/report/index.html", "--allowed-rules", "render_report")
+    assert proc.returncode != 0, proc.stdout
+    log = (work / "logs/render_report/index.log").read_text()
+    assert "comparison.csv: its SHA-256 is" in log and "so that the next run makes comparison.csv again" in log
+    proc = _snakemake(work, TINY)  # compare_theory runs again (its stamp is gone), then the report
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert path.read_bytes() == original
+
+
+@pytest.mark.fault("run data")
+@pytest.mark.liggghts
+def test_two_swapped_seed_folders_are_refused_and_made_again(tiny_copy):
+    # the tester's case: seed folders swapped failed the same way on every rerun (the foreign initial state
+    # was never made again, whatever the message advised)
+    work = tiny_copy
+    seeds = work / "results/hcs/tiny"
+    original = {seed: (seeds / f"seed{seed}/timeseries.csv").read_bytes() for seed in (1, 2)}
+    (seeds / "seed1").rename(seeds / "swap")
+    (seeds / "seed2").rename(seeds / "seed1")
+    (seeds / "swap").rename(seeds / "seed2")
+    proc = _snakemake(work, TINY, "results/hcs/tiny/ensemble.csv", "--forcerun", "average_seeds")
+    assert proc.returncode != 0, proc.stdout
+    log = (work / "logs/average_seeds/tiny.log").read_text()
+    for seed, other in ((1, 2), (2, 1)):  # both seeds at once, each with its run set aside
+        assert f"seed{seed}/timeseries.csv: its origin's seed is {other}, expected {seed} (another run's)" in log
+    assert "moved to timeseries.csv.refused and run.json.refused and initial.json.refused" in log
+    # the next run makes both seeds' initial states, runs and timeseries again, as they were before the swap
+    proc = _snakemake(work, TINY, "results/hcs/tiny/ensemble.csv", "--forcerun", "average_seeds")
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert {seed: (seeds / f"seed{seed}/timeseries.csv").read_bytes() for seed in (1, 2)} == original
 
 
 @pytest.mark.fault("pre-flight")

@@ -163,6 +163,12 @@ def engine_input(script, engine=LIGGGHTS.name):
     return ENGINES[engine].inputs(ROOT, script)
 
 
+def stamp_of(table):
+    """The stamp a script writes beside ``table`` (hcs_pipeline.rundata.provenance): a declared output, so
+    that a removed stamp makes its rule run again."""
+    return f"{table}.origin.json"
+
+
 def code_of(script):
     """The version of the code a rule's script runs (provenance.code_version): a param, so that a DSMC's
     results are remade when theory/ changes, not only when the script does."""

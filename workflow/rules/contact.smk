@@ -2,7 +2,8 @@ rule sweep_restitution:
     input:
         deck=engine_input("in.binary"),
     output:
-        "results/contact/sweep{dim}d_ndt{ndt}.csv",
+        table="results/contact/sweep{dim}d_ndt{ndt}.csv",
+        stamp=stamp_of("results/contact/sweep{dim}d_ndt{ndt}.csv"),
     params:
         material=binary_material(config),
         speeds=[float(g) for g in binary_speeds(config)],
@@ -20,7 +21,8 @@ rule sweep_constant_restitution:
     input:
         deck=engine_input("in.binary"),
     output:
-        "results/contact/constant_eps{eps}.csv",
+        table="results/contact/constant_eps{eps}.csv",
+        stamp=stamp_of("results/contact/constant_eps{eps}.csv"),
     params:
         material=base_material(config),
         speeds=[float(g) for g in binary_speeds(config)],
@@ -38,7 +40,8 @@ use rule sweep_constant_restitution as sweep_constant_restitution_lammps with:
     input:
         deck=engine_input("in.binary", "lammps"),
     output:
-        "results/contact/lammps/constant_eps{eps}.csv",
+        table="results/contact/lammps/constant_eps{eps}.csv",
+        stamp=stamp_of("results/contact/lammps/constant_eps{eps}.csv"),
     params:
         material=base_material(config),
         speeds=[float(g) for g in binary_speeds(config)],
@@ -59,6 +62,8 @@ rule summarize_restitution:
                       category="Contact model"),
         timestep=report("results/contact/timestep.csv", caption="../report/timestep.rst",
                         category="Contact model"),
+        table_stamp=stamp_of("results/contact/restitution.csv"),
+        timestep_stamp=stamp_of("results/contact/timestep.csv"),
     params:
         ndt=NDT_VALUES,
     conda:

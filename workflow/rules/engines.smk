@@ -50,6 +50,8 @@ rule compare_engines:
     output:
         paired="results/engines/paired.csv",
         summary="results/engines/summary.csv",
+        paired_stamp=stamp_of("results/engines/paired.csv"),
+        summary_stamp=stamp_of("results/engines/summary.csv"),
     params:
         settings={
             case: {engine: settings_of_run(config, in_engine(CASES[case], engine)) for engine in engine_runs(case)}
@@ -72,7 +74,8 @@ rule compare_engine_collisions:
         liggghts=engine_input("in.binary", "liggghts"),
         lammps=engine_input("in.binary", "lammps"),
     output:
-        "results/engines/collisions.csv",
+        table="results/engines/collisions.csv",
+        stamp=stamp_of("results/engines/collisions.csv"),
     params:
         material=binary_material(config),
         speeds=[float(g) for g in binary_speeds(config)],

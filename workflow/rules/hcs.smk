@@ -152,6 +152,7 @@ rule compare_fluctuations:
         box="results/hcs/{case}/box_dsmc.csv",
     output:
         table="results/hcs/{case}/fluctuations.csv",
+        stamp=stamp_of("results/hcs/{case}/fluctuations.csv"),
         figure="results/hcs/{case}/fluctuations.png",
     params:
         settings=case_settings,
@@ -178,6 +179,9 @@ rule analyze_beyond_boltzmann:
         beyond=report("results/hcs/beyond.csv", caption="../report/beyond.rst", category="Comparison"),
         limits="results/hcs/beyond_limits.csv",
         timestep="results/hcs/beyond_timestep.csv",
+        beyond_stamp=stamp_of("results/hcs/beyond.csv"),
+        limits_stamp=stamp_of("results/hcs/beyond_limits.csv"),
+        timestep_stamp=stamp_of("results/hcs/beyond_timestep.csv"),
     params:
         settings=settings_by_case(CASES),
     conda:
@@ -194,7 +198,8 @@ rule summarize_cases:
         attribution="results/hcs/attribution.csv",
         beyond="results/hcs/beyond.csv",
     output:
-        "results/hcs/summary.csv",
+        table="results/hcs/summary.csv",
+        stamp=stamp_of("results/hcs/summary.csv"),
     params:
         settings=settings_by_case(CASES),
         controls=CONTROL_CASES,
@@ -227,7 +232,8 @@ rule predict_theory:
         ensemble="results/hcs/{case}/ensemble.csv",
         restitution=control_sweep,
     output:
-        "results/hcs/{case}/theory.csv",
+        table="results/hcs/{case}/theory.csv",
+        stamp=stamp_of("results/hcs/{case}/theory.csv"),
     params:
         settings=case_settings,
     conda:
@@ -244,7 +250,8 @@ rule compare_theory:
         unpack(dsmc_by_case(CASES)),
         unpack(by_case(FAMILIES, family="results/hcs/{case}/extrapolation.csv")),
     output:
-        report("results/hcs/comparison.csv", caption="../report/comparison.rst", category="Comparison"),
+        table=report("results/hcs/comparison.csv", caption="../report/comparison.rst", category="Comparison"),
+        stamp=stamp_of("results/hcs/comparison.csv"),
     params:
         cases=settings_by_case(CASES),
         families=list(FAMILIES),
@@ -290,7 +297,8 @@ rule attribute_differences:
         unpack(by_case(FAMILIES, family="results/hcs/{case}/extrapolation.csv")),
         beyond="results/hcs/beyond.csv",
     output:
-        report("results/hcs/attribution.csv", caption="../report/attribution.rst", category="Comparison"),
+        table=report("results/hcs/attribution.csv", caption="../report/attribution.rst", category="Comparison"),
+        stamp=stamp_of("results/hcs/attribution.csv"),
     params:
         cases=settings_by_case(VISCOELASTIC_CASES),
         families=list(FAMILIES),
@@ -328,7 +336,8 @@ rule check_claims:
         ),
         restitution="results/contact/restitution.csv",
     output:
-        report("results/hcs/claims.csv", caption="../report/claims.rst", category="Comparison"),
+        table=report("results/hcs/claims.csv", caption="../report/claims.rst", category="Comparison"),
+        stamp=stamp_of("results/hcs/claims.csv"),
     params:
         cases=settings_by_case(VISCOELASTIC_CASES),
         binary_delta=config["binary_collisions"]["delta"],
@@ -347,6 +356,7 @@ rule extrapolate_family:
         dsmc=lambda wc: dsmc_files(wc.family)[0],
     output:
         table="results/hcs/{family}/extrapolation.csv",
+        stamp=stamp_of("results/hcs/{family}/extrapolation.csv"),
         plot="results/hcs/{family}/extrapolation.png",
     params:
         settings=lambda wc: {m: settings_of_case(config, CASES[m]) for m in FAMILIES[wc.family]},
@@ -362,9 +372,10 @@ rule extrapolate_family:
 
 rule collect_extrapolation:
     input:
-        expand("results/hcs/{family}/extrapolation.csv", family=FAMILIES),
+        families=expand("results/hcs/{family}/extrapolation.csv", family=FAMILIES),
     output:
-        "results/hcs/extrapolation.csv",
+        table="results/hcs/extrapolation.csv",
+        stamp=stamp_of("results/hcs/extrapolation.csv"),
     conda:
         "../envs/pipeline.yaml"
     log:

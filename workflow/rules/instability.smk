@@ -16,7 +16,8 @@ rule run_instability_wave:
     input:
         deck=engine_input("in.shear_wave"),
     output:
-        "results/instability/{box}/seed{seed}.csv",
+        table="results/instability/{box}/seed{seed}.csv",
+        stamp=stamp_of("results/instability/{box}/seed{seed}.csv"),
     wildcard_constraints:
         box="|".join(INSTABILITY_BOXES) or "no_instability_study",
         seed=r"\d+",
@@ -47,6 +48,8 @@ rule analyze_instability:
     output:
         growth="results/instability/growth.csv",
         summary="results/instability/summary.csv",
+        growth_stamp=stamp_of("results/instability/growth.csv"),
+        summary_stamp=stamp_of("results/instability/summary.csv"),
     params:
         settings={box: instability_settings(config, box) for box in INSTABILITY_BOXES},
         seeds=INSTABILITY_SEEDS,

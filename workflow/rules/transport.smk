@@ -18,7 +18,8 @@ DEM_SETTINGS = dem_settings(config) if DEM else {}
 
 rule run_transport_dsmc:
     output:
-        "results/transport/{gas}/{mode}_k{kl}_U{amp}.csv.gz",
+        table="results/transport/{gas}/{mode}_k{kl}_U{amp}.csv.gz",
+        stamp=stamp_of("results/transport/{gas}/{mode}_k{kl}_U{amp}.csv.gz"),
     wildcard_constraints:
         gas="|".join(TRANSPORT_DELTA) or "no_transport_study",
         mode="shear|heat|density",
@@ -42,7 +43,8 @@ rule run_shear_wave_dem:
     input:
         deck=engine_input("in.shear_wave"),
     output:
-        "results/transport/dem/{gas}/shear_k{kl}_U{amp}/seed{seed}.csv",
+        table="results/transport/dem/{gas}/shear_k{kl}_U{amp}/seed{seed}.csv",
+        stamp=stamp_of("results/transport/dem/{gas}/shear_k{kl}_U{amp}/seed{seed}.csv"),
     wildcard_constraints:
         gas="|".join(DEM["gases"]) if DEM else "no_dem_runs",
         kl=r"\d+(\.\d+)?",
@@ -70,7 +72,8 @@ rule measure_transport:
             for i, (name, s) in enumerate(DEM_SETS.items())
         },
     output:
-        "results/transport/coefficients.csv",
+        table="results/transport/coefficients.csv",
+        stamp=stamp_of("results/transport/coefficients.csv"),
     params:
         sets={f"set{i}": s for i, s in enumerate(TRANSPORT_SETS.values())},
         dem_sets={f"dem{i}": s for i, s in enumerate(DEM_SETS.values())},

@@ -8,7 +8,7 @@ from hcs_pipeline.analysis.attribution import attribution_times
 from hcs_pipeline.analysis.beyond import beyond_boltzmann, beyond_limits, timestep_series
 from hcs_pipeline.config.settings import case_input, setup_of
 from hcs_pipeline.engine.job import start
-from hcs_pipeline.rundata.tables import case_dsmc, case_ensemble
+from hcs_pipeline.rundata.tables import case_dsmc, case_ensemble, write_table
 
 start(snakemake.log[0])
 inp = snakemake.input
@@ -26,6 +26,6 @@ for name, settings in snakemake.params.settings.items():
         )
     )
 beyond = pd.concat(tables, ignore_index=True)
-beyond.to_csv(snakemake.output.beyond, index=False)
-beyond_limits(beyond, snakemake.params.settings).to_csv(snakemake.output.limits, index=False)
-timestep_series(beyond, snakemake.params.settings).to_csv(snakemake.output.timestep, index=False)
+write_table(beyond, snakemake.output.beyond, inp)
+write_table(beyond_limits(beyond, snakemake.params.settings), snakemake.output.limits, inp)
+write_table(timestep_series(beyond, snakemake.params.settings), snakemake.output.timestep, inp)

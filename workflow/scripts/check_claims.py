@@ -6,14 +6,14 @@ import pandas as pd
 from hcs_pipeline.analysis.claims import evaluate_claims
 from hcs_pipeline.config.settings import case_input, setup_of
 from hcs_pipeline.engine.job import start
-from hcs_pipeline.rundata.tables import case_dsmc
+from hcs_pipeline.rundata.tables import case_dsmc, read_table, write_table
 
 start(snakemake.log[0])
 inp = snakemake.input
 cases = []
 for name, settings in snakemake.params.cases.items():  # the viscoelastic cases
     setup = setup_of(settings)
-    theory, dsmc = pd.read_csv(case_input(inp, "theory", name)), case_dsmc(case_input(inp, "dsmc", name), settings)
+    theory, dsmc = read_table(case_input(inp, "theory", name)), case_dsmc(case_input(inp, "dsmc", name), settings)
     s = theory["t_over_tauc0"]
     on_grid = pd.DataFrame(
         {
@@ -25,5 +25,5 @@ for name, settings in snakemake.params.cases.items():  # the viscoelastic cases
         {"name": setup.name, "delta": setup.delta, "dimension": setup.dimension, "theory": theory, "dsmc": on_grid}
     )
 params = snakemake.params
-table = evaluate_claims(cases, pd.read_csv(inp.restitution), params.binary_delta, params.thermal_speed)
-table.to_csv(snakemake.output[0], index=False)
+table = evaluate_claims(cases, read_table(inp.restitution), params.binary_delta, params.thermal_speed)
+write_table(table, snakemake.output.table, inp)

@@ -1,14 +1,13 @@
 """Rule compare_engines: every cross-checked case's runs in LAMMPS against its runs in LIGGGHTS, seed by seed
-(hcs_pipeline.analysis.engine_check), with each engine's cost; the timeseries' stamps checked first."""
-
-import json
-from pathlib import Path
+(hcs_pipeline.analysis.engine_check), with each engine's cost; the timeseries' stamps and the runs' seals
+checked first."""
 
 import pandas as pd
 
 from hcs_pipeline.analysis.engine_check import costs, paired, summary
 from hcs_pipeline.engine.job import start
-from hcs_pipeline.rundata.tables import case_timeseries
+from hcs_pipeline.rundata.provenance import verify_run
+from hcs_pipeline.rundata.tables import case_origin, case_timeseries, write_table
 
 start(snakemake.log[0])
 inp = snakemake.input
@@ -22,7 +21,10 @@ for name, by_engine in snakemake.params.settings.items():
             case_timeseries(inp[f"timeseries_{engine}/{name}/{seed}"], settings, settings["case"], seed)[0]
             for seed in case["seeds"]
         ]
-        stats[engine] = [json.loads(Path(inp[f"stats_{engine}/{name}/{seed}"]).read_text()) for seed in case["seeds"]]
+        stats[engine] = [
+            verify_run(inp[f"stats_{engine}/{name}/{seed}"], case_origin(settings, settings["case"], seed))
+            for seed in case["seeds"]
+        ]
         jobs[engine] = [
             float(pd.read_csv(inp[f"job_{engine}/{name}/{seed}"], sep="\t")["s"].iloc[0]) for seed in case["seeds"]
         ]
@@ -30,9 +32,6 @@ for name, by_engine in snakemake.params.settings.items():
     cost = costs(stats["lammps"], stats["liggghts"], jobs["lammps"], jobs["liggghts"])
     summaries.append(summary(runs["lammps"], runs["liggghts"], windows).assign(case=name, **cost))
 first = ["case"]
-pd.concat(series)[lambda df: first + [c for c in df.columns if c not in first]].to_csv(
-    snakemake.output.paired, index=False
-)
-pd.concat(summaries)[lambda df: first + [c for c in df.columns if c not in first]].to_csv(
-    snakemake.output.summary, index=False
-)
+for frames, output in ((series, snakemake.output.paired), (summaries, snakemake.output.summary)):
+    table = pd.concat(frames)
+    write_table(table[first + [c for c in table.columns if c not in first]], output, inp)

@@ -9,7 +9,7 @@ from hcs_pipeline.config.settings import setup_of, steps_per_collision
 from hcs_pipeline.engine.job import start
 from hcs_pipeline.report.plots import plot_extrapolation
 from hcs_pipeline.rundata.homogeneity import homogeneous_until
-from hcs_pipeline.rundata.tables import case_dsmc, case_timeseries
+from hcs_pipeline.rundata.tables import case_dsmc, case_timeseries, write_table
 
 start(snakemake.log[0])
 settings = snakemake.params.settings  # {member: case_settings}, the base first
@@ -27,5 +27,5 @@ times = attribution_times(t_max)  # the attribution splits (iv) at the same time
 until = min(homogeneous_until(ensemble(runs[m]), setups[m].dimension) for m in settings)
 boltzmann = case_dsmc(snakemake.input.dsmc, next(iter(settings.values())))  # the base's
 table = extrapolate(snakemake.wildcards.family, members, axes, runs, times, boltzmann, until, timestep)
-table.to_csv(snakemake.output.table, index=False)
+write_table(table, snakemake.output.table, snakemake.input)
 plot_extrapolation(table, member_table(members, values, runs, times), list(axes), snakemake.output.plot)

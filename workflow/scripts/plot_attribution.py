@@ -1,11 +1,9 @@
 """Rule plot_attribution: DEM, DSMC and every theory variant of one case (T/T0 as a ratio to DSMC)."""
 
-import pandas as pd
-
 from hcs_pipeline.config.settings import setup_of
 from hcs_pipeline.engine.job import start
 from hcs_pipeline.report.plots import plot_attribution
-from hcs_pipeline.rundata.tables import case_dsmc, case_ensemble
+from hcs_pipeline.rundata.tables import case_dsmc, case_ensemble, read_table
 
 start(snakemake.log[0])
 setup = setup_of(snakemake.params.settings)
@@ -13,7 +11,7 @@ inp = snakemake.input
 settings = snakemake.params.settings
 plot_attribution(
     case_ensemble(inp.ensemble, settings, settings["case"]),
-    pd.read_csv(inp.theory),
+    read_table(inp.theory),
     case_dsmc(inp.dsmc_exact, settings),
     case_dsmc(inp.dsmc_series, settings),
     f"{setup.name}: delta = {setup.delta:.3g}",

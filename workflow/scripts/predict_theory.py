@@ -4,7 +4,7 @@ from hcs_pipeline.analysis.compare import predict
 from hcs_pipeline.config.settings import setup_of
 from hcs_pipeline.engine.job import start
 from hcs_pipeline.engine.restitution_sweep import realised_epsilon
-from hcs_pipeline.rundata.tables import case_ensemble
+from hcs_pipeline.rundata.tables import case_ensemble, write_table
 from theory.hcs import constant_restitution_variants
 
 start(snakemake.log[0])
@@ -18,4 +18,4 @@ if setup.restitution.constant:  # the control gas, at the epsilon its contact re
     )
 else:
     theory = predict(setup.delta, grid, a2_0, setup.dimension)
-theory.to_csv(snakemake.output[0], index=False)
+write_table(theory, snakemake.output.table, snakemake.input)

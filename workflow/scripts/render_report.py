@@ -6,12 +6,10 @@ line here."""
 
 from pathlib import Path
 
-import pandas as pd
-
 from hcs_pipeline.config.settings import case_input
 from hcs_pipeline.engine.job import start
 from hcs_pipeline.report import builder as b
-from hcs_pipeline.rundata.tables import case_ensemble, case_origin
+from hcs_pipeline.rundata.tables import case_ensemble, case_origin, read_table
 
 start(snakemake.log[0])
 config = snakemake.params.config
@@ -42,36 +40,33 @@ sections = {
         Path(case_input(inp, "log", run)).read_text(errors="replace") for _, _, run in runs
     ),
     "warnings": [*params.warnings, *b.homogeneity_warnings(cases)],
-    "summary": b.summary_table(pd.read_csv(inp.summary)),
+    "summary": b.summary_table(read_table(inp.summary)),
     "summary_figure": b.embedded_figure(inp.summary_figure),
     "case_figures": b.case_figures_section(figures),
-    "why": b.why_section(pd.read_csv(inp.attribution), dict(zip(names, cases["delta"], strict=True))),
-    "beyond": b.beyond_section(
-        pd.read_csv(inp.beyond), pd.read_csv(inp.beyond_limits), pd.read_csv(inp.beyond_timestep)
-    ),
+    "why": b.why_section(read_table(inp.attribution), dict(zip(names, cases["delta"], strict=True))),
+    "beyond": b.beyond_section(read_table(inp.beyond), read_table(inp.beyond_limits), read_table(inp.beyond_timestep)),
     "fluctuations": b.fluctuations_section(
-        {name: pd.read_csv(case_input(inp, "fluctuations", name)) for name in names},
+        {name: read_table(case_input(inp, "fluctuations", name)) for name in names},
         {name: case_input(inp, "fluctuation_figure", name) for name in names},
-        pd.read_csv(inp.beyond),
+        read_table(inp.beyond),
     ),
     "control": b.control_section(
-        pd.read_csv(inp.comparison),
-        {name: pd.read_csv(case_input(inp, "control_sweep", name)) for name in params.controls},
+        read_table(inp.comparison),
+        {name: read_table(case_input(inp, "control_sweep", name)) for name in params.controls},
     ),
     "extrapolation": b.extrapolation_section(
-        pd.read_csv(inp.extrapolation),
-        {name: case_input(inp, "extrapolation_figure", name) for name in params.families},
+        read_table(inp.extrapolation), {name: case_input(inp, "extrapolation_figure", name) for name in params.families}
     ),
-    "claims": b.table(pd.read_csv(inp.claims), 3),
+    "claims": b.table(read_table(inp.claims), 3),
     "contact_energy": b.contact_energy_section(b.contact_energy_table(config, ensembles)),
-    "transport": b.transport_section(pd.read_csv(inp.transport[0]), inp.transport[1]) if inp.transport else None,
+    "transport": b.transport_section(read_table(inp.transport[0]), inp.transport[1]) if inp.transport else None,
     "instability": (
-        b.instability_section(pd.read_csv(inp.instability[1]), inp.instability[2]) if inp.instability else None
+        b.instability_section(read_table(inp.instability[1]), inp.instability[2]) if inp.instability else None
     ),
-    "engines": (b.engines_section(pd.read_csv(inp.engines[1]), pd.read_csv(inp.engines[2])) if inp.engines else None),
-    "verdict": b.verdict_section(config["comparison"], pd.read_csv(inp.comparison)),
+    "engines": (b.engines_section(read_table(inp.engines[1]), read_table(inp.engines[2])) if inp.engines else None),
+    "verdict": b.verdict_section(config["comparison"], read_table(inp.comparison)),
     "cases": b.cases_section(cases),
-    "contact": b.contact_section(pd.read_csv(inp.restitution), inp.restitution_png, pd.read_csv(inp.timestep)),
+    "contact": b.contact_section(read_table(inp.restitution), inp.restitution_png, read_table(inp.timestep)),
     "coefficients": b.coefficients_section(),
     "provenance": b.provenance_section(run_table, config["adaptive_time_step"]),
     "config_yaml": b.config_section(config),

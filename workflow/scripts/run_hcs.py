@@ -6,6 +6,7 @@ from pathlib import Path
 
 from hcs_pipeline.config.settings import setup_of
 from hcs_pipeline.engine.hcs_run import run_hcs
+from hcs_pipeline.engine.initial_state import read_summary
 from hcs_pipeline.engine.job import start
 from hcs_pipeline.rundata.provenance import seal_run
 from hcs_pipeline.rundata.tables import case_origin
@@ -14,7 +15,7 @@ start(snakemake.log[0])
 settings = snakemake.params.settings
 seed = int(snakemake.wildcards.seed)
 setup = setup_of(settings)
-initial = json.loads(Path(snakemake.input.initial).read_text())
+initial = read_summary(snakemake.input.initial, seed)
 stats = run_hcs(
     snakemake.input.deck[0],
     setup,

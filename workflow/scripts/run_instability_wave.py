@@ -3,9 +3,11 @@
 from hcs_pipeline.config.wave_box import instability_wave
 from hcs_pipeline.engine.job import start
 from hcs_pipeline.engine.shear_wave_run import run_wave
+from hcs_pipeline.rundata.provenance import stamp_made
 
 start(snakemake.log[0])
 wc = snakemake.wildcards
 run_wave(
-    snakemake.input.deck[0], instability_wave(snakemake.params.settings, wc.box), int(wc.seed), snakemake.output[0]
+    snakemake.input.deck[0], instability_wave(snakemake.params.settings, wc.box), int(wc.seed), snakemake.output.table
 )
+stamp_made(snakemake.output.table, snakemake.input)

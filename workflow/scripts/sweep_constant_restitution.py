@@ -7,9 +7,10 @@ from pathlib import Path
 from hcs_pipeline.engine.engines import engine_named
 from hcs_pipeline.engine.job import start
 from hcs_pipeline.engine.restitution_sweep import constant_restitution_sweep
+from hcs_pipeline.rundata.tables import write_table
 
 start(snakemake.log[0])
-output = Path(snakemake.output[0])
+output = Path(snakemake.output.table)
 with tempfile.TemporaryDirectory(prefix="sweep_", dir=output.parent) as scratch:
     df = constant_restitution_sweep(
         snakemake.input.deck[0],
@@ -20,4 +21,4 @@ with tempfile.TemporaryDirectory(prefix="sweep_", dir=output.parent) as scratch:
         float(snakemake.params.ndt),
         engine_named(snakemake.params.engine),
     )
-df.to_csv(output, index=False)
+write_table(df, output, snakemake.input)

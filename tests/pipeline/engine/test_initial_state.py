@@ -130,9 +130,30 @@ def test_initial_json_is_checked_against_the_data_file_it_describes(tmp_path, di
     make_initial_state(setup, 7, data, summary_path)
     summary = json.loads(summary_path.read_text())
     check_initial_state(data, summary, dim)  # the pair as made passes
-    with pytest.raises(InitialStateError, match=r"initial.json: sum_v2 = .* initial.data gives .* delete both"):
+    with pytest.raises(InitialStateError, match=r"initial.json: sum_v2 = .* initial.data gives .* next run makes"):
         check_initial_state(data, {**summary, "sum_v2": 1.1 * summary["sum_v2"]}, dim)
+    assert not summary_path.exists()  # make_initial_state runs again
     lines = data.read_text().splitlines()
     data.write_text("\n".join(lines[: len(lines) - 5]) + "\n")  # cut short
     with pytest.raises(InitialStateError, match="initial.data: (.*expected 300 of each|not a whole data file)"):
         check_initial_state(data, summary, dim)
+
+
+@pytest.mark.fault("run data")
+def test_the_summary_of_another_seed_is_refused_and_removed_so_the_seed_is_made_again(tmp_path):
+    # the tester's case: two seeds' folders swapped failed the same way on every rerun
+    from hcs_pipeline.config.settings import case_setup
+    from hcs_pipeline.engine.initial_state import InitialStateError, make_initial_state, read_summary
+
+    from factories import valid_config
+
+    config = valid_config()
+    setup = case_setup(config, config["cases"][0])
+    data, summary_path = tmp_path / "initial.data", tmp_path / "initial.json"
+    make_initial_state(setup, 3, data, summary_path)
+    assert read_summary(summary_path, 3)["seed"] == 3
+    with pytest.raises(InitialStateError, match="seed 3, expected 2; initial.json moved to initial.json.refused"):
+        read_summary(summary_path, 2)
+    assert not summary_path.exists() and (tmp_path / "initial.json.refused").exists()
+    with pytest.raises(InitialStateError, match="not readable"):
+        read_summary(summary_path, 2)

@@ -9,6 +9,7 @@ import pytest
 
 from hcs_pipeline.config.wave_box import shear_wave
 from hcs_pipeline.engine.shear_wave_run import _initial_state, read_runs, read_wave, run_wave
+from hcs_pipeline.rundata.tables import write_table
 from hcs_pipeline.transport.shear_wave_fit import decay_fit
 from hcs_pipeline.transport.study import dem_rows
 from theory.coefficients import C1
@@ -187,9 +188,10 @@ def test_a_seeds_table_copied_to_another_seed_is_refused(tmp_path):
     wave = shear_wave({**SETTINGS, "dem": {**SETTINGS["dem"], "t_max": 8.0}}, "g", 0.1, 0.5, 0.3)
     runs = _decaying_runs(wave, 1.0, 2, 0.0, np.random.default_rng(5))
     for seed, run in zip((1, 2), runs, strict=True):
-        run.assign(seed=seed).to_csv(tmp_path / f"seed{seed}.csv", index=False)
+        write_table(run.assign(seed=seed), tmp_path / f"seed{seed}.csv", [])
     assert len(read_runs([tmp_path / "seed1.csv", tmp_path / "seed2.csv"], [1, 2])) == 2
-    (tmp_path / "seed2.csv").write_text((tmp_path / "seed1.csv").read_text())
+    for name in ("seed2.csv", "seed2.csv.origin.json"):  # the table with its stamp
+        (tmp_path / name).write_text((tmp_path / name.replace("seed2", "seed1")).read_text())
     with pytest.raises(ValueError, match="seed2.csv: holds the run of seed \\[1\\], expected 2"):
         read_runs([tmp_path / "seed1.csv", tmp_path / "seed2.csv"], [1, 2])
 

@@ -1,10 +1,13 @@
 """Run data that proves where it came from (hcs_pipeline.provenance): a run's seal in run.json, the stamps
 of later files, and what each refuses: a changed value, a file or a record copied from another case or seed,
-an edited run.json, and two seeds with identical runs; and the version of a rule's code."""
+an edited run.json, and two seeds with identical runs; a study's table edited or made from another study's
+files; and the version of a rule's code."""
 
 import json
 import shutil
+from pathlib import Path
 
+import pandas as pd
 import pytest
 
 from hcs_pipeline.config.settings import case_settings
@@ -15,10 +18,11 @@ from hcs_pipeline.rundata.provenance import (
     refuse_identical,
     seal_run,
     stamp,
+    stamp_path,
     verify,
     verify_run,
 )
-from hcs_pipeline.rundata.tables import case_origin
+from hcs_pipeline.rundata.tables import case_origin, read_table, write_table
 
 from factories import valid_config
 
@@ -90,8 +94,13 @@ def test_a_stamped_file_passes_and_refuses_a_change_a_copy_and_a_missing_stamp(t
     path.write_text("t,T\n0,1\n")
     stamp(path, case_origin(config, first))
     assert verify(path, case_origin(config, first))
-    with pytest.raises(ProvenanceError, match="case"):
+    refused = "case.*ensemble.csv moved to ensemble.csv.refused, so that the next run makes ensemble.csv again"
+    with pytest.raises(ProvenanceError, match=refused):
         verify(path, case_origin(config, second))
+    # set aside with its stamp gone: the rule that writes it runs again
+    assert not path.exists() and not stamp_path(path).exists() and (tmp_path / "ensemble.csv.refused").exists()
+    path.write_text("t,T\n0,1\n")
+    stamp(path, case_origin(config, first))
     path.write_text("t,T\n0,1.001\n")
     with pytest.raises(ProvenanceError, match="SHA-256"):
         verify(path, case_origin(config, first))
@@ -167,3 +176,46 @@ def test_the_code_version_follows_relative_imports_through_nested_packages(tmp_p
         assert code_version(script, tmp_path) != version, name
         (tmp_path / name).write_text(files[name])
     assert code_version(script, tmp_path) == version
+
+
+@pytest.mark.fault("run data")
+def test_a_studys_table_is_refused_when_edited_or_made_from_another_studys_files(tmp_path, monkeypatch):
+    # the tester's case: an edited number in comparison.csv was re-rendered into the report as it was
+    monkeypatch.chdir(tmp_path)
+    for study, value in (("a", "1"), ("b", "2")):
+        Path(study, "results").mkdir(parents=True)
+        Path(study, "results/ensemble.csv").write_text(f"t,T\n0,{value}\n")
+    monkeypatch.chdir(tmp_path / "a")
+    write_table(pd.DataFrame({"case": ["x"], "deviation": [0.016]}), "results/comparison.csv", ["results/ensemble.csv"])
+    assert read_table("results/comparison.csv")["deviation"].iloc[0] == 0.016
+    edited = Path("results/comparison.csv").read_text().replace("0.016", "0.138")
+    Path("results/comparison.csv").write_text(edited)
+    with pytest.raises(ProvenanceError, match="comparison.csv: its SHA-256 .* the next run makes comparison.csv"):
+        read_table("results/comparison.csv")
+    # set aside, so that its rule runs again on the next run
+    assert not Path("results/comparison.csv").exists() and not stamp_path("results/comparison.csv").exists()
+    assert Path("results/comparison.csv.refused").read_text() == edited
+    write_table(pd.DataFrame({"case": ["x"], "deviation": [0.016]}), "results/comparison.csv", ["results/ensemble.csv"])
+    stamp_path("results/comparison.csv").unlink()
+    with pytest.raises(ProvenanceError, match="stamp comparison.csv.origin.json is missing"):
+        read_table("results/comparison.csv")
+    # study b's table, copied with its stamp, was made from b's ensemble, not from this one
+    monkeypatch.chdir(tmp_path / "b")
+    write_table(pd.DataFrame({"case": ["x"], "deviation": [0.5]}), "results/comparison.csv", ["results/ensemble.csv"])
+    for name in ("comparison.csv", "comparison.csv.origin.json"):
+        shutil.copy(Path("results", name), tmp_path / "a/results" / name)
+    monkeypatch.chdir(tmp_path / "a")
+    with pytest.raises(ProvenanceError, match="made from results/ensemble.csv, whose SHA-256 is now"):
+        read_table("results/comparison.csv")
+
+
+@pytest.mark.fault("run data")
+def test_a_refused_file_reached_through_a_link_keeps_the_linked_folders_stamp(tmp_path):
+    real, link = tmp_path / "seed1", tmp_path / "seed2"
+    real.mkdir()
+    (real / "timeseries.csv").write_text("t\n0\n")
+    stamp(real / "timeseries.csv", {"case": "a", "seed": 1, "settings": "s"})
+    link.symlink_to(real)
+    with pytest.raises(ProvenanceError, match="symbolic link"):
+        verify(link / "timeseries.csv", {"case": "a", "seed": 2, "settings": "s"})
+    assert stamp_path(real / "timeseries.csv").exists()

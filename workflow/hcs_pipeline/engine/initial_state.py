@@ -15,6 +15,7 @@ from ..config.box import MIN_CELLS, box_length, check_packing_fraction
 from ..config.settings import CaseSetup
 from ..rundata.homogeneity import mode_sums
 from ..rundata.moments import SUM_COLUMNS
+from ..rundata.provenance import set_aside
 from .liggghts_contact import liggghts_density
 
 __all__ = [
@@ -179,6 +180,25 @@ class InitialStateError(ValueError):
     """initial.data and initial.json that do not describe one state; the message names the file."""
 
 
+def _refuse(summary_path, reason):
+    """Refuse a seed's initial state: set its initial.json aside (an output of make_initial_state, which then
+    writes both files again from the seed, byte for byte) and say so."""
+    raise InitialStateError(f"{summary_path}: {reason}; {set_aside([summary_path], 'the initial state')}")
+
+
+def read_summary(path, seed):
+    """initial.json of ``seed``'s initial state; one of another seed (a copied or swapped seed folder) or an
+    unreadable one is refused and set aside, so that the next run makes the seed's own again."""
+    try:
+        summary = json.loads(Path(path).read_text())
+    except (OSError, ValueError) as err:
+        _refuse(path, f"not readable as make_initial_state's summary ({err})")
+    if not isinstance(summary, dict) or summary.get("seed") != seed:
+        found = summary.get("seed") if isinstance(summary, dict) else None
+        _refuse(path, f"it is the initial state of seed {found!r}, expected {seed}")
+    return summary
+
+
 def read_data_file(path, dim):
     """Positions (N, dim), velocities (N, dim) and the box's edges of a data file :func:`write_data_file`
     wrote; a file cut short or otherwise not of that form is refused naming it."""
@@ -199,16 +219,19 @@ def read_data_file(path, dim):
 def check_initial_state(data_path, summary, dim):
     """initial.json's ``summary`` (the sums every run is normalised by) recomputed from the data file at
     ``data_path``, each to 1e-9; refuses a pair that does not describe one state (an edited summary, a
-    foreign or cut data file), saying how to remake them."""
-    positions, velocities, edges = read_data_file(data_path, dim)
+    foreign or cut data file), setting the summary aside so that the next run makes both again."""
+    try:
+        positions, velocities, edges = read_data_file(data_path, dim)
+    except InitialStateError as err:
+        _refuse(Path(data_path).with_suffix(".json"), str(err))
     found = state_sums(positions, velocities, edges[0] if len(set(edges)) == 1 else edges)
     for key, value in found.items():
         given = summary.get(key)
         if given is None or not abs(given - value) <= 1e-9 * max(abs(value), abs(given), 1e-300) + 1e-12 * abs(
             found["sum_v2"]
         ):
-            raise InitialStateError(
-                f"{Path(data_path).with_suffix('.json')}: {key} = {given!r}, but {Path(data_path).name} gives "
-                f"{value!r}: the two files do not describe one state; delete both (make_initial_state writes "
-                "them again from the seed, byte for byte)"
+            _refuse(
+                Path(data_path).with_suffix(".json"),
+                f"{key} = {given!r}, but {Path(data_path).name} gives {value!r}: the two files do not describe "
+                "one state",
             )

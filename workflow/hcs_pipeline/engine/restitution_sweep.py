@@ -10,6 +10,7 @@ from theory import Material, collision_duration_exact, epsilon_exact, epsilon_se
 
 from ..config.contact import time_step
 from ..config.restitution import Restitution
+from ..rundata.tables import read_table
 from .engines import LIGGGHTS, EngineError
 from .liggghts_contact import contact_variables, liggghts_density
 from .process import loop_timing, run_engine
@@ -140,8 +141,8 @@ def constant_restitution_sweep(script, material, epsilon, speeds, workdir, steps
 
 def realised_epsilon(sweep):
     """The restitution coefficient the control contact realises: the mean of its sweep (a table, or the path of
-    one), in whichever engine it ran."""
-    sweep = sweep if isinstance(sweep, pd.DataFrame) else pd.read_csv(sweep)
+    one, read verified), in whichever engine it ran."""
+    sweep = sweep if isinstance(sweep, pd.DataFrame) else read_table(sweep)
     (column,) = [c for c in sweep.columns if c.startswith("eps_") and c != "eps_requested"]
     return float(sweep[column].mean())
 

@@ -31,6 +31,7 @@ import pandas as pd
 from theory.sonine import velocities
 
 from ..config.wave_box import ShearWave
+from ..rundata.tables import read_table
 from .initial_state import insert_spheres, write_data_file
 from .liggghts_contact import contact_variables, liggghts_density
 from .process import run_engine
@@ -110,10 +111,11 @@ def run_wave(script, wave: ShearWave, seed, output):
 
 
 def read_runs(paths, seeds):
-    """The seeds' tables (:func:`run_wave`) at ``paths``, each checked to hold the seed its path names."""
+    """The seeds' tables (:func:`run_wave`) at ``paths``, each checked against its stamp and to hold the seed
+    its path names."""
     runs = []
     for path, seed in zip(paths, seeds, strict=True):
-        table = pd.read_csv(path)
+        table = read_table(path)
         if set(table["seed"]) != {seed}:
             raise ValueError(f"{path}: holds the run of seed {sorted(set(table['seed']))}, expected {seed}")
         runs.append(table)

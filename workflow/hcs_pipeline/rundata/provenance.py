@@ -7,6 +7,14 @@ stamp beside it, ``<file>.origin.json``, with its origin and its SHA-256.  A rul
 reads a file: a changed value, a file copied from another case or seed, or a seed folder linked to another
 seed's is refused with the file named (:class:`ProvenanceError`).
 
+A study's table (comparison.csv, beyond.csv, ...) is made from other files rather than from one case's
+settings: its stamp's origin is the SHA-256 of every file it was made from (:func:`sources_origin`), so an
+edited table, or one copied from another study, is refused where it is read (:func:`verify_made`).
+
+Every stamp is a declared output of the rule that writes its file.  A refused file is moved aside (to
+``<file>.refused``) with its stamp, so the next run of the workflow makes it again: the damage heals instead
+of failing the same way.
+
 A rule's own code is named by :func:`code_version`, so that Snakemake reruns it when the modules its
 script imports change (its code trigger sees the script alone).
 """
@@ -25,7 +33,11 @@ __all__ = [
     "verify_run",
     "stamp",
     "verify",
+    "sources_origin",
+    "stamp_made",
+    "verify_made",
     "stamp_path",
+    "set_aside",
     "refuse_identical",
     "RUN_FILES",
     "code_version",
@@ -73,30 +85,55 @@ def seal_run(stats, folder, run_origin):
     return {**sealed, "content_sha256": _content_hash(sealed)}
 
 
-def _differs(path, what, found, expected):
-    raise ProvenanceError(f"{path}: {what} is {found!r}, expected {expected!r} (changed, or copied from elsewhere)")
+def _through_a_link(path):
+    """Whether ``path`` or a folder on its way is a symbolic link (then removing it would damage the
+    linked folder's files)."""
+    return any(part.is_symlink() for part in (path, *path.parents) if part != Path("."))
 
 
-def _check_origin(path, found, expected):
-    for key in ("case", "seed", "settings"):
-        if found.get(key) != expected[key]:
-            _differs(path, f"its origin's {key}", found.get(key), expected[key])
+def set_aside(paths, remade):
+    """Move the refused files ``paths`` to ``<file>.refused`` (kept to look at) and remove their stamps, unless
+    reached through a link; the healing clause of a refusal's message: the next run that needs them makes
+    ``remade`` again (Snakemake remakes a missing file only for a job that has to run: the refusing job's
+    outputs are gone, so the next run that asks for them does)."""
+    paths = [Path(p) for p in paths]
+    if any(_through_a_link(p) for p in paths):
+        return "it is reached through a symbolic link: replace the link by the folder's own files"
+    for p in paths:
+        if p.exists():
+            p.replace(f"{p}.refused")
+        stamp_path(p).unlink(missing_ok=True)
+    names = " and ".join(p.name for p in paths)
+    aside = " and ".join(f"{p.name}.refused" for p in paths)
+    return f"{names} moved to {aside}, so that the next run makes {remade} again"
 
 
 def verify_run(run_json, run_origin):
-    """The run.json content, after checking its own hash, its origin and the hashes of the files it seals."""
+    """The run.json content, after checking its own hash, its origin and the hashes of the files it seals.
+    A refused run's run.json is removed, so the next run runs it again; a run of another seed or case,
+    its initial.json as well, so that its initial state is made again too."""
     path = Path(run_json)
+
+    def refuse(reason, also=()):
+        raise ProvenanceError(f"{path}: {reason}; {set_aside([path, *also], 'the run')}")
+
     try:
         record = json.loads(path.read_text())
     except (OSError, ValueError) as err:
-        raise ProvenanceError(f"{path}: not readable as a run's record ({err})") from None
-    if record.get("content_sha256") != _content_hash(record):
-        raise ProvenanceError(f"{path}: its content does not match its own hash (edited after the run)")
-    _check_origin(path, record.get("origin", {}), run_origin)
+        refuse(f"not readable as a run's record ({err})")
+    if not isinstance(record, dict) or record.get("content_sha256") != _content_hash(record):
+        refuse("its content does not match its own hash (edited after the run)")
+    for key in ("case", "seed", "settings"):
+        found = record.get("origin", {}).get(key)
+        if found != run_origin[key]:
+            refuse(
+                f"its origin's {key} is {found!r}, expected {run_origin[key]!r} (another seed's or case's run)",
+                also=[path.parent / "initial.json"],
+            )
     for name in RUN_FILES:
-        found = sha256(path.parent / name)
+        found = sha256(path.parent / name) if (path.parent / name).is_file() else "missing"
         if found != record["sha256"].get(name):
-            _differs(path.parent / name, "its SHA-256", found, record["sha256"].get(name))
+            refuse(f"{name}'s SHA-256 is {found!r}, expected {record['sha256'].get(name)!r} (changed after the run)")
     return record
 
 
@@ -119,18 +156,73 @@ def stamp(path, file_origin):
     stamp_path(path).write_text(json.dumps({"origin": file_origin, "sha256": sha256(path)}, indent=2))
 
 
-def verify(path, file_origin):
-    """Check ``path`` against its stamp: the same origin, the same content; returns its SHA-256."""
-    path = Path(path)
+def sources_origin(paths):
+    """The origin of a table made from the files ``paths`` (their SHA-256 by path; folders are skipped)."""
+    return {"made_from": {str(p): sha256(p) for p in sorted({str(p) for p in paths}) if Path(p).is_file()}}
+
+
+def stamp_made(path, sources):
+    """Stamp ``path``, a table made from the files ``sources`` (a rule's input), for :func:`verify_made`."""
+    stamp(path, sources_origin(sources))
+
+
+def _refuse(path, reason):
+    """Refuse ``path``: set it aside (:func:`set_aside`), so that the next run makes it again, and raise."""
+    raise ProvenanceError(f"{path}: {reason}; {set_aside([path], Path(path).name)}")
+
+
+def _stamp_record(path):
     try:
         record = json.loads(stamp_path(path).read_text())
     except (OSError, ValueError) as err:
-        raise ProvenanceError(f"{path}: its stamp {stamp_path(path).name} is missing or unreadable ({err})") from None
-    _check_origin(path, record.get("origin", {}), file_origin)
+        _refuse(path, f"its stamp {stamp_path(path).name} is missing or unreadable ({err})")
+    if not isinstance(record, dict) or not isinstance(record.get("origin"), dict):
+        _refuse(path, f"its stamp {stamp_path(path).name} is not a stamp")
+    return record
+
+
+def _check_content(path, record):
     found = sha256(path)
     if found != record.get("sha256"):
-        _differs(path, "its SHA-256", found, record.get("sha256"))
+        _refuse(
+            path, f"its SHA-256 is {found!r}, expected {record.get('sha256')!r} (changed, or copied from elsewhere)"
+        )
     return found
+
+
+def verify(path, file_origin):
+    """Check ``path`` against its stamp: the same origin, the same content; returns its SHA-256."""
+    path = Path(path)
+    record = _stamp_record(path)
+    for key in ("case", "seed", "settings"):
+        if record["origin"].get(key) != file_origin[key]:
+            reason = f"its origin's {key} is {record['origin'].get(key)!r}, expected {file_origin[key]!r}"
+            if file_origin["seed"] is None:
+                _refuse(path, f"{reason} (copied from elsewhere)")
+            # a run's file from another run: its folder is another seed's or case's, so the run is made again
+            run_files = [path.parent / name for name in ("run.json", "initial.json") if (path.parent / name).exists()]
+            raise ProvenanceError(f"{path}: {reason} (another run's); {set_aside([path, *run_files], 'the run')}")
+    return _check_content(path, record)
+
+
+def verify_made(path):
+    """Check a study's table against its stamp: the same content, and every file it was made from still the
+    one it was made from (a table copied from another study was made from that study's files); returns its
+    SHA-256."""
+    path = Path(path)
+    record = _stamp_record(path)
+    sources = record["origin"].get("made_from")
+    if not isinstance(sources, dict):
+        _refuse(path, f"its stamp {stamp_path(path).name} does not say what the table was made from")
+    for source, digest in sources.items():
+        found = sha256(source) if Path(source).is_file() else "missing"
+        if found != digest:
+            _refuse(
+                path,
+                f"it was made from {source}, whose SHA-256 is now {found!r}, not {digest!r} "
+                "(the table is not this study's, or not of its current inputs)",
+            )
+    return _check_content(path, record)
 
 
 def _module_name(path, root):

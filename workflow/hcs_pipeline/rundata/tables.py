@@ -1,5 +1,7 @@
-"""The tables a rule made (timeseries.csv, ensemble.csv), read back verified: their stamp (provenance) and
-their content (columns, rows, finite values, the time axis)."""
+"""The tables a rule made, written stamped and read back verified: a run's or a case's (timeseries.csv,
+ensemble.csv, the DSMC references) against its stamp's origin and its content (columns, rows, finite
+values, the time axis); a study's (comparison.csv, beyond.csv, ...) against the files it was made from
+(:func:`write_table`, :func:`read_table`)."""
 
 import numpy as np
 import pandas as pd
@@ -9,7 +11,7 @@ from theory.fourier_shells import SHELLS, modes
 from ..config.settings import case_settings, case_setup
 from .columns import DIAGNOSTIC_COLUMNS, RATIO_COLUMNS, err
 from .moments import MomentError
-from .provenance import origin, verify
+from .provenance import ProvenanceError, origin, stamp_made, verify, verify_made
 from .rebuilt_collisions import SUM_COLUMNS as COLLISION_SUMS
 
 
@@ -22,6 +24,21 @@ def case_timeseries(path, config, case, seed):
     """timeseries.csv of one run of ``case``, its stamp checked and its content verified; and its SHA-256."""
     digest = verify(path, case_origin(config, case, seed))
     return read_timeseries(path, case_setup(config, case)), digest
+
+
+def case_runs(paths, config, case):
+    """The timeseries of every seed of ``case`` (``paths``: {seed: path}) with their SHA-256s, as
+    :func:`case_timeseries`; every seed is checked before one refused run fails them all, so that one run of
+    the workflow sets aside every damaged seed."""
+    runs, refused = {}, []
+    for seed, path in paths.items():
+        try:
+            runs[seed] = case_timeseries(path, config, case, seed)
+        except ProvenanceError as err:
+            refused.append(str(err))
+    if refused:
+        raise ProvenanceError("\n".join(refused))
+    return runs
 
 
 def case_ensemble(path, config, case):
@@ -139,3 +156,15 @@ def case_dsmc(path, settings):
     value or a table copied from another case is refused with the file named (run_dsmc stamps it)."""
     verify(path, case_origin(settings, settings["case"]))
     return pd.read_csv(path)
+
+
+def write_table(frame, path, sources):
+    """Write ``frame`` to ``path`` (CSV) and stamp it with the files it was made from (a rule's input)."""
+    frame.to_csv(path, index=False)
+    stamp_made(path, sources)
+
+
+def read_table(path, **read_csv):
+    """A table :func:`write_table` wrote, after checking it against its stamp (``provenance.verify_made``)."""
+    verify_made(path)
+    return pd.read_csv(path, **read_csv)
