@@ -151,12 +151,12 @@ def test_a_cases_restitution_gives_its_contact_dsmc_laws_and_law():
     viscoelastic = case_setup(valid_config(), valid_config()["cases"][0])
     assert control.restitution == Restitution(0.9) and viscoelastic.restitution == VISCOELASTIC
     assert control.restitution.dsmc_laws == ("constant",) and viscoelastic.restitution.dsmc_laws == ("exact", "series")
-    assert control.restitution.liggghts_variables() == {
+    assert control.restitution.engine_variables() == {
         "constant_restitution": 1,
         "epsilon": 0.9,
         "tsuji_epsilon": tsuji_argument(0.9),  # LAMMPS's contact_constant.in
     }
-    assert viscoelastic.restitution.liggghts_variables() == {}
+    assert viscoelastic.restitution.engine_variables() == {}
     # the control's theory and DSMC use the epsilon its contact realises, when measured
     assert control.restitution.law(0.897) == ConstantLaw(0.897) and control.restitution.law() == ConstantLaw(0.9)
     assert isinstance(viscoelastic.restitution.law(0.897), ExactLaw)

@@ -37,9 +37,10 @@ class Restitution:
         """The theory.laws names the DSMC runs the case with."""
         return ("constant",) if self.constant else VISCOELASTIC_DSMC_LAWS
 
-    def liggghts_variables(self):
-        """The -var values that select the contact model: contact_constant.in for the control (with the
-        argument of LAMMPS's tsuji damping that gives LIGGGHTS's damping, for its contact_constant.in)."""
+    def engine_variables(self):
+        """The -var values, in either engine, that select the contact model: contact_constant.in for the
+        control (``epsilon`` for LIGGGHTS's, and the argument of LAMMPS's tsuji damping that gives LIGGGHTS's
+        damping for LAMMPS's)."""
         if not self.constant:
             return {}
         return {"constant_restitution": 1, "epsilon": self.epsilon, "tsuji_epsilon": tsuji_argument(self.epsilon)}

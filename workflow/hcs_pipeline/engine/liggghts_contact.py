@@ -24,7 +24,9 @@ class ContactParameters:
     youngs: float  # [Pa]
     poisson: float
 
-    def liggghts_variables(self):
+    def engine_variables(self):
+        """The -var values of the contact: LIGGGHTS's deck takes kn and gamman, LAMMPS's youngs, poisson and
+        gamman (as eta_n0)."""
         return {"kn": self.kn, "gamman": self.gamman, "youngs": self.youngs, "poisson": self.poisson}
 
 
@@ -39,9 +41,9 @@ def contact_variables(material: Material, dim=3, restitution=VISCOELASTIC):
     """Every -var of the contact in ``dim`` dimensions: the viscoelastic law (contact_model.in) or the
     constant-restitution control (contact_constant.in), as ``restitution`` says."""
     return {
-        **contact_parameters(material).liggghts_variables(),
+        **contact_parameters(material).engine_variables(),
         **dimension_variables(material, dim),
-        **restitution.liggghts_variables(),
+        **restitution.engine_variables(),
     }
 
 
