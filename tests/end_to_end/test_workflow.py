@@ -167,6 +167,21 @@ def test_an_edited_study_table_is_refused_by_the_report_and_made_again_by_the_ne
 
 
 @pytest.mark.fault("run data")
+def test_an_edited_figure_is_refused_by_the_report_and_drawn_again_by_the_next_run(tiny_copy):
+    work = tiny_copy
+    path = work / "results/report/summary.png"
+    edited = path.read_bytes() + b"\0"  # a PNG reader ignores bytes after its end: the figure looks the same
+    path.write_bytes(edited)
+    proc = _snakemake(work, TINY, "results/report/index.html", "--allowed-rules", "render_report")
+    assert proc.returncode != 0, proc.stdout
+    log = (work / "logs/render_report/index.log").read_text()
+    assert "summary.png: its SHA-256 is" in log and "so that the next run makes summary.png again" in log
+    proc = _snakemake(work, TINY)  # plot_summary runs again, then the report
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert path.read_bytes() != edited and (work / "results/report/index.html").is_file()
+
+
+@pytest.mark.fault("run data")
 @pytest.mark.liggghts
 def test_two_swapped_seed_folders_are_refused_and_made_again(tiny_copy):
     # the tester's case: seed folders swapped failed the same way on every rerun (the foreign initial state

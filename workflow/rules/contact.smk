@@ -60,6 +60,7 @@ rule summarize_restitution:
                      category="Contact model"),
         figure=report("results/contact/restitution.png", caption="../report/restitution.rst",
                       category="Contact model"),
+        figure_stamp=stamp_of("results/contact/restitution.png"),
         timestep=report("results/contact/timestep.csv", caption="../report/timestep.rst",
                         category="Contact model"),
         table_stamp=stamp_of("results/contact/restitution.csv"),

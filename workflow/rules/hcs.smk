@@ -154,6 +154,7 @@ rule compare_fluctuations:
         table="results/hcs/{case}/fluctuations.csv",
         stamp=stamp_of("results/hcs/{case}/fluctuations.csv"),
         figure="results/hcs/{case}/fluctuations.png",
+        figure_stamp=stamp_of("results/hcs/{case}/fluctuations.png"),
     params:
         settings=case_settings,
     conda:
@@ -215,8 +216,9 @@ rule plot_collisions:
     input:
         ensemble="results/hcs/{case}/ensemble.csv",
     output:
-        report("results/hcs/{case}/collisions.png", caption="../report/collisions.rst",
-               category="Beyond Boltzmann", subcategory="{case}"),
+        figure=report("results/hcs/{case}/collisions.png", caption="../report/collisions.rst",
+                      category="Beyond Boltzmann", subcategory="{case}"),
+        stamp=stamp_of("results/hcs/{case}/collisions.png"),
     params:
         settings=case_settings,
     conda:
@@ -270,8 +272,9 @@ rule plot_case:
         ensemble="results/hcs/{case}/ensemble.csv",
         theory="results/hcs/{case}/theory.csv",
     output:
-        report("results/hcs/{case}/evolution.png", caption="../report/evolution.rst",
-               category="Homogeneous cooling", subcategory="{case}"),
+        figure=report("results/hcs/{case}/evolution.png", caption="../report/evolution.rst",
+                      category="Homogeneous cooling", subcategory="{case}"),
+        stamp=stamp_of("results/hcs/{case}/evolution.png"),
     params:
         settings=case_settings,
         short_window=4 * config["comparison"]["early_window"],
@@ -317,8 +320,9 @@ rule plot_attribution:
         dsmc_exact="results/hcs/{case}/dsmc_exact.csv",
         dsmc_series="results/hcs/{case}/dsmc_series.csv",
     output:
-        report("results/hcs/{case}/attribution.png", caption="../report/attribution_plot.rst",
-               category="Why theory and simulation differ", subcategory="{case}"),
+        figure=report("results/hcs/{case}/attribution.png", caption="../report/attribution_plot.rst",
+                      category="Why theory and simulation differ", subcategory="{case}"),
+        stamp=stamp_of("results/hcs/{case}/attribution.png"),
     params:
         settings=case_settings,
     conda:
@@ -358,6 +362,7 @@ rule extrapolate_family:
         table="results/hcs/{family}/extrapolation.csv",
         stamp=stamp_of("results/hcs/{family}/extrapolation.csv"),
         plot="results/hcs/{family}/extrapolation.png",
+        plot_stamp=stamp_of("results/hcs/{family}/extrapolation.png"),
     params:
         settings=lambda wc: {m: settings_of_case(config, CASES[m]) for m in FAMILIES[wc.family]},
     wildcard_constraints:

@@ -67,7 +67,8 @@ rule plot_instability:
         growth="results/instability/growth.csv",
         summary="results/instability/summary.csv",
     output:
-        report("results/instability/growth.png", caption="../report/instability.rst", category="Instability"),
+        figure=report("results/instability/growth.png", caption="../report/instability.rst", category="Instability"),
+        stamp=stamp_of("results/instability/growth.png"),
     log:
         "logs/plot_instability/growth.log",
     conda:

@@ -3,7 +3,8 @@ rule plot_summary:
         attribution="results/hcs/attribution.csv",
         beyond="results/hcs/beyond.csv",
     output:
-        report("results/report/summary.png", caption="../report/summary.rst", category="Summary"),
+        figure=report("results/report/summary.png", caption="../report/summary.rst", category="Summary"),
+        stamp=stamp_of("results/report/summary.png"),
     conda:
         "../envs/pipeline.yaml"
     log:

@@ -91,7 +91,8 @@ rule plot_transport:
     input:
         "results/transport/coefficients.csv",
     output:
-        report("results/transport/transport.png", caption="../report/transport.rst", category="Transport"),
+        figure=report("results/transport/transport.png", caption="../report/transport.rst", category="Transport"),
+        stamp=stamp_of("results/transport/transport.png"),
     log:
         "logs/plot_transport/transport.log",
     conda:

@@ -5,6 +5,7 @@ from hcs_pipeline.analysis.fluctuations import fluctuation_windows, predicted_ex
 from hcs_pipeline.config.settings import setup_of
 from hcs_pipeline.engine.job import start
 from hcs_pipeline.report.plots import plot_fluctuations
+from hcs_pipeline.rundata.provenance import stamp_made
 from hcs_pipeline.rundata.tables import case_dsmc, case_runs, write_table
 
 start(snakemake.log[0])
@@ -21,3 +22,4 @@ silent = predicted_excess(setup, t, "table_I", noise=0.0)
 table = fluctuation_windows(case["name"], dem, box, predictions, case["t_max"], silent)
 write_table(table, snakemake.output.table, snakemake.input)
 plot_fluctuations(case["name"], dem, box, predictions, snakemake.output.figure)
+stamp_made(snakemake.output.figure, snakemake.input)

@@ -9,6 +9,7 @@ from hcs_pipeline.config.settings import setup_of, steps_per_collision
 from hcs_pipeline.engine.job import start
 from hcs_pipeline.report.plots import plot_extrapolation
 from hcs_pipeline.rundata.homogeneity import homogeneous_until
+from hcs_pipeline.rundata.provenance import stamp_made
 from hcs_pipeline.rundata.tables import case_dsmc, case_timeseries, write_table
 
 start(snakemake.log[0])
@@ -29,3 +30,4 @@ boltzmann = case_dsmc(snakemake.input.dsmc, next(iter(settings.values())))  # th
 table = extrapolate(snakemake.wildcards.family, members, axes, runs, times, boltzmann, until, timestep)
 write_table(table, snakemake.output.table, snakemake.input)
 plot_extrapolation(table, member_table(members, values, runs, times), list(axes), snakemake.output.plot)
+stamp_made(snakemake.output.plot, snakemake.input)

@@ -3,6 +3,7 @@
 from hcs_pipeline.config.settings import setup_of
 from hcs_pipeline.engine.job import start
 from hcs_pipeline.report.plots import plot_attribution
+from hcs_pipeline.rundata.provenance import stamp_made
 from hcs_pipeline.rundata.tables import case_dsmc, case_ensemble, read_table
 
 start(snakemake.log[0])
@@ -15,5 +16,6 @@ plot_attribution(
     case_dsmc(inp.dsmc_exact, settings),
     case_dsmc(inp.dsmc_series, settings),
     f"{setup.name}: delta = {setup.delta:.3g}",
-    snakemake.output[0],
+    snakemake.output.figure,
 )
+stamp_made(snakemake.output.figure, snakemake.input)

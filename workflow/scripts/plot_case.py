@@ -3,6 +3,7 @@
 from hcs_pipeline.config.settings import setup_of
 from hcs_pipeline.engine.job import start
 from hcs_pipeline.report.plots import plot_case
+from hcs_pipeline.rundata.provenance import stamp_made
 from hcs_pipeline.rundata.tables import case_ensemble, read_table
 
 start(snakemake.log[0])
@@ -14,5 +15,6 @@ plot_case(
     read_table(snakemake.input.theory),
     title,
     snakemake.params.short_window,
-    snakemake.output[0],
+    snakemake.output.figure,
 )
+stamp_made(snakemake.output.figure, snakemake.input)

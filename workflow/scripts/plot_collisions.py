@@ -3,6 +3,7 @@
 from hcs_pipeline.config.settings import setup_of
 from hcs_pipeline.engine.job import start
 from hcs_pipeline.report.plots import plot_collisions
+from hcs_pipeline.rundata.provenance import stamp_made
 from hcs_pipeline.rundata.tables import case_ensemble
 
 start(snakemake.log[0])
@@ -11,5 +12,6 @@ setup = setup_of(settings)
 plot_collisions(
     case_ensemble(snakemake.input.ensemble, settings, settings["case"]),
     f"{setup.name}: the collisions against molecular chaos (phi = {setup.packing_fraction:g}, N = {setup.particles})",
-    snakemake.output[0],
+    snakemake.output.figure,
 )
+stamp_made(snakemake.output.figure, snakemake.input)

@@ -9,6 +9,7 @@ from pathlib import Path
 from hcs_pipeline.config.settings import case_input
 from hcs_pipeline.engine.job import start
 from hcs_pipeline.report import builder as b
+from hcs_pipeline.rundata.provenance import verify_made
 from hcs_pipeline.rundata.tables import case_ensemble, case_origin, read_table
 
 start(snakemake.log[0])
@@ -16,6 +17,8 @@ config = snakemake.params.config
 inp = snakemake.input
 params = snakemake.params
 names = [c["name"] for c in config["cases"]]
+for figure in (path for path in inp if path.endswith(".png")):  # every figure checked, as every table
+    verify_made(figure)
 ensembles = [case_ensemble(case_input(inp, "ensemble", c["name"]), config, c) for c in config["cases"]]
 cases = b.case_table(config, ensembles)
 figures = {name: [(case_input(inp, "evolution_figure", name), "T/T0, a2, a3 against time")] for name in names}
