@@ -219,3 +219,11 @@ def test_a_refused_file_reached_through_a_link_keeps_the_linked_folders_stamp(tm
     with pytest.raises(ProvenanceError, match="symbolic link"):
         verify(link / "timeseries.csv", {"case": "a", "seed": 2, "settings": "s"})
     assert stamp_path(real / "timeseries.csv").exists()
+    # the tester's case: a timeseries.csv replaced by a link (to another seed's) was called filesystem latency
+    own = tmp_path / "seed3"
+    own.mkdir()
+    (own / "timeseries.csv").symlink_to(real / "timeseries.csv")
+    (own / "timeseries.csv.origin.json").write_text(stamp_path(real / "timeseries.csv").read_text())
+    with pytest.raises(ProvenanceError, match="seed3/timeseries.csv: its origin's seed is 1, expected 3 .* link"):
+        verify(own / "timeseries.csv", {"case": "a", "seed": 3, "settings": "s"})
+    assert (real / "timeseries.csv").exists() and stamp_path(real / "timeseries.csv").exists()
