@@ -59,8 +59,9 @@ def test_a_changed_value_in_a_sealed_file_is_refused_with_the_file_named(tmp_pat
     case = config["cases"][0]
     run = _run(tmp_path / "seed1", config, case, 1)
     (run / name).write_text((run / name).read_text().replace("seed 1", "seed 2"))
-    with pytest.raises(ProvenanceError, match=name):
+    with pytest.raises(ProvenanceError, match=f"{name}: its SHA-256 .* run.json moved to run.json.refused"):
         verify_run(run / "run.json", case_origin(config, case, 1))
+    assert not (run / "run.json").exists()  # run_hcs's output: the next run that needs it runs it again
 
 
 @pytest.mark.fault("run data")

@@ -110,12 +110,12 @@ def set_aside(paths, remade):
 
 def verify_run(run_json, run_origin):
     """The run.json content, after checking its own hash, its origin and the hashes of the files it seals.
-    A refused run's run.json is removed, so the next run runs it again; a run of another seed or case,
+    A refused run's run.json is set aside, so the next run runs it again; a run of another seed or case,
     its initial.json as well, so that its initial state is made again too."""
     path = Path(run_json)
 
-    def refuse(reason, also=()):
-        raise ProvenanceError(f"{path}: {reason}; {set_aside([path, *also], 'the run')}")
+    def refuse(reason, also=(), about=path):
+        raise ProvenanceError(f"{about}: {reason}; {set_aside([path, *also], 'the run')}")
 
     try:
         record = json.loads(path.read_text())
@@ -133,7 +133,8 @@ def verify_run(run_json, run_origin):
     for name in RUN_FILES:
         found = sha256(path.parent / name) if (path.parent / name).is_file() else "missing"
         if found != record["sha256"].get(name):
-            refuse(f"{name}'s SHA-256 is {found!r}, expected {record['sha256'].get(name)!r} (changed after the run)")
+            expected = record["sha256"].get(name)
+            refuse(f"its SHA-256 is {found!r}, expected {expected!r} (changed after the run)", about=path.parent / name)
     return record
 
 
