@@ -192,15 +192,22 @@ def test_two_swapped_seed_folders_are_refused_and_made_again(tiny_copy):
     (seeds / "seed1").rename(seeds / "swap")
     (seeds / "seed2").rename(seeds / "seed1")
     (seeds / "swap").rename(seeds / "seed2")
-    proc = _snakemake(work, TINY, "results/hcs/tiny/ensemble.csv", "--forcerun", "average_seeds")
-    assert proc.returncode != 0, proc.stdout
-    log = (work / "logs/average_seeds/tiny.log").read_text()
-    for seed, other in ((1, 2), (2, 1)):  # both seeds at once, each with its run set aside
-        assert f"seed{seed}/timeseries.csv: its origin's seed is {other}, expected {seed} (another run's)" in log
-    assert "moved to timeseries.csv.refused and run.json.refused and initial.json.refused" in log
-    # the next run makes both seeds' initial states, runs and timeseries again, as they were before the swap
-    proc = _snakemake(work, TINY, "results/hcs/tiny/ensemble.csv", "--forcerun", "average_seeds")
+    # whichever job meets the swap first refuses it (average_seeds, or run_hcs when Snakemake reruns it for
+    # inputs whose times changed) and sets the foreign files aside; the next runs make both seeds again
+    refusals, attempts = "", 0
+    while attempts < 3:
+        proc = _snakemake(work, TINY, "results/hcs/tiny/ensemble.csv", "--forcerun", "average_seeds", "--keep-going")
+        attempts += 1
+        if proc.returncode == 0:
+            break
+        refusals += "".join(log.read_text(errors="replace") for log in (work / "logs").rglob("*.log"))
     assert proc.returncode == 0, proc.stderr[-3000:]
+    assert attempts > 1, "the swap went unnoticed"
+    for seed, other in ((1, 2), (2, 1)):
+        assert (
+            f"seed{seed}/timeseries.csv: its origin's seed is {other}, expected {seed} (another run's)" in refusals
+            or f"seed{seed}/initial.json: it is the initial state of seed {other}, expected {seed}" in refusals
+        ), refusals[-3000:]
     assert {seed: (seeds / f"seed{seed}/timeseries.csv").read_bytes() for seed in (1, 2)} == original
 
 
