@@ -29,6 +29,7 @@ from hcs_pipeline.rundata.rebuilt_collisions import (
     collisions,
     contact_stride,
     read_collisions,
+    read_dump,
     sample_sums,
 )
 from theory import dsmc
@@ -323,3 +324,35 @@ def test_energy_held_in_flow_and_contacts_is_rebuilt():
     assert T[-1] / boltzmann[-1] - 1 > 2 * (f0 + u0)  # the effect accumulates beyond the held fraction
     assert np.abs(out["rate_ratio"][1:] - 1).max() < 1e-12 and np.abs(out["loss_ratio"][1:] - 1).max() < 1e-12
     assert np.abs(out["T_rebuilt_over_T0"] / boltzmann - 1).max() < (f0 + u0) ** 2
+
+
+def _dump_text(snapshots, digits, trailing=""):
+    """A text dump (LIGGGHTS's and LAMMPS's layout) of ``snapshots`` ({step: rows})."""
+    parts = []
+    for step, rows in snapshots.items():
+        parts.append(f"ITEM: TIMESTEP\n{step}\nITEM: NUMBER OF ENTRIES\n{len(rows)}\nITEM: BOX BOUNDS pp pp pp\n")
+        parts.append("0 1\n0 1\n0 1\nITEM: ENTRIES c_a[1] c_a[2] c_a[3]\n")
+        parts.extend(" ".join(f"{x:.{digits}g}" for x in row) + trailing + "\n" for row in rows)
+    return "".join(parts)
+
+
+@pytest.mark.parametrize("digits, trailing", [(10, ""), (17, " ")])  # LIGGGHTS's contacts, LAMMPS's atoms
+def test_a_dump_is_read_to_the_doubles_python_reads_step_by_step(tmp_path, digits, trailing):
+    rng = np.random.default_rng(digits)
+    snapshots = {
+        10 * k: rng.normal(size=(int(rng.integers(0, 5)), 3)) * 10.0 ** rng.integers(-9, 3, size=(1, 3))
+        for k in range(200)
+    }
+    path = tmp_path / "contacts.txt"
+    path.write_text(_dump_text(snapshots, digits, trailing))
+    steps, values = read_dump(path, 3)
+    tokens = [row.split() for k, rows in snapshots.items() for row in _dump_text({k: rows}, digits).splitlines()[9:]]
+    assert values.tolist() == [[float(t) for t in row] for row in tokens]
+    assert steps.tolist() == [k for k, rows in snapshots.items() for _ in rows]
+    (tmp_path / "empty.txt").write_text(_dump_text({0: np.empty((0, 3))}, digits))
+    assert read_dump(tmp_path / "empty.txt", 3)[1].shape == (0, 3)
+    lines = _dump_text(snapshots, digits).splitlines()
+    for cut in (lines[:-1], [*lines[:-1], lines[-1].rsplit(" ", 1)[0]]):  # its last row gone, or a number of it
+        path.write_text("\n".join(cut) + "\n")
+        with pytest.raises(ValueError, match="contacts.txt: "):
+            read_dump(path, 3)

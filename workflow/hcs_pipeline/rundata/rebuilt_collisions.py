@@ -19,6 +19,7 @@ the dump; :meth:`ContactForce.current_approach` brings it up to date.
 are compared with molecular chaos by the same code (:mod:`collision_statistics`).
 """
 
+import io
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -139,25 +140,29 @@ class ContactForce:
 
 def read_dump(path, fields):
     """(step of each row, rows (n, ``fields``)) of a LIGGGHTS or LAMMPS text dump (``dump local`` or
-    ``dump custom``: each snapshot has 9 header lines, its count in the fourth)."""
-    lines = Path(path).read_text().split("\n")
-    steps, counts, data = [], [], []
-    i = 0
-    while i < len(lines):
-        if lines[i].startswith("ITEM: TIMESTEP"):
-            step, count = int(lines[i + 1]), int(lines[i + 3])
-            start = i + 9  # TIMESTEP, step, NUMBER OF ..., count, BOX BOUNDS + 3 lines, ENTRIES or ATOMS
-            if count:
-                steps.append(step)
-                counts.append(count)
-                data.append(" ".join(lines[start : start + count]))
-            i = start + count
-        else:
-            i += 1
-    values = np.array(" ".join(data).split(), dtype=float)
-    if values.size != fields * sum(counts):
+    ``dump custom``: each snapshot has 9 header lines, its count in the fourth).  The rows are parsed by
+    pandas's C reader in one call, to the same doubles as Python's float."""
+    steps, counts, rows = [], [], []
+    for snapshot in Path(path).read_text().split("ITEM: TIMESTEP\n")[1:]:
+        # step, NUMBER OF ..., count, BOX BOUNDS and its 3 lines, ENTRIES or ATOMS, then the rows
+        header = snapshot.split("\n", 8)
+        try:
+            step, count = int(header[0]), int(header[2])
+        except (IndexError, ValueError):
+            raise ValueError(f"{path}: a snapshot's header is not a dump's ({header[:3]})") from None
+        if count:
+            steps.append(step)
+            counts.append(count)
+            rows.append(header[8] if header[8].endswith("\n") else header[8] + "\n")
+    if not counts:
+        return np.empty(0, dtype=np.int64), np.empty((0, fields))
+    try:
+        values = pd.read_csv(io.StringIO("".join(rows)), sep=r"\s+", header=None, dtype=float).to_numpy()
+    except (pd.errors.ParserError, ValueError) as err:
+        raise ValueError(f"{path}: rows that are not {fields} numbers each ({err})") from None
+    if values.shape != (sum(counts), fields) or np.isnan(values).any():
         raise ValueError(f"{path}: {values.size} values, the headers announce {sum(counts)} rows of {fields}")
-    return np.repeat(np.array(steps, dtype=np.int64), counts), values.reshape(-1, fields)
+    return np.repeat(np.array(steps, dtype=np.int64), counts), values
 
 
 def read_contact_dump(path, box, force, dt_of_step):
