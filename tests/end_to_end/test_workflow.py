@@ -141,44 +141,42 @@ def test_an_edited_dsmc_reference_is_refused_where_it_is_read(tiny_copy):
     assert "dsmc_exact.csv: its SHA-256 is" in log
     comparison_path = work / "results/hcs/comparison.csv"
     assert not comparison_path.exists() or comparison_path.read_bytes() == comparison
-    # the refusal removed the reference's stamp: the next run makes the reference again, and all is as before
+    # the refusal set the reference aside: the next run makes it again, and all is as before
     proc = _snakemake(work, TINY, "results/hcs/comparison.csv")
     assert proc.returncode == 0, proc.stderr[-3000:]
     assert comparison_path.read_bytes() == comparison
 
 
-@pytest.mark.fault("run data")
-def test_an_edited_study_table_is_refused_by_the_report_and_made_again_by_the_next_run(tiny_copy):
-    # the tester's case: an edited number in comparison.csv was re-rendered into the report as it was (rc 0)
-    work = tiny_copy
-    path = work / "results/hcs/comparison.csv"
-    original = path.read_bytes()
+def _edit_a_number(path):
     table = pd.read_csv(path)
     column = table.select_dtypes("number").columns[0]
     table.loc[0, column] = 1.1 * table.loc[0, column] + 1.0
     table.to_csv(path, index=False)
-    proc = _snakemake(work, TINY, "results/report/index.html", "--allowed-rules", "render_report")
-    assert proc.returncode != 0, proc.stdout
-    log = (work / "logs/render_report/index.log").read_text()
-    assert "comparison.csv: its SHA-256 is" in log and "so that the next run makes comparison.csv again" in log
-    proc = _snakemake(work, TINY)  # compare_theory runs again (its stamp is gone), then the report
-    assert proc.returncode == 0, proc.stderr[-3000:]
-    assert path.read_bytes() == original
+
+
+def _append_a_byte(path):
+    path.write_bytes(path.read_bytes() + b"\0")  # a PNG reader ignores bytes after its end: it looks the same
 
 
 @pytest.mark.fault("run data")
-def test_an_edited_figure_is_refused_by_the_report_and_drawn_again_by_the_next_run(tiny_copy):
+@pytest.mark.parametrize(
+    "result, edit", [("results/hcs/comparison.csv", _edit_a_number), ("results/report/summary.png", _append_a_byte)]
+)
+def test_an_edited_result_is_refused_by_the_report_and_made_again_by_the_next_run(tiny_copy, result, edit):
+    # the tester's case: an edited number in comparison.csv was re-rendered into the report as it was (rc 0)
     work = tiny_copy
-    path = work / "results/report/summary.png"
-    edited = path.read_bytes() + b"\0"  # a PNG reader ignores bytes after its end: the figure looks the same
-    path.write_bytes(edited)
+    path = work / result
+    original = path.read_bytes()
+    edit(path)
+    edited = path.read_bytes()
     proc = _snakemake(work, TINY, "results/report/index.html", "--allowed-rules", "render_report")
     assert proc.returncode != 0, proc.stdout
     log = (work / "logs/render_report/index.log").read_text()
-    assert "summary.png: its SHA-256 is" in log and "so that the next run makes summary.png again" in log
-    proc = _snakemake(work, TINY)  # plot_summary runs again, then the report
+    assert f"{path.name}: its SHA-256 is" in log and f"so that the next run makes {path.name} again" in log
+    proc = _snakemake(work, TINY)  # the refused file was set aside: its rule runs again, then the report
     assert proc.returncode == 0, proc.stderr[-3000:]
     assert path.read_bytes() != edited and (work / "results/report/index.html").is_file()
+    assert path.suffix != ".csv" or path.read_bytes() == original
 
 
 @pytest.mark.fault("run data")
