@@ -19,6 +19,7 @@ params = snakemake.params
 names = [c["name"] for c in config["cases"]]
 for figure in (path for path in inp if path.endswith(".png")):  # every figure checked, as every table
     verify_made(figure)
+beyond, comparison = read_table(inp.beyond), read_table(inp.comparison)  # each read (and verified) once
 ensembles = [case_ensemble(case_input(inp, "ensemble", c["name"]), config, c) for c in config["cases"]]
 cases = b.case_table(config, ensembles)
 figures = {name: [(case_input(inp, "evolution_figure", name), "T/T0, a2, a3 against time")] for name in names}
@@ -47,15 +48,14 @@ sections = {
     "summary_figure": b.embedded_figure(inp.summary_figure),
     "case_figures": b.case_figures_section(figures),
     "why": b.why_section(read_table(inp.attribution), dict(zip(names, cases["delta"], strict=True))),
-    "beyond": b.beyond_section(read_table(inp.beyond), read_table(inp.beyond_limits), read_table(inp.beyond_timestep)),
+    "beyond": b.beyond_section(beyond, read_table(inp.beyond_limits), read_table(inp.beyond_timestep)),
     "fluctuations": b.fluctuations_section(
         {name: read_table(case_input(inp, "fluctuations", name)) for name in names},
         {name: case_input(inp, "fluctuation_figure", name) for name in names},
-        read_table(inp.beyond),
+        beyond,
     ),
     "control": b.control_section(
-        read_table(inp.comparison),
-        {name: read_table(case_input(inp, "control_sweep", name)) for name in params.controls},
+        comparison, {name: read_table(case_input(inp, "control_sweep", name)) for name in params.controls}
     ),
     "extrapolation": b.extrapolation_section(
         read_table(inp.extrapolation), {name: case_input(inp, "extrapolation_figure", name) for name in params.families}
@@ -67,7 +67,7 @@ sections = {
         b.instability_section(read_table(inp.instability[1]), inp.instability[2]) if inp.instability else None
     ),
     "engines": (b.engines_section(read_table(inp.engines[1]), read_table(inp.engines[2])) if inp.engines else None),
-    "verdict": b.verdict_section(config["comparison"], read_table(inp.comparison)),
+    "verdict": b.verdict_section(config["comparison"], comparison),
     "cases": b.cases_section(cases),
     "contact": b.contact_section(read_table(inp.restitution), inp.restitution_png, read_table(inp.timestep)),
     "coefficients": b.coefficients_section(),
