@@ -25,6 +25,7 @@ derivation    every coefficient re-derived from its defining integrals (needs sy
 laws          restitution laws (exact, series, constant) of x = delta' g^(1/5)
 collision_quadrature  mu2, mu4, mu6 by quadrature, without the delta' expansion
 transport_quadrature  first-Sonine eta, kappa, mu for any restitution law, without the delta' expansion
+chapman_enskog  the exact Boltzmann eta, kappa of elastic hard spheres and disks (Sonine expansion converged)
 sonine        Sonine coefficients from moments, velocity samples with a given a2
 dsmc          DSMC of the homogeneous Boltzmann-Enskog equation
 dsmc_kernels  the numba kernels both DSMCs share (random stream, candidates, collisions)

@@ -59,13 +59,19 @@ def kappa0(T, material, dim=3):
 
 
 #: Table I's reduced coefficients: name -> (first-order key, second-order key, elastic value).
-_REDUCED = {"eta": ("eta1", "eta2", 1.0), "kappa": ("kappa1", "kappa2", 1.0), "mu": ("mu1", "mu2", 0.0)}
+_REDUCED = {
+    "eta": ("eta1", "eta2", 1.0),
+    "kappa": ("kappa1", "kappa2", 1.0),
+    "mu": ("mu1", "mu2", 0.0),
+    "zeta": ("zeta1", "zeta2", 0.0),
+}
 
 
 def reduced_coefficient(name, delta_prime, dim=3):
     r"""Table I's expansion of one coefficient in :math:`\delta'`: :math:`\eta/\eta_0` (``"eta"``),
-    :math:`\kappa/\kappa_0` (``"kappa"``) or :math:`\mu/(\kappa_0T/n)` (``"mu"``), Eqs. ``etexpvisco1``-
-    ``1eq:mu_fin1`` (2D: ``eq:eta_2D_visco``-``eq:MU12_2D_visco``).
+    :math:`\kappa/\kappa_0` (``"kappa"``), :math:`\mu/(\kappa_0T/n)` (``"mu"``) or
+    :math:`\zeta^{(0)}\eta_0/(nT)` (``"zeta"``), Eqs. ``etexpvisco1``-``eq:zetax`` (2D: ``eq:eta_2D_visco``-
+    ``eq:zeta0_2D_visco``).
 
     Examples
     --------

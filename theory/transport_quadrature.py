@@ -36,6 +36,11 @@ that a gas reaches is fixed by its history, not by the point :math:`\delta' = 0`
 cooling gas finds it: from a start at :math:`2\delta'_{max}` (where each equation is taken without its
 derivative term), by collocation on Chebyshev nodes of :math:`[0, 2\delta'_{max}]`.  The start is forgotten
 by :math:`\delta'_{max}` (the tests move it).
+
+The cooling coefficient in Table I's units, :math:`\zeta^{(0)}\eta_0/(nT) = \frac{d+2}{4}\,\frac2d\,B\tau_c\,\mu_2`
+(Eqs. ``zetavisco``, ``eq:zetax``; :math:`\eta_0/(nT\tau_c) = (d+2)/4` and
+:math:`B\tau_c = \sqrt{2\pi}/\Omega_d`, ``theory.structure.collision_units``), is ``"zeta"``: :math:`\mu_2` by
+quadrature at the same adiabatic :math:`a_2`.
 """
 
 from functools import cache
@@ -48,8 +53,9 @@ from scipy.special import roots_genlaguerre, roots_hermitenorm
 
 from ._checks import dimension, non_negative
 from .collision_quadrature import _outer_rule, _sonine, moment_basis, mu
+from .structure import collision_units
 
-__all__ = ["omega_integrals", "adiabatic_a2", "adiabatic_a2_of", "first_sonine"]
+__all__ = ["omega_integrals", "adiabatic_a2", "adiabatic_a2_of", "first_sonine", "first_sonine_zeta_at"]
 
 _N_T, _N_Z = 5, 6  # Gauss-Hermite nodes per transverse component and for Z: exact for the degrees (<= 9, <= 10)
 _NODES = 32  # Chebyshev nodes in delta'
@@ -181,13 +187,29 @@ def _solution(law, delta_prime_max, dim):
     E = grid.solve(c_eta * W - Z / 2, drift, np.full_like(Z, c_eta * W0))
     K = grid.solve(2 / (dim + 2) * U - 2 * Z - rate * grid.x * (grid.D @ Z), drift, 8 / (dim * (dim + 2) ** 2) * U0 * P)
     M = grid.solve(2 / (dim + 2) * U - 1.5 * Z, drift, 2 / (dim + 2) * U0 * a2 + Z * K)
-    return grid, {name: grid.fit(values) for name, values in {"eta": E, "kappa": K, "mu": M, "a2": a2}.items()}
+    zeta = _zeta_unit(dim) * Z
+    fitted = {"eta": E, "kappa": K, "mu": M, "zeta": zeta, "a2": a2}
+    return grid, {name: grid.fit(values) for name, values in fitted.items()}
+
+
+def _zeta_unit(dim):
+    """zeta eta0 / (n T) over mu_2: (d+2)/4 * 2/d * B tau_c (module docstring)."""
+    return (dim + 2) / 4 * 2 / dim * collision_units(dim)
+
+
+def first_sonine_zeta_at(delta_prime, a2, law, dim=3):
+    r""":math:`\zeta^{(0)}\eta_0/(nT)` of a gas whose distribution has the Sonine coefficient ``a2`` (a3 = 0), with
+    :math:`\mu_2` by quadrature for the law at :math:`\delta'` (Eq. ``mupa2``): :func:`first_sonine`'s ``"zeta"``
+    at any a2, e.g. a simulation's own, to tell its a2's departure from the adiabatic one from what lies beyond."""
+    dim = dimension(dim)
+    return _zeta_unit(dim) * mu(2, non_negative("delta_prime", delta_prime), a2, law, dim=dim)
 
 
 def first_sonine(name, delta_prime, law, dim=3, delta_prime_max=0.5):
     r"""The first-Sonine coefficient with the law's own collision integrals (no :math:`\delta'` expansion):
-    :math:`\eta/\eta_0` (``"eta"``), :math:`\kappa/\kappa_0` (``"kappa"``), :math:`\mu/(\kappa_0T/n)` (``"mu"``)
-    or the adiabatic ``"a2"``, at :math:`0 \le \delta' \le` ``delta_prime_max`` (at most 0.9).
+    :math:`\eta/\eta_0` (``"eta"``), :math:`\kappa/\kappa_0` (``"kappa"``), :math:`\mu/(\kappa_0T/n)` (``"mu"``),
+    :math:`\zeta^{(0)}\eta_0/(nT)` (``"zeta"``) or the adiabatic ``"a2"``, at
+    :math:`0 \le \delta' \le` ``delta_prime_max`` (at most 0.9).
 
     Examples
     --------

@@ -6,7 +6,7 @@ integrals, checked against the exact derivation (theory.derivation, sympy) where
 - for the paper's series law their slopes in delta' are its w1, u1 (the law is the derivation's, so the two
   agree to every order the derivation keeps);
 - solved without truncation, the coefficients' Taylor series at small delta' are Table I's
-  (eta1 ... mu2) and the adiabatic a2's (a21, a22);
+  (eta1 ... zeta2) and the adiabatic a2's (a21, a22);
 - the solution does not depend on where its start (see the module) is put.
 """
 
@@ -15,7 +15,10 @@ import pytest
 
 from theory import derivation, transport_quadrature
 from theory.coefficients import table
+from theory.hcs import cooling_rate
 from theory.laws import ConstantLaw, ExactLaw, SeriesLaw
+from theory.structure import collision_units
+from theory.transport import reduced_coefficient
 
 
 @pytest.fixture(scope="module", params=[3, 2])
@@ -53,6 +56,7 @@ def test_the_solution_expands_to_table_I(dim):
         ("eta", "eta1", "eta2", 1.0),
         ("kappa", "kappa1", "kappa2", 1.0),
         ("mu", "mu1", "mu2", 0.0),
+        ("zeta", "zeta1", "zeta2", 0.0),  # Table I's fourth row
         ("a2", "a21", "a22", 0.0),
     ]:
         values = transport_quadrature.first_sonine(name, x, SeriesLaw(), dim)
@@ -75,6 +79,25 @@ def test_the_solution_forgets_where_it_starts():
         assert near == pytest.approx(far, rel=1e-4), name
 
 
+@pytest.mark.parametrize("dim", [3, 2])
+def test_table_Is_cooling_coefficient_is_the_cooling_rate_in_its_units(dim):
+    # zeta eta0 / (n T) = (d + 2)/4 zeta tau_c: Eq. eq:zetax against Eq. zetavisco (theory.hcs.cooling_rate at
+    # B tau_c(0), T = T0), to roundoff
+    dp = np.array([0.01, 0.1, 0.3])
+    rate = cooling_rate(collision_units(dim), dp, dim)
+    assert reduced_coefficient("zeta", dp, dim) == pytest.approx((dim + 2) / 4 * rate, rel=1e-13)
+
+
+@pytest.mark.parametrize("dim", [3, 2])
+def test_the_cooling_coefficient_at_the_adiabatic_a2_is_the_first_sonine_one(dim):
+    for dp in (0.05, 0.3):
+        a2 = float(transport_quadrature.first_sonine("a2", dp, ExactLaw(), dim))
+        at = transport_quadrature.first_sonine_zeta_at(dp, a2, ExactLaw(), dim)
+        assert at == pytest.approx(float(transport_quadrature.first_sonine("zeta", dp, ExactLaw(), dim)), rel=1e-7)
+        # and a2 matters: 0.01 more a2 cools the gas faster by about 3/16 of it (mu_2's a2 term)
+        assert transport_quadrature.first_sonine_zeta_at(dp, a2 + 0.01, ExactLaw(), dim) > at * 1.001
+
+
 def test_the_elastic_gas_has_the_elastic_coefficients():
     for law in (ExactLaw(), ConstantLaw(1.0)):
         values = [float(transport_quadrature.first_sonine(n, 0.0, law)) for n in ("eta", "kappa", "mu")]
@@ -88,4 +111,4 @@ def test_bad_arguments_name_the_field():
     with pytest.raises(ValueError, match="delta_prime_max"):
         transport_quadrature.first_sonine("eta", 0.1, ExactLaw(), delta_prime_max=1.0)
     with pytest.raises(ValueError, match="name"):
-        transport_quadrature.first_sonine("zeta", 0.1, ExactLaw())
+        transport_quadrature.first_sonine("xi", 0.1, ExactLaw())
