@@ -3,7 +3,7 @@
 #   snakemake transport --configfile config/transport.yaml  (this study alone; the target before --configfile)
 # Space-resolved DSMC of the Boltzmann equation (theory.dsmc_space): elastic hard spheres, the anchors of
 # the method (exact Boltzmann eta and kappa, mu = 0), and the viscoelastic gas along its cooling; the shear,
-# heat (kappa - mu n/T) and density (kappa and mu each) modes.
+# heat (kappa - mu n/T) and density (kappa and mu each) modes, and the homogeneous gas's cooling (zeta, theory.dsmc).
 transport:
   dimension: 3
   particles: 1000000
@@ -15,7 +15,7 @@ transport:
   window: 5
   cells_per_mfp: 8
   step: 0.1
-  modes: [shear, heat, density]
+  modes: [shear, heat, density, cooling]
   gases:
     - {name: elastic, delta: 0.0}
     - {name: delta01, delta: 0.1}

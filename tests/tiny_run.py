@@ -23,8 +23,8 @@ TINY = {
         "start": 2,
         "window": 2,
         "cells_per_mfp": 2,
-        "modes": ["shear", "heat", "density"],
-        "gases": [{"name": "visco", "delta": 0.2}],
+        "modes": ["shear", "heat", "density", "cooling"],
+        "gases": [{"name": "visco", "delta": 0.2}, {"name": "disks", "delta": 0.2, "dimension": 2}],
         # and the shear wave in LIGGGHTS, a few seconds: its window lies inside the DSMC's (2-6 tau_c)
         "dem": {
             "gases": ["visco"],

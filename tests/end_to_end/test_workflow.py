@@ -76,10 +76,15 @@ def test_tiny_workflow_outputs(tiny_run):
     transport = pd.read_csv(results / "transport/coefficients.csv")
     limits = transport[transport["k_lambda"] == 0]
     dsmc_limits = limits[limits["method"] == "DSMC"]
-    assert set(dsmc_limits["coefficient"]) == {"eta", "kappa_heat_mode", "kappa", "mu"}
-    assert len(dsmc_limits) == 2 * 2 + 2  # windows 2-4, 4-6; the density mode's one window, 2-6
+    # per gas, the windows 2-4, 4-6 of eta, kappa - mu n/T and zeta; the density mode's one window, 2-6; the
+    # disks against Table I's 2D column
+    assert set(dsmc_limits["coefficient"]) == {"eta", "kappa_heat_mode", "kappa", "mu", "zeta"}
+    assert dsmc_limits.groupby("gas").size().to_dict() == {"disks": 3 * 2 + 2, "visco": 3 * 2 + 2}
+    assert dsmc_limits.groupby("gas")["dimension"].max().to_dict() == {"disks": 2, "visco": 3}
     assert (limits["measured_err"] > 0).all() and np.isfinite(limits["table_I"]).all()
-    assert "Transport coefficients" in html and "kappa_heat_mode at δ′ = " in html
+    assert "Transport coefficients" in html and "DSMC, visco (3D), kappa_heat_mode at δ′ = " in html
+    assert "DSMC, disks (2D), eta at δ′ = " in html and "DSMC, visco (3D), zeta at δ′ = " in html
+    assert "at the measured a2 = " in html
     dem = transport[transport["method"] == "LIGGGHTS"]
     assert sorted(dem["amplitude"]) == [0.125, 0.25] and (dem["seeds"] == 2).all()
     assert (dem["measured_err"] > 0).all() and (dem["enskog_factor"] > 1).all()

@@ -1,15 +1,12 @@
 # The transport study (config key transport, config/transport.yaml): decaying modes in the space-resolved
 # DSMC (theory.dsmc_space), the coefficients along the cooling against Table I.
 from hcs_pipeline.config.wave_box import dem_settings
-from hcs_pipeline.transport.study import dem_run_name, dem_run_sets, dem_seeds, run_set_name, run_sets
+from hcs_pipeline.transport.study import dem_run_name, dem_run_sets, dem_seeds, run_set_name, run_sets, run_settings
 
 TRANSPORT = config.get("transport")
 TRANSPORT_SETS = {run_set_name(*s): s for s in run_sets(TRANSPORT)} if TRANSPORT else {}
 TRANSPORT_DELTA = {g["name"]: g["delta"] for g in TRANSPORT["gases"]} if TRANSPORT else {}
 TRANSPORT_OUTPUTS = ["results/transport/coefficients.csv", "results/transport/transport.png"] if TRANSPORT else []
-# what every run set uses (its gas, mode, k lambda and amplitude are its wildcards)
-_RUN_KEYS = ("dimension", "particles", "seeds", "t_max", "cells_per_mfp", "step")
-TRANSPORT_RUN_SETTINGS = {key: TRANSPORT[key] for key in _RUN_KEYS} if TRANSPORT else {}
 # the LIGGGHTS shear waves (transport.dem): {name: (gas, k lambda, amplitude)}, each with its seeds' runs
 DEM = TRANSPORT.get("dem") if TRANSPORT else None
 DEM_SETS = {dem_run_name(*s): s for s in dem_run_sets(TRANSPORT)} if DEM else {}
@@ -22,11 +19,11 @@ rule run_transport_dsmc:
         stamp=stamp_of("results/transport/{gas}/{mode}_k{kl}_U{amp}.csv.gz"),
     wildcard_constraints:
         gas="|".join(TRANSPORT_DELTA) or "no_transport_study",
-        mode="shear|heat|density",
+        mode="shear|heat|density|cooling",
         kl=r"\d+(\.\d+)?",
         amp=r"\d+(\.\d+)?",
     params:
-        settings=TRANSPORT_RUN_SETTINGS,
+        settings=lambda wc: run_settings(TRANSPORT, wc.gas),
         delta=lambda wc: TRANSPORT_DELTA[wc.gas],
         code=code_of("run_transport_dsmc.py"),
     log:

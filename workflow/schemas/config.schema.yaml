@@ -232,9 +232,9 @@ properties:
         type: array
         minItems: 1
         uniqueItems: true
-        items: {enum: [shear, heat, density]}
+        items: {enum: [shear, heat, density, cooling]}
         default: [shear, heat]
-        description: "shear: eta; heat (a temperature wave at uniform pressure): kappa - mu n/T; density (a density wave at uniform T, with its sound waves): kappa and mu each"
+        description: "shear: eta; heat (a temperature wave at uniform pressure): kappa - mu n/T; density (a density wave at uniform T, with its sound waves): kappa and mu each; cooling (the homogeneous gas, theory.dsmc, each dissipative gas): zeta"
       gases:
         type: array
         minItems: 1
@@ -246,6 +246,7 @@ properties:
           properties:
             name: {type: string, pattern: "^[A-Za-z][A-Za-z0-9_]{0,39}$"}
             delta: {type: number, minimum: 0, maximum: 0.5, description: "delta at T0 (0: elastic hard spheres; else the exact viscoelastic law)"}
+            dimension: {type: integer, enum: [2, 3], description: "3: spheres, 2: disks (default: transport.dimension); one table and figure hold both"}
       dem:
         type: object
         additionalProperties: false

@@ -250,7 +250,19 @@ BAD = {
     ),
     "dem in 2D": (
         _set(["transport"], {"dimension": 2, "gases": [{"name": "g", "delta": 0.1}], "dem": {"gases": ["g"]}}),
-        ["transport.dimension = 2", "3D only"],
+        ["transport.dem.gases", "['g']", "2D gases", "3D only"],
+    ),
+    "dem of a 2D gas in a 3D study": (
+        _set(["transport"], {"gases": [{"name": "g", "delta": 0.1, "dimension": 2}], "dem": {"gases": ["g"]}}),
+        ["transport.dem.gases", "['g']", "2D gases", "3D only"],
+    ),
+    "transport cooling of an elastic gas only": (
+        _set(["transport"], {"modes": ["cooling"], "gases": [{"name": "g", "delta": 0.0}]}),
+        ["transport.modes = ['cooling']", "'g'", "nothing to run"],
+    ),
+    "transport gas in 4D": (
+        _set(["transport"], {"gases": [{"name": "g", "delta": 0.1, "dimension": 4}]}),
+        ["dimension", "4"],
     ),
     "dem box too narrow": (
         _set(

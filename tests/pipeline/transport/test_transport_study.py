@@ -5,12 +5,12 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from hcs_pipeline.transport.study import EXACT_ELASTIC, coefficients, run_set, run_sets
+from hcs_pipeline.transport.study import coefficients, run_set, run_sets, run_settings
 from theory.collision import delta_prime_reduced
 from theory.dsmc_space import elastic_units, mean_free_path
 from theory.laws import ExactLaw
 from theory.transport import reduced_coefficient
-from theory.transport_quadrature import first_sonine
+from theory.transport_quadrature import first_sonine, first_sonine_zeta_at
 
 TRANSPORT = {
     "dimension": 3,
@@ -28,12 +28,12 @@ TRANSPORT = {
 }
 
 
-def _samples(mode, k_lambda, delta, value, rng, seeds=3):
+def _samples(mode, k_lambda, delta, value, rng, seeds=3, dim=3):
     """Samples whose constitutive ratio is value * (1 + 0.1 (k lambda)^2), with noise per seed."""
     t = np.arange(0, 12.5, 0.5)
     T = np.exp(-0.05 * t) if delta else np.ones_like(t)
-    k = k_lambda / mean_free_path(3)
-    eta_unit, kappa_unit = elastic_units(3)
+    k = k_lambda / mean_free_path(dim)
+    eta_unit, kappa_unit = elastic_units(dim)
     frames = []
     for seed in range(1, seeds + 1):
         true = value * (1 + 0.1 * k_lambda**2) + rng.normal(0, 0.01)
@@ -85,11 +85,40 @@ def test_coefficients_recover_a_known_ratio_its_k_limit_and_table_I():
     assert table["delta_truncation"].to_numpy() == pytest.approx((table["table_I"] - table["first_sonine"]).to_numpy())
     elastic = limits[limits["gas"] == "elastic"]
     assert elastic["first_sonine"].to_numpy() == pytest.approx(1.0, abs=1e-8)
-    assert set(limits["exact_elastic"]) == {EXACT_ELASTIC["eta"], EXACT_ELASTIC["kappa_heat_mode"]}
+    # the exact Boltzmann values of elastic hard spheres (Pekeris & Alterman's 1.016034, 1.025218)
+    assert sorted(limits["exact_elastic"].round(6).unique()) == [1.016034, 1.025218]
+
+
+def test_a_2d_gas_beside_a_3d_one_is_measured_against_the_2d_column():
+    rng = np.random.default_rng(5)
+    transport = {**TRANSPORT, "gases": [*TRANSPORT["gases"], {"name": "disks", "delta": 0.2, "dimension": 2}]}
+    assert run_settings(transport, "disks")["dimension"] == 2 and run_settings(transport, "visco")["dimension"] == 3
+    samples = {
+        (gas["name"], mode, kl, TRANSPORT["amplitude"]): _samples(
+            mode, kl, gas["delta"], 1.05, rng, dim=gas.get("dimension", 3)
+        )
+        for gas in transport["gases"]
+        for mode in ("shear", "heat")
+        for kl in (0.3, 0.5)
+    }
+    limits = coefficients(samples, transport).query("k_lambda == 0")
+    assert limits.groupby("gas")["dimension"].unique().map(list).to_dict() == {
+        "disks": [2],
+        "elastic": [3],
+        "visco": [3],
+    }
+    assert np.abs(limits["measured"] - 1.05).max() < 4 * limits["measured_err"].max()  # the 2D units too
+    disks = limits[(limits["gas"] == "disks") & (limits["coefficient"] == "eta")].iloc[0]
+    assert disks["table_I"] == pytest.approx(float(reduced_coefficient("eta", disks["delta_prime"], 2)))
+    assert disks["table_I"] != pytest.approx(float(reduced_coefficient("eta", disks["delta_prime"], 3)), abs=1e-3)
+    sonine = first_sonine("eta", disks["delta_prime"], ExactLaw(), 2)
+    assert disks["first_sonine"] == pytest.approx(float(sonine))
+    # the exact Boltzmann values of elastic hard disks (theory.chapman_enskog: 1.021970, 1.029722)
+    assert sorted(limits.loc[limits["gas"] == "disks", "exact_elastic"].round(6).unique()) == [1.02197, 1.029722]
 
 
 def test_a_real_run_set_has_the_columns_the_table_reads():
-    samples = run_set(TRANSPORT, 0.2, "heat", 0.5, 0.2)
+    samples = run_set(run_settings(TRANSPORT, "visco"), 0.2, "heat", 0.5, 0.2)
     assert sorted(samples["seed"].unique()) == [1, 2, 3]
     table = coefficients({("visco", "heat", 0.5, 0.2): samples}, {**TRANSPORT, "k_lambda": [0.5]} | {"modes": ["heat"]})
     assert np.isfinite(table["measured"]).all() and (table["seeds"] == 3).all()
@@ -146,3 +175,39 @@ def test_the_density_mode_gives_kappa_and_mu_rows_over_the_whole_run():
     assert by_name.loc["mu", "table_I"] == pytest.approx(float(reduced_coefficient("mu", dp)))
     assert by_name.loc["mu", "first_sonine"] == pytest.approx(float(first_sonine("mu", dp, ExactLaw())))
     assert by_name.loc["mu", "exact_elastic"] == 0.0 and by_name.loc["mu", "first_sonine_elastic"] == 0.0
+
+
+@pytest.mark.parametrize("dim", [3, 2])
+def test_the_cooling_mode_recovers_a_known_cooling_coefficient_against_table_Is_fourth_row(dim):
+    # theta^(-1/2) = 1 + zeta~ s / (2 u) is a gas cooling at the constant zeta~ = zeta eta0/(nT), u = eta0/(nT tau_c)
+    zeta, unit = 0.02, 2 * elastic_units(dim)[0]
+    t = np.arange(0, 12.5, 0.5)
+    frames = []
+    for seed in (1, 2, 3):
+        theta = (1 + zeta * (1 + 0.01 * seed) * t / (2 * unit)) ** -2
+        frames.append(pd.DataFrame({"t_over_tauc0": t, "T_over_T0": theta, "a2": 0.01, "seed": seed}))
+    samples = pd.concat(frames, ignore_index=True)
+    samples["delta_prime"] = delta_prime_reduced(0.2, samples["T_over_T0"])
+    transport = {**TRANSPORT, "dimension": dim, "modes": ["cooling"]}
+    assert run_sets(transport) == [("visco", "cooling", 0.0, 0.0)]  # none for the elastic gas
+    table = coefficients({("visco", "cooling", 0.0, 0.0): samples}, transport)
+    assert list(table["coefficient"]) == ["zeta", "zeta"] and (table["k_lambda"] == 0).all()  # windows 2-7, 7-12
+    assert table["measured"].to_numpy() == pytest.approx(zeta * 1.02, rel=1e-12)
+    assert table["measured_err"].to_numpy() == pytest.approx(zeta * 0.01 / np.sqrt(3), rel=1e-9)  # over the seeds
+    row = table.iloc[0]
+    assert row["table_I"] == pytest.approx(float(reduced_coefficient("zeta", row["delta_prime"], dim)))
+    assert row["first_sonine"] == pytest.approx(float(first_sonine("zeta", row["delta_prime"], ExactLaw(), dim)))
+    at_a2 = first_sonine_zeta_at(row["delta_prime"], 0.01, ExactLaw(), dim)
+    assert row["first_sonine_measured_a2"] == pytest.approx(at_a2) and row["exact_elastic"] == 0.0
+
+
+@pytest.mark.slow
+def test_the_homogeneous_dsmc_cools_as_the_first_sonine_theory_at_its_own_a2():
+    # 20000 particles, 3 seeds, delta = 0.2, windows 2-7 and 7-12 tau_c(0): the DSMC's zeta eta0/(nT) within
+    # 3 standard errors and 1 % of the first-Sonine value at its measured a2 (what lies beyond: a3 and higher)
+    settings = run_settings({**TRANSPORT, "particles": 20000}, "visco")
+    samples = run_set(settings, 0.2, "cooling", 0.0, 0.0)
+    table = coefficients({("visco", "cooling", 0.0, 0.0): samples}, {**TRANSPORT, "modes": ["cooling"]})
+    gap = table["measured"] - table["first_sonine_measured_a2"]
+    assert (abs(gap) < 3 * table["measured_err"]).all() and (abs(gap) < 0.01 * table["measured"]).all()
+    assert (table["measured_err"] < 0.01 * table["measured"]).all()

@@ -26,7 +26,14 @@ from .box import MIN_CELLS, critical_size
 from .contact import RAYLEIGH_FRACTION, rayleigh_time
 from .cost_model import DSMC_COLLISIONS_PER_CORE_SECOND, PARTICLE_STEPS_PER_CORE_SECOND, estimate_cost
 from .families import FAMILY_AXES, member_name
-from .settings import ConfigError, base_material, case_setup, initial_temperature, steps_per_collision
+from .settings import (
+    ConfigError,
+    base_material,
+    case_setup,
+    initial_temperature,
+    steps_per_collision,
+    transport_gas_dimension,
+)
 from .wave_box import dem_settings, shear_wave
 
 #: Case names: letters, digits, '_' and '-', matched on the whole string (the schema's pattern is the same).
@@ -213,7 +220,7 @@ def the_gas_cools(s):
 
 def transport_is_resolved(s):
     """The transport study's runs hold 20 particles per cell at its smallest k lambda (the box is one
-    wavelength, 2 pi / (k lambda) mean free paths), and its first window fits in its runs."""
+    wavelength, 2 pi / (k lambda) mean free paths), its first window fits in its runs, and it has a run."""
     config = s.config
     transport = config.get("transport")
     if not transport:
@@ -241,6 +248,11 @@ def transport_is_resolved(s):
         return f"transport.gases: names {names!r} must be unique"
     if "dem" in names:
         return "transport.gases: the name 'dem' is taken by the LIGGGHTS runs' folder results/transport/dem"
+    if transport["modes"] == ["cooling"] and all(g["delta"] == 0 for g in transport["gases"]):
+        return (
+            f"transport.modes = ['cooling'] with only elastic transport.gases {names!r}: the cooling mode measures "
+            "dissipative gases (delta > 0), so the study has nothing to run"
+        )
 
 
 def instability_boxes_are_well_defined(s):
@@ -269,12 +281,13 @@ def dem_shear_wave_fits(s):
     if not dem:
         return
     transport = config["transport"]
-    if transport["dimension"] != 3:
-        return f"transport.dimension = {transport['dimension']!r}: transport.dem runs in 3D only"
     deltas = {g["name"]: g["delta"] for g in transport["gases"]}
     unknown = [name for name in dem["gases"] if name not in deltas]
     if unknown:
         return f"transport.dem.gases: {unknown!r} not among transport.gases {list(deltas)!r}"
+    flat = [name for name in dem["gases"] if transport_gas_dimension(transport, name) != 3]
+    if flat:
+        return f"transport.dem.gases: {flat!r} are 2D gases; transport.dem runs in 3D only"
     if dem["start"] + dem["window"] > dem["t_max"]:
         return (
             f"transport.dem.start + transport.dem.window = {dem['start'] + dem['window']!r} > transport.dem.t_max "

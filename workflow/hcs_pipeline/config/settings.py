@@ -191,6 +191,12 @@ def in_engine(case, engine):
     return twin if engine == "liggghts" else {**twin, "engine": engine}
 
 
+def transport_gas_dimension(transport, name):
+    """The dimension of the transport study's gas ``name``: its own ``dimension``, else the study's."""
+    gas = next(g for g in transport["gases"] if g["name"] == name)
+    return gas.get("dimension", transport["dimension"])
+
+
 def binary_material(config):
     """Material of the binary-collision sweep: A such that delta = binary_collisions.delta at T0."""
     material = base_material(config)

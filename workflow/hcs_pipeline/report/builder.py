@@ -497,6 +497,18 @@ def contact_energy_section(contact_energy):
     }
 
 
+def _at_measured_a2(row):
+    """For a cooling row: the first-Sonine value at the gas's measured a2, which says how much of the gap the
+    a2 transient makes."""
+    if row["coefficient"] != "zeta":
+        return ""
+    at = row["first_sonine_measured_a2"]
+    return (
+        f"; at the measured a2 = {row['a2']:+.4f} first Sonine gives {at:.4f} "
+        f"({(at - row['measured']) / row['measured_err']:+.1f} σ)"
+    )
+
+
 def transport_section(coefficients, figure):
     """The transport section: one sentence per k -> 0 value (coefficients.csv's rows with k_lambda 0), the
     figure, and the tables; None without a transport study."""
@@ -507,7 +519,7 @@ def transport_section(coefficients, figure):
     sentences = []
     for _, row in limits.iterrows():
         measured = f"{row['measured']:.4f} ± {row['measured_err']:.4f}"
-        gas = f"{row['method']}, {row['gas']}"
+        gas = f"{row['method']}, {row['gas']} ({row['dimension']}D)"
         if row["delta"] == 0:
             sentences.append(
                 f"{gas}, {row['coefficient']}: {measured} (exact Boltzmann {row['exact_elastic']:.4f}, "
@@ -519,7 +531,7 @@ def transport_section(coefficients, figure):
                 f"(t = {row['t_start']:g}–{row['t_end']:g} τc(0)): {measured}; Table I "
                 f"{row['table_I']:.4f} ({row['z']:+.1f} σ); first Sonine without the δ′ expansion "
                 f"{row['first_sonine']:.4f} ({row['first_sonine_z']:+.1f} σ), so Table I's δ′ truncation is "
-                f"{row['delta_truncation']:+.4f}"
+                f"{row['delta_truncation']:+.4f}{_at_measured_a2(row)}"
             )
     columns = ["method", "gas", "coefficient", "t_start", "t_end", "delta_prime", "measured", "measured_err"]
     columns += ["table_I", "z", "first_sonine", "first_sonine_z", "delta_truncation"]

@@ -1,8 +1,9 @@
 """The transport study (config key ``transport``): decaying modes in the space-resolved DSMC, their
 coefficients along the cooling, the Navier-Stokes limit k lambda -> 0, and the paper's Table I.
 
-A run set is one gas (delta; 0 is elastic hard spheres), one mode (shear: eta; heat: kappa - mu n / T), one
-k lambda and one amplitude, over ``seeds`` independent runs of :func:`theory.dsmc_space.run`.  Per seed and
+A run set is one gas (delta, 0 elastic; its dimension, default ``transport.dimension``), one mode (shear: eta;
+heat: kappa - mu n / T; density: kappa and mu; cooling: zeta of the homogeneous gas, :func:`theory.dsmc.run`),
+one k lambda and one amplitude, over ``seeds`` independent runs of :func:`theory.dsmc_space.run`.  Per seed and
 window of the cooling, the coefficient is the mean of the constitutive ratio
 (:func:`theory.dsmc_space.constitutive_ratio`); the tables give mean and standard
 error over the seeds, then the line in (k lambda)^2 through the k lambda of a window gives its k -> 0 value
@@ -18,16 +19,21 @@ Boltzmann-Enskog equation.
 import numpy as np
 import pandas as pd
 
-from theory import dsmc_space
+from theory import dsmc, dsmc_space
+from theory.chapman_enskog import exact_elastic
+from theory.collision import delta_prime_reduced
 from theory.laws import ConstantLaw, ExactLaw
 from theory.statistics import standard_error
 from theory.transport import reduced_coefficient
-from theory.transport_quadrature import first_sonine
+from theory.transport_quadrature import first_sonine, first_sonine_zeta_at
 
+from ..config.settings import transport_gas_dimension as gas_dimension
 from .shear_wave_fit import decay_fit
 
 __all__ = [
-    "EXACT_ELASTIC",
+    "RUN_KEYS",
+    "exact_elastic_value",
+    "run_settings",
     "COEFFICIENTS",
     "run_sets",
     "run_set_name",
@@ -40,13 +46,17 @@ __all__ = [
     "plot",
 ]
 
-#: Exact Boltzmann values for elastic hard spheres over the first Sonine ones, the elastic limit a DSMC must
-#: reach (Chapman & Cowling, The Mathematical Theory of Non-Uniform Gases, 3rd ed., sec. 10.21; 3D).
-EXACT_ELASTIC = {"eta": 1.016034, "kappa_heat_mode": 1.025218, "kappa": 1.025218, "mu": 0.0}
+#: What every run set of a gas uses (its mode, k lambda and amplitude are the rule's wildcards).
+RUN_KEYS = ("dimension", "particles", "seeds", "t_max", "cells_per_mfp", "step")
+#: The Chapman-Enskog coefficient each table coefficient's elastic limit is (the others: 0).
+_EXACT_KIND = {"eta": "eta", "kappa_heat_mode": "kappa", "kappa": "kappa"}
 #: The coefficients each mode measures: eta / eta0; the heat mode's (kappa + mu (n_k/n)/(T_k/T) n/T) / kappa0,
-#: which is kappa / kappa0 in an elastic gas and kappa/kappa0 - mu/(kappa0 T/n) at uniform pressure; and from
-#: the density mode, whose gradients move apart, kappa / kappa0 and mu / (kappa0 T/n) each.
-COEFFICIENTS = {"shear": ("eta",), "heat": ("kappa_heat_mode",), "density": ("kappa", "mu")}
+#: which is kappa / kappa0 in an elastic gas and kappa/kappa0 - mu/(kappa0 T/n) at uniform pressure; from
+#: the density mode, whose gradients move apart, kappa / kappa0 and mu / (kappa0 T/n) each; and from the
+#: homogeneous gas (``cooling``: the homogeneous DSMC, theory.dsmc, k = 0 and no amplitude) zeta eta0 / (n T).
+COEFFICIENTS = {"shear": ("eta",), "heat": ("kappa_heat_mode",), "density": ("kappa", "mu"), "cooling": ("zeta",)}
+#: Coefficients that vanish in an elastic gas (their first-Sonine and exact elastic values are 0).
+_ZERO_WHEN_ELASTIC = ("mu", "zeta")
 #: The k -> 0 line is in (k lambda)^2 (Burnett order), for the density mode in k lambda: its fit's error is of
 #: first order (theory.dsmc_space.conduction_fit).
 LIMIT_POWER = {"density": 1}
@@ -55,15 +65,31 @@ _LABELS = {
     "kappa_heat_mode": r"$(\kappa - \mu\,n/T)/\kappa_0$ (heat mode)",
     "kappa": r"$\kappa/\kappa_0$ (density mode)",
     "mu": r"$\mu/(\kappa_0 T/n)$ (density mode)",
+    "zeta": r"$\zeta^{(0)}\eta_0/(nT)$ (homogeneous cooling)",
 }
+
+
+def run_settings(transport, name):
+    """The settings of :data:`RUN_KEYS` that gas ``name``'s run sets use, with its dimension."""
+    return {**{key: transport[key] for key in RUN_KEYS}, "dimension": gas_dimension(transport, name)}
+
+
+def exact_elastic_value(coefficient, dim):
+    """The exact Boltzmann value of a table coefficient for elastic hard d-spheres over the first Sonine one
+    (:func:`theory.chapman_enskog.exact_elastic`; 0 for mu and zeta), the elastic limit a DSMC must reach."""
+    return exact_elastic(_EXACT_KIND[coefficient], dim) if coefficient in _EXACT_KIND else 0.0
 
 
 def run_sets(transport):
     """Every run set of the study: (gas, mode, k_lambda, amplitude); the shear mode also at half the
-    amplitude at the smallest k lambda, the linearity check."""
+    amplitude at the smallest k lambda, the linearity check; the cooling one (k lambda and amplitude 0) of
+    each dissipative gas."""
     sets = []
     for gas in transport["gases"]:
         for mode in transport["modes"]:
+            if mode == "cooling":
+                sets += [(gas["name"], mode, 0.0, 0.0)] if gas["delta"] > 0 else []
+                continue
             sets += [(gas["name"], mode, kl, transport["amplitude"]) for kl in transport["k_lambda"]]
         if "shear" in transport["modes"]:
             sets.append((gas["name"], "shear", min(transport["k_lambda"]), transport["amplitude"] / 2))
@@ -99,24 +125,38 @@ def _law(delta):
     return ConstantLaw(1.0) if delta == 0 else ExactLaw()
 
 
-def run_set(transport, delta, mode, k_lambda, amplitude):
-    """All seeds of one run set: their samples (:func:`theory.dsmc_space.run`) with a column ``seed`` (1 .. seeds)."""
+def run_set(settings, delta, mode, k_lambda, amplitude):
+    """All seeds of one run set (``settings``: :func:`run_settings`): their samples with a column ``seed``
+    (1 .. seeds), of :func:`theory.dsmc_space.run`, or for the ``cooling`` mode of the homogeneous
+    :func:`theory.dsmc.run` (sampled every ``step``) with the samples' ``delta_prime``."""
     frames = []
-    for seed in range(1, transport["seeds"] + 1):
-        run = dsmc_space.run(
-            mode,
-            k_lambda,
-            amplitude,
-            transport["particles"],
-            seed,
-            _law(delta),
-            transport["t_max"],
-            delta=delta,
-            dim=transport["dimension"],
-            cells_per_mfp=transport["cells_per_mfp"],
-            step=transport["step"],
-        )
-        frames.append(run.samples.assign(seed=seed))
+    for seed in range(1, settings["seeds"] + 1):
+        if mode == "cooling":
+            run = dsmc.run(
+                delta,
+                settings["t_max"],
+                settings["particles"],
+                seed,
+                _law(delta),
+                dim=settings["dimension"],
+                sample_interval=settings["step"],
+            )
+            samples = run.samples.assign(delta_prime=delta_prime_reduced(delta, run.samples["T_over_T0"]))
+        else:
+            samples = dsmc_space.run(
+                mode,
+                k_lambda,
+                amplitude,
+                settings["particles"],
+                seed,
+                _law(delta),
+                settings["t_max"],
+                delta=delta,
+                dim=settings["dimension"],
+                cells_per_mfp=settings["cells_per_mfp"],
+                step=settings["step"],
+            ).samples
+        frames.append(samples.assign(seed=seed))
     return pd.concat(frames, ignore_index=True)
 
 
@@ -162,9 +202,26 @@ def dem_rows(runs, wave, gas, delta, dem):
     return rows
 
 
+def _measured_zeta(window, dim):
+    """zeta eta0 / (n T) per seed over ``window``: with theta = T/T0 and s = t/tau_c(0), zeta tau_c(0) /
+    sqrt(theta) = 2 d(theta^-1/2)/ds, so its mean over the window is exact from the window's first and last
+    samples; eta0 / (n T tau_c) = 2 eta0 / (n m v_T^2 tau_c) (theory.dsmc_space.elastic_units)."""
+    unit = 2 * dsmc_space.elastic_units(dim)[0]
+
+    def mean(run):
+        ends = run.sort_values("t_over_tauc0").iloc[[0, -1]]
+        s, theta = ends["t_over_tauc0"].to_numpy(), ends["T_over_T0"].to_numpy()
+        return unit * 2 * (theta[1] ** -0.5 - theta[0] ** -0.5) / (s[1] - s[0])
+
+    return window.groupby("seed").apply(mean, include_groups=False)
+
+
 def _coefficients_in(window, mode, dim):
     """{coefficient: its value per seed} in ``window`` (the samples inside it): the mean of the constitutive
-    ratio, or the density mode's fit of kappa and mu (:func:`theory.dsmc_space.conduction_fit`)."""
+    ratio, the density mode's fit of kappa and mu (:func:`theory.dsmc_space.conduction_fit`), or the
+    homogeneous gas's cooling coefficient (:func:`_measured_zeta`)."""
+    if mode == "cooling":
+        return {"zeta": _measured_zeta(window, dim)}
     if mode == "density":
         fits = {seed: dsmc_space.conduction_fit(run, dim) for seed, run in window.groupby("seed")}
         return {
@@ -179,8 +236,9 @@ def _window_rows(samples, gas, delta, mode, k_lambda, amplitude, transport):
     # the density mode's fit needs the sound waves' swing of the gradients, which takes the whole run
     for t_start, t_end in _windows(transport, delta, whole=mode == "density"):
         window = samples[(samples["t_over_tauc0"] >= t_start) & (samples["t_over_tauc0"] <= t_end)]
-        gradients = (-window["density"] / window["temperature"]).groupby(window["seed"]).mean()
-        for name, per_seed in _coefficients_in(window, mode, transport["dimension"]).items():
+        heat = mode == "heat"
+        gradients = (-window["density"] / window["temperature"]).groupby(window["seed"]).mean() if heat else None
+        for name, per_seed in _coefficients_in(window, mode, gas_dimension(transport, gas)).items():
             rows.append(
                 {
                     "method": "DSMC",
@@ -199,7 +257,8 @@ def _window_rows(samples, gas, delta, mode, k_lambda, amplitude, transport):
                     "packing_fraction": 0.0,  # dilute: g2 = 1, as Table I
                     "restitution": np.nan,
                     "enskog_factor": 1.0,
-                    "density_over_temperature_gradient": float(gradients.mean()) if mode == "heat" else np.nan,
+                    "density_over_temperature_gradient": float(gradients.mean()) if heat else np.nan,
+                    "a2": float(window["a2"].mean()) if mode == "cooling" else np.nan,
                     "chi2_per_dof": np.nan,
                 }
             )
@@ -215,10 +274,23 @@ def _theory(row, coefficient):
     return float(coefficient("kappa", row["delta_prime"]) + gradients * coefficient("mu", row["delta_prime"]))
 
 
+def _table_I(dim):
+    """Table I's coefficients in ``dim`` dimensions."""
+    return lambda name, dp: reduced_coefficient(name, dp, dim)
+
+
 def _first_sonine(delta, dim, delta_prime_max):
     """The first-Sonine coefficients of the gas's own law, without the delta' expansion."""
     law = _law(delta)
     return lambda name, dp: first_sonine(name, dp, law, dim, delta_prime_max)
+
+
+def _cooling_at_measured_a2(row, deltas):
+    """A cooling row's first-Sonine zeta eta0/(nT) at the window's measured a2 instead of the adiabatic one
+    (:func:`theory.transport_quadrature.first_sonine_zeta_at`); NaN for the other rows."""
+    if row["coefficient"] != "zeta":
+        return np.nan
+    return float(first_sonine_zeta_at(row["delta_prime"], row["a2"], _law(deltas[row["gas"]]), row["dimension"]))
 
 
 def _dsmc_same_k(table, main_amplitude):
@@ -249,9 +321,11 @@ def coefficients(run_set_samples, transport, dem_rows_=()):
     the heat mode kappa + mu times the measured ratio of the density and temperature amplitudes),
     ``first_sonine`` (the same first-Sonine equations solved for the gas's law without the delta'
     expansion, :func:`theory.transport_quadrature.first_sonine`), ``first_sonine_elastic`` (1: the paper's
-    eta0, kappa0; 0 for mu) and ``exact_elastic`` (:data:`EXACT_ELASTIC`); ``delta_truncation`` (Table I - first
-    Sonine) and ``first_sonine_minus_measured`` (what lies beyond the first Sonine approximation) split
-    ``table_I_minus_measured``.  A LIGGGHTS row also has ``dsmc_same_k`` (:func:`_dsmc_same_k`) and
+    eta0, kappa0; 0 for mu and zeta) and ``exact_elastic`` (:func:`exact_elastic_value`); ``delta_truncation``
+    (Table I - first Sonine) and ``first_sonine_minus_measured`` (what lies beyond the first Sonine
+    approximation) split ``table_I_minus_measured``.  A cooling row (zeta) also has its window's mean ``a2``
+    and ``first_sonine_measured_a2`` (:func:`_cooling_at_measured_a2`): first Sonine minus it is the part of
+    the gap that the a2 transient makes.  A LIGGGHTS row also has ``dsmc_same_k`` (:func:`_dsmc_same_k`) and
     ``dem_minus_dsmc`` (``dem_minus_dsmc_z`` in the two errors combined): the part beyond Boltzmann-Enskog.
     """
     deltas = {g["name"]: g["delta"] for g in transport["gases"]}
@@ -284,15 +358,17 @@ def coefficients(run_set_samples, transport, dem_rows_=()):
             }
         )
     table = pd.concat([table, pd.DataFrame(limits)], ignore_index=True)
-    dim = transport["dimension"]
-    table["dimension"] = dim
-    table_I = lambda name, dp: reduced_coefficient(name, dp, dim)  # noqa: E731
+    dims = {gas: gas_dimension(transport, gas) for gas in deltas}
+    table["dimension"] = table["gas"].map(dims)
     top = max(0.5, float(table["delta_prime"].max()))
-    sonine = {gas: _first_sonine(delta, dim, top) for gas, delta in deltas.items()}
-    table["table_I"] = [_theory(row, table_I) for _, row in table.iterrows()]
+    table_I = {gas: _table_I(dim) for gas, dim in dims.items()}
+    sonine = {gas: _first_sonine(delta, dims[gas], top) for gas, delta in deltas.items()}
+    table["table_I"] = [_theory(row, table_I[row["gas"]]) for _, row in table.iterrows()]
     table["first_sonine"] = [_theory(row, sonine[row["gas"]]) for _, row in table.iterrows()]
-    table["first_sonine_elastic"] = np.where(table["coefficient"] == "mu", 0.0, 1.0)
-    table["exact_elastic"] = table["coefficient"].map(EXACT_ELASTIC) if dim == 3 else np.nan
+    table["first_sonine_elastic"] = np.where(table["coefficient"].isin(_ZERO_WHEN_ELASTIC), 0.0, 1.0)
+    pairs = zip(table["coefficient"], table["dimension"], strict=True)
+    table["exact_elastic"] = [exact_elastic_value(name, dim) for name, dim in pairs]
+    table["first_sonine_measured_a2"] = [_cooling_at_measured_a2(row, deltas) for _, row in table.iterrows()]
     table["table_I_minus_measured"] = table["table_I"] - table["measured"]
     table["z"] = table["table_I_minus_measured"] / table["measured_err"]
     # Table I - measured = (Table I - first Sonine: its delta' truncation) + (first Sonine - measured: beyond it)
@@ -323,11 +399,10 @@ def _plot_limits(ax, limits, name, dim):
     else:  # the theories at each point: kappa + mu times the point's measured gradient ratio
         ax.plot(rows["delta_prime"], rows["table_I"], "kx", ms=5, label="Table I at the point")
         ax.plot(rows["delta_prime"], rows["first_sonine"], "k+", ms=6, label="first Sonine, exact law")
-    ax.axhline(0.0 if name == "mu" else 1.0, color="grey", ls=":", lw=1, label="first Sonine, elastic")
-    if dim == 3:
-        ax.plot([0], [EXACT_ELASTIC[name]], "k*", ms=9, label="exact Boltzmann, elastic")
+    ax.axhline(0.0 if name in _ZERO_WHEN_ELASTIC else 1.0, color="grey", ls=":", lw=1, label="first Sonine, elastic")
+    ax.plot([0], [exact_elastic_value(name, dim)], "k*", ms=9, label="exact Boltzmann, elastic")
     ax.set_ylabel(_LABELS[name])
-    ax.set_title(r"$k\lambda \to 0$", fontsize=9)
+    ax.set_title(rf"{dim}D, $k\lambda \to 0$", fontsize=9)
 
 
 def _plot_dem(ax, table, dim):
@@ -347,7 +422,7 @@ def _plot_dem(ax, table, dim):
 
 
 def plot(table, path):
-    """One panel per coefficient: the DSMC's k -> 0 values against delta' with error bars, Table I and the
+    """One panel per dimension and coefficient: the DSMC's k -> 0 values against delta' with error bars, Table I and the
     first-Sonine value without the delta' expansion (for the heat mode at each point), and the elastic limits
     (first Sonine: the paper's eta0, kappa0; exact Boltzmann); with LIGGGHTS rows, a panel of them beside
     the DSMC at the same k lambda."""
@@ -357,21 +432,28 @@ def plot(table, path):
     import matplotlib.pyplot as plt
 
     limits = table[(table["k_lambda"] == 0) & (table["method"] == "DSMC")]
-    dim = int(table["dimension"].iloc[0])
-    names = [c for c in _LABELS if c in set(limits["coefficient"])]
-    has_dem = (table["method"] == "LIGGGHTS").any()
-    panels = len(names) + has_dem
-    columns = min(3, panels)
-    rows = -(-panels // columns)
+    dims = [int(dim) for dim in sorted(limits["dimension"].unique(), reverse=True)]
+    present = {dim: set(limits.loc[limits["dimension"] == dim, "coefficient"]) for dim in dims}
+    names = {dim: [name for name in _LABELS if name in present[dim]] for dim in dims}
+    has_dem = (table["method"] == "LIGGGHTS").any()  # the LIGGGHTS shear wave runs in 3D only
+    columns = min(3, max([len(n) for n in names.values()] + [has_dem]))
+    rows_of = {dim: -(-len(names[dim]) // columns) for dim in dims}  # each dimension starts a row
+    rows = sum(rows_of.values()) + has_dem
     fig, axes = plt.subplots(rows, columns, figsize=(4.2 * columns, 3.6 * rows), squeeze=False)
-    axes = axes.ravel()
-    for ax, name in zip(axes, names, strict=False):
-        _plot_limits(ax, limits, name, dim)
+    used, first_row = [], 0
+    for dim in dims:
+        for i, name in enumerate(names[dim]):
+            ax = axes[first_row + i // columns, i % columns]
+            _plot_limits(ax, limits[limits["dimension"] == dim], name, dim)
+            used.append(ax)
+        first_row += rows_of[dim]
     if has_dem:
-        _plot_dem(axes[panels - 1], table, dim)
-    for ax in axes[panels:]:
-        ax.set_visible(False)
-    for ax in axes[:panels]:
+        _plot_dem(axes[-1, 0], table, 3)
+        used.append(axes[-1, 0])
+    for ax in axes.ravel():
+        if ax not in used:
+            ax.set_visible(False)
+    for ax in used:
         ax.set_xlabel(r"$\delta'(t)$")
         ax.legend(fontsize=6)
     fig.suptitle("Transport coefficients against Table I", fontsize=10)
