@@ -5,9 +5,16 @@ import pandas as pd
 import pytest
 
 from hcs_pipeline.analysis.beyond import SHARES, beyond_boltzmann, timestep_series
-from hcs_pipeline.analysis.molecular_chaos import chaos_cooling_rate, predicted_contact_loss, propagate
+from hcs_pipeline.analysis.molecular_chaos import (
+    chaos_cooling_rate,
+    predicted_contact_loss,
+    predicted_finite_n,
+    propagate,
+)
 from hcs_pipeline.config.settings import case_settings, setup_of
+from theory import dsmc
 from theory.collision import oblique_loss_ratio
+from theory.laws import ExactLaw
 
 from factories import valid_config
 
@@ -101,9 +108,53 @@ def test_the_contact_loss_share_is_predicted_from_isolated_collisions_without_th
     defect = oblique_loss_ratio(setup.T0, setup.material, nodes=6) - 1
     assert defect < -1e-3  # the softer a contact, the more its turning normal spares
     assert share == pytest.approx(propagate(TIMES, zeta, beta, np.full(3, defect)), rel=1e-9)
-    row = beyond_boltzmann("c", ensemble, _frame(1.0, {}), _size(1.0), [20.0], setup=setup).iloc[0]
+    dsmc = _frame(1.0, {}).assign(a2=0.0, a3=0.0)
+    row = beyond_boltzmann("c", ensemble, dsmc, _size(1.0), [20.0], setup=setup).iloc[0]
     assert row["contact_loss_predicted"] == pytest.approx(share[-1])
     assert row["contact_loss_beyond"] == pytest.approx(row["contact_loss"] - share[-1])
     control = {**config["cases"][0], "restitution": "constant", "epsilon": 0.9}
     control.pop("delta")
     assert np.isnan(predicted_contact_loss(ensemble, setup_of(case_settings(config, control)))).all()
+
+
+def test_the_finite_n_share_is_predicted_from_zero_total_momentum_along_the_large_n_dsmc():
+    config = valid_config()
+    setup = setup_of(case_settings(config, config["cases"][0]))
+    dsmc = _frame(1.0, {}).assign(a2=0.0, a3=0.0)  # a gas held at T0
+    share = predicted_finite_n(dsmc, setup)
+    flat = np.ones(len(TIMES))
+    zeta, beta = chaos_cooling_rate(flat, 0 * flat, 0 * flat, 3, setup.restitution.law(), setup.delta)
+    defect = (1 + beta[1:]) * np.log(setup.particles / (setup.particles - 1))  # relative velocities' variance
+    assert share == pytest.approx(np.expm1(propagate(TIMES, zeta, beta, defect)), rel=1e-9)
+    assert (share[1:] < 0).all()  # the N-particle gas cools faster
+    ensemble = _dem(1.0, 0.0).assign(a2=0.0, a3=0.0, flow=0.0)
+    row = beyond_boltzmann("c", ensemble, dsmc, _size(1.0 - 0.004), [20.0], setup=setup).iloc[0]
+    assert row["finite_n_predicted"] == pytest.approx(share[-1])
+    assert row["finite_n_beyond"] == pytest.approx(-0.004 - share[-1])
+    # the control has its prediction too (beta = 1/2), and it is of first order in 1/N
+    control = {**config["cases"][0], "restitution": "constant", "epsilon": 0.9}
+    control.pop("delta")
+    twice = {**control, "particles": 2 * control["particles"]}
+    once, half = (predicted_finite_n(dsmc, setup_of(case_settings(config, c))) for c in (control, twice))
+    assert once[1:] == pytest.approx(2 * half[1:], rel=2 / control["particles"])
+
+
+@pytest.mark.slow
+def test_zero_total_momentum_accounts_for_most_of_the_dsmcs_finite_n_effect():
+    # The DSMC of N = 100 (2000 seeds) against N = 100000 (4 seeds), delta = 0.3, 3D, at 10 and 20 tau_c(0):
+    # measured/predicted was 0.90-1.02 (+- 0.08-0.11) at N = 150 for this gas, 0.82-0.91 in 2D at delta = 0.1
+    # and 0.68-0.83 (+- 0.06-0.10) for constant eps = 0.9, 3200 seeds each: the momentum constraint carries
+    # most of the N-particle gas's faster cooling, not all of it.  Far from both 0 and twice the prediction.
+    config = valid_config()
+    case = {**config["cases"][0], "delta": 0.3, "particles": 100}
+    setup = setup_of(case_settings(config, case))
+    large = dsmc.ensemble(0.3, 20, 100000, range(1, 5), ExactLaw(), sample_interval=2.5)
+    small = dsmc.ensemble(0.3, 20, 100, range(1, 2001), ExactLaw(), sample_interval=2.5)
+    rows = [4, 8]
+    predicted = predicted_finite_n(large, setup)[rows]
+    small, large = small.iloc[rows], large.iloc[rows]
+    measured = (small["T_over_T0"] / large["T_over_T0"]).to_numpy() - 1
+    error = np.hypot(*(f["T_over_T0_err"] / f["T_over_T0"] for f in (small, large))).to_numpy()
+    assert (measured < -5 * error).all()
+    assert (abs(measured - predicted) < 3 * error + 0.3 * abs(predicted)).all()
+    assert (abs(measured - 2 * predicted) > 3 * error).all()

@@ -35,7 +35,7 @@ from ..config.settings import setup_of
 from ..rundata.columns import DSMC_SHARE_COLUMNS, err
 from ..rundata.tables import at
 from .fluctuations import box_ensemble
-from .molecular_chaos import predicted_contact_loss
+from .molecular_chaos import predicted_contact_loss, predicted_finite_n
 
 __all__ = ["SHARES", "beyond_boltzmann", "hard_sphere_dilute_limit", "softness", "LIMIT_AXES"]
 
@@ -75,7 +75,9 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=Non
     N times the box's flow share, - 1: what the predicted shares leave to the collision-side ones).
     ``setup`` (the case's CaseSetup) adds ``contact_loss_predicted``, the contact-loss share isolated
     frictionless collisions of finite duration give (molecular_chaos.predicted_contact_loss), and
-    ``contact_loss_beyond``, the measured share minus it.
+    ``contact_loss_beyond``, the measured share minus it; and ``finite_n_predicted``, the finite-N share that
+    zero total momentum gives (molecular_chaos.predicted_finite_n, along the large-N DSMC), and
+    ``finite_n_beyond``, the measured share minus it (its error is the measured share's).
     """
     times = np.asarray(times, dtype=float)
     dem, dem_err = at(ensemble, "T_over_T0", times), at(ensemble, "T_over_T0_err", times)
@@ -102,6 +104,8 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=Non
     if setup is not None:
         out["contact_loss_predicted"] = at(ensemble.assign(p=predicted_contact_loss(ensemble, setup)), "p", times)
         out["contact_loss_beyond"] = out["contact_loss"] - out["contact_loss_predicted"]
+        out["finite_n_predicted"] = at(dsmc.assign(p=predicted_finite_n(dsmc, setup)), "p", times)
+        out["finite_n_beyond"] = out["finite_n"] - out["finite_n_predicted"]
     if box is not None:
         boxed = box_ensemble(box)
         share, share_err = at(boxed, "share_flow", times), at(boxed, err("share_flow"), times)
@@ -213,7 +217,7 @@ TIMESTEP_COLUMNS = (
 
 
 #: The shares beyond.csv predicts independently of the DEM runs, and the column of each prediction.
-PREDICTED = {"contact_loss": "contact_loss_predicted"}
+PREDICTED = {"contact_loss": "contact_loss_predicted", "finite_n": "finite_n_predicted"}
 
 
 def _predicted(rows, quantity):

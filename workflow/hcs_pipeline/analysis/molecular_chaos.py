@@ -133,6 +133,22 @@ def propagate(t, zeta, beta, defect):
     return y
 
 
+def predicted_finite_n(dsmc, setup):
+    """The finite-N share predicted from the N-particle gas's one constraint, zero total momentum: it makes
+    <v_1 . v_2> = -<v^2>/(N - 1), so a pair's relative velocity is Maxwellian with N/(N - 1) times the
+    variance, and the N-particle gas loses energy as the infinite one would at N/(N - 1) times its T:
+    zeta_N(T) = s^2 zeta(s^2 T), s^2 = N/(N - 1), a relative defect (1 + beta) ln(N/(N - 1)) to first order
+    (beta = d ln zeta/d ln T), propagated through the cooling (:func:`propagate`) along the large-N DSMC
+    ``dsmc`` (its T, a2, a3; no number from the DEM runs).  Returns T_N/T_infinity - 1 on its grid."""
+    t = dsmc["t_over_tauc0"].to_numpy()
+    law = setup.restitution.law()
+    zeta, beta = chaos_cooling_rate(
+        dsmc["T_over_T0"].to_numpy(), dsmc["a2"].to_numpy(), dsmc["a3"].to_numpy(), setup.dimension, law, setup.delta
+    )
+    defect = (1 + _interval_mean(beta)) * np.log(setup.particles / (setup.particles - 1))
+    return np.expm1(propagate(t, zeta, beta, defect))
+
+
 def run_diagnostics(ts, particles, dim, law, delta):
     """One run's collisions against molecular chaos, and the shares of ln(T_DEM / T_Boltzmann).
 
