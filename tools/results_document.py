@@ -7,7 +7,7 @@ the configuration it was made with.  For each, the document gives the commit and
 measured time of the Snakemake run that made it, the report's summary table, the attribution and the
 split of part (iv) at every time, and the phi -> 0 limits where the configuration has them.  Every
 number is read from the CSVs; the figure of the default study is copied beside it (docs/summary.png), and
-a transport study's figure (docs/transport.png).
+a transport study's figure (docs/<its configuration's name>.png).
 """
 
 import argparse
@@ -87,8 +87,8 @@ def study_section(results, config_path, runs_commit=None):
     made = f"at commit `{_commit(results.parent)}`"
     if runs_commit:
         made = (
-            f"with its DEM runs made at commit `{runs_commit}` and carried over, with the same input decks, "
-            f"to the analysis at commit `{_commit(results.parent)}`"
+            f"with its runs made at commit `{runs_commit}` and carried over, with the same input decks and "
+            f"simulation code, to the analysis at commit `{_commit(results.parent)}`"
         )
     lines = [
         f"## `{config_path}`",
@@ -100,7 +100,7 @@ def study_section(results, config_path, runs_commit=None):
     if (results / "hcs" / "attribution.csv").exists():
         lines += _cooling_lines(results / "hcs", checked)
     if (results / "transport" / "coefficients.csv").exists():
-        lines += _transport_lines(pd.read_csv(results / "transport" / "coefficients.csv"))
+        lines += _transport_lines(pd.read_csv(results / "transport" / "coefficients.csv"), _figure_name(config_path))
     if (results / "instability" / "summary.csv").exists():
         lines += _instability_lines(pd.read_csv(results / "instability" / "summary.csv"))
     if (results / "engines" / "summary.csv").exists():
@@ -156,34 +156,60 @@ def _instability_lines(summary):
     ]
 
 
-def _transport_lines(coefficients):
+def _figure_name(config_path):
+    """The file name, beside the document, of a transport study's figure: one per configuration."""
+    return f"{Path(config_path).stem}.png"
+
+
+def _transport_lines(coefficients, figure):
     limits = coefficients[coefficients["k_lambda"] == 0]
-    columns = ["method", "gas", "coefficient", "t_start", "t_end", "delta_prime", "measured", "measured_err", "seeds"]
-    columns += ["table_I", "z", "first_sonine", "first_sonine_z", "delta_truncation", "exact_elastic", "chi2_per_dof"]
-    columns += ["limit_power"]
+    cooling, limits = limits[limits["coefficient"] == "zeta"], limits[limits["coefficient"] != "zeta"]
+    columns = ["method", "gas", "dimension", "coefficient", "t_start", "t_end", "delta_prime", "measured"]
+    columns += ["measured_err", "seeds", "table_I", "z", "first_sonine", "first_sonine_z", "delta_truncation"]
+    columns += ["exact_elastic", "chi2_per_dof", "limit_power"]
     dsmc = coefficients[coefficients["method"] == "DSMC"]
     per_k = dsmc[(dsmc["k_lambda"] > 0) & (dsmc["t_start"] == dsmc["t_start"].min())]
     lines = [
         "### Transport coefficients: the space-resolved DSMC against Table I",
         "",
-        "![the k -> 0 values against delta', with Table I and the elastic limits](transport.png)",
-        "",
-        "eta / eta0 from the shear wave; the heat mode's (kappa - mu n/T) / kappa0; kappa / kappa0 and "
-        "mu / (kappa0 T/n) from the density mode; at k lambda -> 0 (a line in "
-        "(k lambda)^2, in k lambda for the density mode: limit_power), per window of the cooling; "
-        "z = (Table I - measured) / its standard error; first_sonine: "
-        "Table I's first-Sonine equations solved for the exact law without the delta' expansion "
-        "(theory.transport_quadrature), first_sonine_z = (first_sonine - measured) / its standard error, "
-        "delta_truncation = Table I - first_sonine; exact_elastic: the exact Boltzmann value of elastic hard "
-        "spheres (Chapman & Cowling; mu = 0).",
-        "",
-        _markdown(table(limits[columns], 4)),
-        "",
-        "Each k lambda and amplitude (first window; the shear mode also at half the amplitude, the linearity check):",
-        "",
-        _markdown(table(per_k[["gas", "coefficient", "amplitude", "k_lambda", "measured", "measured_err"]], 4)),
+        f"![the k -> 0 values against delta', with Table I and the elastic limits]({figure})",
         "",
     ]
+    if len(limits):
+        lines += [
+            "eta / eta0 from the shear wave; the heat mode's (kappa - mu n/T) / kappa0; kappa / kappa0 and "
+            "mu / (kappa0 T/n) from the density mode; at k lambda -> 0 (a line in "
+            "(k lambda)^2, in k lambda for the density mode: limit_power), per window of the cooling; each against "
+            "its dimension's column of Table I; z = (Table I - measured) / its standard error; first_sonine: "
+            "Table I's first-Sonine equations solved for the exact law without the delta' expansion "
+            "(theory.transport_quadrature), first_sonine_z = (first_sonine - measured) / its standard error, "
+            "delta_truncation = Table I - first_sonine; exact_elastic: the exact Boltzmann value of elastic hard "
+            "spheres or disks (the Sonine expansion converged, theory.chapman_enskog; mu = 0).",
+            "",
+            _markdown(table(limits[[c for c in columns if c in limits]], 4)),
+            "",
+        ]
+    if len(cooling):
+        gap = cooling["first_sonine_measured_a2"] - cooling["measured"]
+        shown = cooling.assign(at_a2_z=gap / cooling["measured_err"])
+        lines += [
+            "Table I's fourth row, zeta eta0 / (n T), from the homogeneous DSMC (theory.dsmc: exact law, no Sonine "
+            "truncation), exact per window from the window's end temperatures; z = (Table I - measured) / its "
+            "standard error; first_sonine: without the delta' expansion at the adiabatic a2 "
+            "(theory.transport_quadrature), first_sonine_z likewise; first_sonine_measured_a2: the same at the "
+            "window's measured mean a2, at_a2_z likewise (what is left beyond the first Sonine approximation).",
+            "",
+            _markdown(table(shown[[*columns[:14], "a2", "first_sonine_measured_a2", "at_a2_z"]], 5)),
+            "",
+        ]
+    if len(per_k):
+        lines += [
+            "Each k lambda and amplitude (first window; the shear mode also at half the amplitude, the linearity "
+            "check):",
+            "",
+            _markdown(table(per_k[["gas", "coefficient", "amplitude", "k_lambda", "measured", "measured_err"]], 4)),
+            "",
+        ]
     dem = coefficients[(coefficients["method"] == "LIGGGHTS") & (coefficients["k_lambda"] > 0)]
     if len(dem):
         shown = ["gas", "packing_fraction", "restitution", "enskog_factor", "amplitude", "k_lambda", "t_start", "t_end"]
@@ -241,23 +267,22 @@ def _cooling_lines(hcs, checked):
         _markdown(context["table"]),
         "",
     ]
-    if "contact_loss_predicted" in beyond:
-        contact = beyond.groupby("case", sort=False).tail(1)
-        contact = contact[np.isfinite(contact["contact_loss_predicted"])]
-        shown = contact[["case", "t_over_tauc0", "contact_loss", "contact_loss_err", "contact_loss_predicted"]].copy()
-        shown["measured - predicted"] = contact["contact_loss"] - contact["contact_loss_predicted"]
-        shown["z"] = shown["measured - predicted"] / contact["contact_loss_err"]
-        shown[shown.columns[2:6]] = 100 * shown[shown.columns[2:6]]
-        lines += [
-            "### The contact-loss share predicted [% of the Boltzmann T, last time]",
-            "",
-            "contact_loss_predicted: isolated frictionless collisions of finite duration (the turning normal spares "
-            "part of the damping; theory.collision.oblique_loss_ratio) averaged over molecular chaos at the measured "
-            "T, propagated through the cooling; no number from the DEM's collisions. z in the measured share's error.",
-            "",
-            _markdown(table(shown, 3)),
-            "",
-        ]
+    lines += _predicted_share_lines(
+        beyond,
+        "contact_loss",
+        "The contact-loss share predicted",
+        "contact_loss_predicted: isolated frictionless collisions of finite duration (the turning normal spares "
+        "part of the damping; theory.collision.oblique_loss_ratio) averaged over molecular chaos at the measured "
+        "T, propagated through the cooling; no number from the DEM's collisions.",
+    )
+    lines += _predicted_share_lines(
+        beyond,
+        "finite_n",
+        "The finite-N share predicted",
+        "finite_n_predicted: the N-particle gas's zero total momentum makes a pair's relative velocity "
+        "sqrt(N/(N-1)) times the infinite gas's, propagated along the large-N DSMC "
+        "(analysis.molecular_chaos.predicted_finite_n); finite_n is the DSMC of the DEM's N against the large-N one.",
+    )
     if context["limits"]:
         heading = "### The hard-sphere, dilute limit of (iv) and its shares (last time; linear in phi and softness)"
         lines += [heading, "", _markdown(context["limits"]), ""]
@@ -277,6 +302,28 @@ def _cooling_lines(hcs, checked):
         "",
     ]
     return lines
+
+
+def _predicted_share_lines(beyond, share, heading, explanation):
+    """A table of one share of (iv) at each case's last time against its independent prediction
+    (beyond.csv's ``<share>_predicted``), where the table has one; z in the measured share's error."""
+    predicted = f"{share}_predicted"
+    if predicted not in beyond:
+        return []
+    last = beyond.groupby("case", sort=False).tail(1)
+    last = last[np.isfinite(last[predicted])]
+    shown = last[["case", "t_over_tauc0", share, f"{share}_err", predicted]].copy()
+    shown["measured - predicted"] = last[share] - last[predicted]
+    shown["z"] = shown["measured - predicted"] / last[f"{share}_err"]
+    shown[shown.columns[2:6]] = 100 * shown[shown.columns[2:6]]
+    return [
+        f"### {heading} [% of the Boltzmann T, last time]",
+        "",
+        f"{explanation} z in the measured share's error.",
+        "",
+        _markdown(table(shown, 3)),
+        "",
+    ]
 
 
 def _fluctuation_lines(hcs, cases, beyond):
@@ -399,7 +446,7 @@ def main(argv=None):
         if (Path(results) / "instability" / "growth.png").exists():
             shutil.copy(Path(results) / "instability" / "growth.png", Path(args.output).parent / "instability.png")
         if (Path(results) / "transport" / "transport.png").exists():
-            shutil.copy(Path(results) / "transport" / "transport.png", Path(args.output).parent / "transport.png")
+            shutil.copy(Path(results) / "transport" / "transport.png", Path(args.output).parent / _figure_name(config))
     kept = study_sections(Path(args.keep).read_text()) if args.keep else {}
     carried = [config for config in kept if config not in fresh]
     # the earlier order, each study given replacing its old section; then the new studies
