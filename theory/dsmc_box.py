@@ -35,7 +35,7 @@ import pandas as pd
 from ._checks import dimension, finite, non_negative, positive
 from .collision import delta_prime_reduced
 from .dsmc_kernels import law_arguments, pair_rate_constant
-from .dsmc_space import _collide_cell, mean_free_path
+from .dsmc_space import N_COUNTERS, _collide_cell, mean_free_path
 from .fourier_shells import SHELLS, excess_fraction, modes, shell_columns
 from .sonine import velocities
 
@@ -194,7 +194,7 @@ def run(box, particles, seed, law, t_max, delta=0.0, dim=3, cells_per_mfp=2.0, s
     x = rng.uniform(0.0, box, (int(particles), dim))
     v = velocities(int(particles), 1.0, 0.5, rng, 0.0, dim)  # T0 = m v_T(0)^2 / 2 with m = v_T(0) = 1
     state = rng.integers(1, 2**63, size=4, dtype=np.uint64)
-    counters = np.zeros(5)
+    counters = np.zeros(N_COUNTERS)
     rate_per_pair = pair_rate_constant(dim) * cells**dim / particles
     vectors, shell_of = _wave_vectors(dim, box)
     n_samples = max(1, int(round(t_max / sample_interval)))

@@ -12,7 +12,9 @@ Units as in :mod:`theory.dsmc`: m = 1, :math:`v_T(0) = \sqrt{2T_0/m} = 1`, time 
 (Eq. ``tau0`` with :math:`g_2 = 1`), lengths in :math:`\ell_0 = v_T(0)\tau_c(0)`.  The mean free path is
 :math:`\lambda = \langle|v|\rangle\tau_c(0)`.
 
-Modes (amplitude U, wave number k = 2π/L): a shear wave :math:`u_y = U\sin kx`, and a heat wave
+Modes (amplitude U, wave number k = 2π/L): a shear wave :math:`u_y = U\sin kx` (in 3D optionally circularly
+polarized, with :math:`u_z = U\cos kx` beside it: a second, independent measurement of η in the same run, and
+a viscous heating uniform in x), and a heat wave
 :math:`T = T_0(1 + U\cos kx)` at uniform pressure, each started with its Navier-Stokes fluxes
 (:func:`_initial_state`); and a density wave :math:`n = n_0(1 + U\cos kx)` at uniform :math:`T_0`, from local
 equilibrium, whose sound waves move the temperature gradient against the density gradient.  Every sample
@@ -43,6 +45,7 @@ from .transport import eta0, kappa0
 
 __all__ = [
     "MODES",
+    "POLARIZATIONS",
     "SpaceRun",
     "run",
     "mean_free_path",
@@ -53,11 +56,15 @@ __all__ = [
 ]
 
 MODES = ("shear", "heat", "density")
+POLARIZATIONS = ("linear", "circular")
 #: :func:`conduction_fit` refuses samples whose two gradients, each scaled to unit norm, have a larger condition
 #: number: locked as in a heat mode at uniform pressure they give about 1e3; the density mode at delta = 0.3, k lambda
 #: = 0.15 gave 13-39 in windows of 5 tau_c and 7 over 5-30 tau_c.
 MAX_CONDITION = 100.0
-_N_SUMS = 7
+_N_SUMS = 9
+#: The counters of a run.  Slot 4 is the shared kernel's count of impacts beyond the law's table (theory.dsmc_kernels).
+_COLLISIONS, _CANDIDATES, _ENERGY_REMOVED, _SHEAR_TRANSFER, _CLIPPED, _ENERGY_TRANSFER, _SHEAR_Z_TRANSFER = range(7)
+N_COUNTERS = 7
 
 
 def mean_free_path(dim=3):
@@ -118,9 +125,10 @@ def _collide_cell(x, v, k, first, n_c, rate_per_pair, h, law, counters, s, w, e)
     """Collisions over h among the particles first .. first + n_c - 1 (one cell); ``law`` is the tuple
     (code, constant epsilon, delta'(0), Chebyshev coefficients) of :func:`theory.dsmc.law_arguments`.
 
-    counters: collisions, candidates, energy removed, and what the collisions, between partners at
-    different x, change in the sums of v_y sin kx and of v^2/2 cos kx: the collisional transfer of the
-    shear and heat modes, a cell-size artefact in a dilute gas."""
+    counters (:data:`N_COUNTERS` slots): collisions, candidates, energy removed, impacts beyond the law's table,
+    and what the collisions, between partners at different x, change in the sums of v_y sin kx, of v^2/2 cos kx
+    and (3D) of v_z cos kx: the collisional transfer of the shear, heat and circular shear modes, a cell-size
+    artefact in a dilute gas."""
     code, eps_const, dp0, cheb = law
     if n_c < 2:
         return
@@ -138,7 +146,7 @@ def _collide_cell(x, v, k, first, n_c, rate_per_pair, h, law, counters, s, w, e)
     if u_max == 0.0:
         return
     n_candidates = poisson(0.5 * n_c * (n_c - 1) * rate_per_pair * u_max * h, s)
-    counters[1] += n_candidates
+    counters[_CANDIDATES] += n_candidates
     u_max2 = u_max * u_max
     for _ in range(n_candidates):
         a = int(uniform(s) * n_c)
@@ -159,10 +167,13 @@ def _collide_cell(x, v, k, first, n_c, rate_per_pair, h, law, counters, s, w, e)
             gain_i += v[i, c] * v[i, c]
         gain_i *= 0.5  # the energy i gains (m = 1); j gains -gain_i - loss
         f = 0.5 * (1.0 + eps) * g
-        counters[0] += 1
-        counters[2] += loss
-        counters[3] += f * e[1] * (np.sin(k * x[i]) - np.sin(k * x[j]))
-        counters[4] += (gain_i + 0.5 * loss) * (np.cos(k * x[i]) - np.cos(k * x[j]))  # the loss, half each, is local
+        cos_difference = np.cos(k * x[i]) - np.cos(k * x[j])
+        counters[_COLLISIONS] += 1
+        counters[_ENERGY_REMOVED] += loss
+        counters[_SHEAR_TRANSFER] += f * e[1] * (np.sin(k * x[i]) - np.sin(k * x[j]))
+        counters[_ENERGY_TRANSFER] += (gain_i + 0.5 * loss) * cos_difference  # the loss, half each, is local
+        if d == 3:
+            counters[_SHEAR_Z_TRANSFER] += f * e[2] * cos_difference
 
 
 @numba.njit(cache=True)
@@ -192,7 +203,8 @@ def _advance(x, v, k, length, cells, duration, step, rate_per_pair, law, counter
 
 @numba.njit(cache=True)
 def _fourier_sums(x, v, k):
-    """Per sample, over the particles: v^2; v_y sin; cos; v_x sin; v_x; v_y; v_x v_y cos."""
+    """Per sample, over the particles: v^2; v_y sin; cos; v_x sin; v_x; v_y; v_x v_y cos; and in 3D v_z cos;
+    v_x v_z sin (the circular shear wave's u_z and P_xz)."""
     out = np.zeros(_N_SUMS)
     for i in range(x.shape[0]):
         v2 = 0.0
@@ -206,6 +218,9 @@ def _fourier_sums(x, v, k):
         out[4] += v[i, 0]
         out[5] += v[i, 1]
         out[6] += v[i, 0] * v[i, 1] * cos
+        if v.shape[1] == 3:
+            out[7] += v[i, 2] * cos
+            out[8] += v[i, 0] * v[i, 2] * sin
     return out
 
 
@@ -260,16 +275,21 @@ def _local_fields(after, before, particles, dim, k, length):
     }
 
 
-def _sample(after, before, particles, dim):
+def _sample(after, before, particles, dim, circular):
     """One row of samples from the Fourier sums after the last step's collisions and before them (m = 1):
-    the global T and the fields from the state after; the fluxes as the mean of the two, their step average."""
+    the global T and the fields from the state after; the fluxes as the mean of the two, their step average.
+    ``circular``: also the wave's u_z (cosine) and P_xz (sine)."""
     sums, flux = after / particles, 0.5 * (after + before) / particles
     shear = 2 * sums[1]
-    T = (sums[0] - shear**2 / 2) / dim  # m (<v^2> - <u_y^2>) / d
+    row = {"shear": shear, "stress": 2 * flux[6]}
+    flow_energy = shear**2 / 2
+    if circular:
+        row |= {"shear_z": 2 * sums[7], "stress_z": 2 * flux[8]}
+        flow_energy += row["shear_z"] ** 2 / 2
+    T = (sums[0] - flow_energy) / dim  # m (<v^2> - <u^2>) / d, the wave's flow removed
     return {
         "T_over_T0": 2 * T,
-        "shear": shear,
-        "stress": 2 * flux[6],
+        **row,
         "density": -2 * sums[2],  # n = n0 (1 - density cos kx)
         "flow_x": 2 * sums[3],
         "momentum": float(np.hypot(sums[4], sums[5])),
@@ -287,7 +307,7 @@ def _positions_by_rejection(particles, length, acceptance, rng):
     return out[:particles]
 
 
-def _initial_state(mode, particles, length, amplitude, dim, rng):
+def _initial_state(mode, particles, length, amplitude, dim, rng, circular=False):
     r"""The mode as Navier-Stokes has it, its fluxes included, so that the constitutive ratio holds from the
     start.
 
@@ -310,6 +330,8 @@ def _initial_state(mode, particles, length, amplitude, dim, rng):
         x = rng.uniform(0.0, length, particles)
         v = velocities(particles, 1.0, 0.5, rng, 0.0, dim)
         v[:, 1] += amplitude * np.sin(k * x)
+        if circular:
+            v[:, 2] += amplitude * np.cos(k * x)
         x = (x + v[:, 0] * eta_unit / p0) % length
     elif mode == "density":  # local equilibrium, n0 (1 + U cos kx) at T0: the heat mode and two sound waves
         x = _positions_by_rejection(particles, length, lambda x: (1 + amplitude * np.cos(k * x)) / (1 + amplitude), rng)
@@ -340,6 +362,8 @@ class SpaceRun:
     samples: pd.DataFrame
     collisions: int
     candidates: int
+    #: impacts whose x = delta'(0) g^(1/5) lay beyond the law's table (theory.laws.X_MAX) and were clipped to it
+    clipped: int
 
 
 def run(
@@ -355,6 +379,7 @@ def run(
     cells_per_mfp=8,
     step=0.05,
     sample_interval=0.5,
+    polarization="linear",
 ):
     r"""One run of a decaying mode.
 
@@ -377,6 +402,10 @@ def run(
     dim : int
     cells_per_mfp : float
         :math:`\lambda/\Delta x`; the number of cells is rounded to a whole number per box.
+    polarization : {"linear", "circular"}
+        Of the shear wave: ``circular`` adds :math:`u_z = U\cos kx` (3D only), an independent second
+        measurement of η (its thermal noise, :math:`P_{xz}`, is uncorrelated with :math:`P_{xy}`'s), whose
+        viscous heating, :math:`\propto (\partial_x u_y)^2 + (\partial_x u_z)^2`, is uniform in x.
 
     Returns
     -------
@@ -387,15 +416,22 @@ def run(
         (:math:`T_k/\bar T`, cosine, from the cells' temperatures) and ``conduction`` (the mode of
         :math:`\frac23(T/\bar T)^{3/2}`), ``flow_x`` (:math:`u_x`, sine: the sound modes); of their fluxes:
         ``stress`` (:math:`P_{xy}`, cosine, kinetic part) and ``heat_flux`` (:math:`q_x`, sine, from the cells'
-        exact heat fluxes); ``momentum``
+        exact heat fluxes); with ``polarization`` circular, ``shear_z`` (:math:`u_z`, cosine) and
+        ``stress_z`` (:math:`P_{xz}`, sine); ``momentum``
         (|total momentum| / N), ``collisions`` (counted since the start), ``shear_transfer`` and
         ``energy_transfer`` (what collisions between partners at different x changed ``shear`` and
-        :math:`\frac2N\sum\frac{v^2}2\cos kx` by since the start),
+        :math:`\frac2N\sum\frac{v^2}2\cos kx` by since the start; ``shear_z_transfer`` the same of
+        ``shear_z``),
         ``delta_prime`` (:math:`\delta'` at the sample's T, Eq. ``deltaprime``) and ``k``.
     """
     if mode not in MODES:
         raise ValueError(f"mode must be one of {MODES}, got {mode!r}")
     dim = dimension(dim)
+    if polarization not in POLARIZATIONS:
+        raise ValueError(f"polarization must be one of {POLARIZATIONS}, got {polarization!r}")
+    circular = polarization == "circular"
+    if circular and (mode != "shear" or dim != 3):
+        raise ValueError(f"polarization 'circular' needs the shear mode in 3D, got mode {mode!r} in {dim}D")
     k_lambda, t_max, step, sample_interval, cells_per_mfp = (
         positive(name, value)
         for name, value in (
@@ -419,9 +455,9 @@ def run(
     code, eps_const, cheb = law_arguments(law)
     law_args = (code, eps_const, float(delta_prime_reduced(delta)), cheb)
     rng = np.random.default_rng(seed)
-    x, v = _initial_state(mode, int(particles), length, amplitude, dim, rng)
+    x, v = _initial_state(mode, int(particles), length, amplitude, dim, rng, circular)
     state = rng.integers(1, 2**63, size=4, dtype=np.uint64)
-    counters = np.zeros(5)
+    counters = np.zeros(N_COUNTERS)
     rate_per_pair = pair_rate_constant(dim) * cells / particles
     n_samples = max(1, int(round(t_max / sample_interval)))
     rows = []
@@ -433,23 +469,34 @@ def run(
                 x, v, k, length, cells, interval, step, rate_per_pair, law_args, counters, state
             )
         after, after_cells = _fourier_sums(x, v, k), _cell_sums(x, v, length, cells)
-        row = _sample(after, before, particles, dim)
+        row = _sample(after, before, particles, dim, circular)
         row |= _local_fields(after_cells, before_cells, particles, dim, k, length)
-        transfer = {"shear_transfer": 2 * counters[3] / particles, "energy_transfer": 2 * counters[4] / particles}
-        rows.append({"t_over_tauc0": s * t_max / n_samples, **row, **transfer, "collisions": int(counters[0])})
+        transfer = {
+            "shear_transfer": 2 * counters[_SHEAR_TRANSFER] / particles,
+            "energy_transfer": 2 * counters[_ENERGY_TRANSFER] / particles,
+        }
+        if circular:
+            transfer["shear_z_transfer"] = 2 * counters[_SHEAR_Z_TRANSFER] / particles
+        rows.append(
+            {"t_over_tauc0": s * t_max / n_samples, **row, **transfer, "collisions": int(counters[_COLLISIONS])}
+        )
     samples = pd.DataFrame(rows)
     samples["delta_prime"] = delta_prime_reduced(delta, samples["T_over_T0"].clip(lower=1e-12))
     samples["k"] = k
     interval = t_max / n_samples
     h = interval / max(1, int(np.ceil(interval / step - 1e-9)))
-    return SpaceRun(mode, dim, k, length / cells, h, samples, int(counters[0]), int(counters[1]))
+    totals = (int(counters[i]) for i in (_COLLISIONS, _CANDIDATES, _CLIPPED))
+    return SpaceRun(mode, dim, k, length / cells, h, samples, *totals)
 
 
 def constitutive_ratio(samples, mode, dim=3):
     r"""The coefficient from the constitutive law, sample by sample, over its elastic first-Sonine value at
     the sample's T (:func:`elastic_units`, :math:`\propto\sqrt T`); ``samples`` as :func:`run` makes them.
 
-    Shear: :math:`\eta = -P_{xy,k}/(k u_{y,k})`.  Heat: :math:`q_{x,k}/(k G_k)`, G the mode of
+    Shear: :math:`\eta = -P_{xy,k}/(k u_{y,k})`; for a circular wave (columns ``shear_z``, ``stress_z``) the
+    least-squares combination of both polarizations, :math:`\eta = (-P_{xy,k}u_{y,k} + P_{xz,k}u_{z,k})/
+    (k(u_{y,k}^2 + u_{z,k}^2))` (:math:`u_z = A\cos kx` decays by :math:`P_{xz} = \eta kA\sin kx`).
+    Heat: :math:`q_{x,k}/(k G_k)`, G the mode of
     :math:`\frac23\bar T(T/\bar T)^{3/2}` (``conduction``; to first order :math:`T_k`); with
     :math:`q = -\kappa\nabla T - \mu\nabla n` this is :math:`\kappa + \mu (n_k/n)/(T_k/T)\,n/T`: the
     elastic gas's :math:`\kappa` (:math:`\mu = 0`), and in a heat mode at uniform pressure
@@ -460,7 +507,10 @@ def constitutive_ratio(samples, mode, dim=3):
     :math:`\tau_c`), are not yet Navier-Stokes.
     """
     eta_unit, kappa_unit = elastic_units(dim)
-    if mode == "shear":
+    if mode == "shear" and "shear_z" in samples:
+        flux = -samples["stress"] * samples["shear"] + samples["stress_z"] * samples["shear_z"]
+        ratio = flux / (samples["k"] * (samples["shear"] ** 2 + samples["shear_z"] ** 2)) / eta_unit
+    elif mode == "shear":
         ratio = -samples["stress"] / (samples["k"] * samples["shear"]) / eta_unit
     else:
         T = samples["T_over_T0"] / 2  # m v_T(0)^2 = 1: T0 = 1/2

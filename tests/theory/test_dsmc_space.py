@@ -46,6 +46,9 @@ def test_elastic_units_are_the_first_sonine_coefficients_in_collision_units():
         ({"particles": 2e5}, "particles"),
         ({"cells_per_mfp": 0}, "cells_per_mfp"),
         ({"dim": 1}, "dim"),
+        ({"polarization": "elliptic"}, "polarization"),
+        ({"polarization": "circular", "mode": "heat"}, "polarization"),
+        ({"polarization": "circular", "dim": 2}, "polarization"),
     ],
 )
 def test_bad_arguments_name_the_field(kwargs, field):
@@ -161,15 +164,53 @@ def test_a_shear_wave_gives_the_exact_boltzmann_viscosity_of_hard_spheres():
     assert abs(limit - EXACT_OVER_FIRST_SONINE_ETA) < 3 * limit_err, (limit, limit_err, values, errors)
 
 
-@pytest.mark.parametrize("mode", ["shear", "heat"])
-def test_each_mode_starts_with_its_first_sonine_flux(mode):
+def test_a_circular_shear_wave_closes_both_momentum_balances_and_its_polarizations_are_independent():
+    # u_y = U sin kx decays by k P_xy (cosine), u_z = U cos kx by -k P_xz (sine), each plus its counted
+    # collisional transfer: both balances close to 1e-3 of the change. The two polarizations measure eta with
+    # thermal noises that do not correlate (<P_xy P_xz> = 0 in an isotropic gas): the samples' ratios, 0.5
+    # tau_c apart over 3-12 tau_c (nearly independent: the stress's correlation time is about 0.8 tau_c),
+    # correlate by less than 3 / sqrt(n) between y and z, and agree within their errors.
+    eta_unit = dsmc_space.elastic_units(3)[0]
+    y_values, z_values, products = [], [], []
+    for seed in range(3):
+        run = dsmc_space.run(
+            "shear", 0.3, 0.25, 200000, seed, ELASTIC, 12.0, sample_interval=0.1, polarization="circular"
+        )
+        s = run.samples
+        t = s["t_over_tauc0"].to_numpy()
+
+        def integrated(flux, t=t, k=run.k):
+            return k * np.sum(0.5 * (flux[1:] + flux[:-1]) * np.diff(t))
+
+        change_y, change_z = (s[c].iloc[-1] - s[c].iloc[0] for c in ("shear", "shear_z"))
+        balance_y = integrated(s["stress"].to_numpy()) + s["shear_transfer"].iloc[-1]
+        balance_z = -integrated(s["stress_z"].to_numpy()) + s["shear_z_transfer"].iloc[-1]
+        assert balance_y == pytest.approx(change_y, rel=1e-3) and balance_z == pytest.approx(change_z, rel=1e-3)
+        late = s[s["t_over_tauc0"] >= 3.0].iloc[::5]  # every 0.5 tau_c
+        scale = late["k"] * eta_unit * np.sqrt(late["T_over_T0"])
+        ratio_y = (-late["stress"] / late["shear"] / scale).to_numpy()
+        ratio_z = (late["stress_z"] / late["shear_z"] / scale).to_numpy()
+        y_values.append(ratio_y.mean())
+        z_values.append(ratio_z.mean())
+        products.append((ratio_y - ratio_y.mean()) * (ratio_z - ratio_z.mean()) / (ratio_y.std() * ratio_z.std()))
+    correlation = np.mean(np.concatenate(products))
+    assert abs(correlation) < 3 / np.sqrt(np.concatenate(products).size), correlation
+    difference = np.array(y_values) - np.array(z_values)
+    assert abs(difference.mean()) < 3 * difference.std(ddof=1) / np.sqrt(difference.size), (y_values, z_values)
+
+
+@pytest.mark.parametrize("mode, polarization", [("shear", "linear"), ("shear", "circular"), ("heat", "linear")])
+def test_each_mode_starts_with_its_first_sonine_flux(mode, polarization):
     # free streaming for eta0 / p (kappa0 / (c_p p)) from local equilibrium puts the first-Sonine flux in.
     # The first sample's ratio at k lambda = 0.1 and 1e6 particles scatters by 0.05 (shear) and 0.02 (heat)
     # from seed to seed; 8 seeds gave 1.003 +- 0.019 and 0.970 +- 0.009 (the streaming's blur, about 3 % of
     # the heat flux). Without the streaming the ratio starts at 0, with it reversed at -1.
     first = [
         dsmc_space.constitutive_ratio(
-            dsmc_space.run(mode, 0.1, 0.25, 1_000_000, seed, ELASTIC, 0.1, sample_interval=0.1).samples, mode
+            dsmc_space.run(
+                mode, 0.1, 0.25, 1_000_000, seed, ELASTIC, 0.1, sample_interval=0.1, polarization=polarization
+            ).samples,
+            mode,
         ).iloc[0]
         for seed in range(6)
     ]

@@ -228,6 +228,7 @@ properties:
       window: {type: number, minimum: 0.5, maximum: 2000, default: 5, description: "length of each point along the cooling [tau_c(0)] (one window for an elastic gas)"}
       cells_per_mfp: {type: number, minimum: 1, maximum: 64, default: 8, description: "lambda / cell width (the cell-size error is (16/45 pi)/cells_per_mfp^2 of eta)"}
       step: {type: number, minimum: 0.001, maximum: 0.5, default: 0.1, description: "time step [tau_c(0)]"}
+      polarization: {enum: [linear, circular], default: linear, description: "of the 3D gases' shear waves: circular adds u_z = U cos kx, a second measurement of eta in the same run with independent noise and a viscous heating uniform in x (a 2D gas has one transverse direction: linear)"}
       modes:
         type: array
         minItems: 1

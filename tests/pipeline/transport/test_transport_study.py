@@ -23,6 +23,7 @@ TRANSPORT = {
     "window": 5.0,
     "cells_per_mfp": 4,
     "step": 0.1,
+    "polarization": "linear",
     "modes": ["shear", "heat"],
     "gases": [{"name": "elastic", "delta": 0.0}, {"name": "visco", "delta": 0.2}],
 }
@@ -122,6 +123,23 @@ def test_a_real_run_set_has_the_columns_the_table_reads():
     assert sorted(samples["seed"].unique()) == [1, 2, 3]
     table = coefficients({("visco", "heat", 0.5, 0.2): samples}, {**TRANSPORT, "k_lambda": [0.5]} | {"modes": ["heat"]})
     assert np.isfinite(table["measured"]).all() and (table["seeds"] == 3).all()
+
+
+def test_a_circular_shear_wave_runs_in_the_3d_gases_and_a_linear_one_in_the_2d_gases():
+    transport = {
+        **TRANSPORT,
+        "polarization": "circular",
+        "gases": [*TRANSPORT["gases"], {"name": "disks", "delta": 0.2, "dimension": 2}],
+    }
+    assert run_settings(transport, "visco")["polarization"] == "circular"
+    assert run_settings(transport, "disks")["polarization"] == "linear"
+    spheres = run_set(run_settings(transport, "visco"), 0.2, "shear", 0.5, 0.2)
+    flat = run_set(run_settings(transport, "disks"), 0.2, "shear", 0.5, 0.2)
+    assert "shear_z" in spheres and "shear_z" not in flat
+    assert spheres["shear_z"].iloc[0] == pytest.approx(0.2, abs=0.05)  # u_z = U cos kx at the start
+    samples = {("visco", "shear", 0.5, 0.2): spheres}
+    table = coefficients(samples, {**transport, "k_lambda": [0.5], "modes": ["shear"], "gases": TRANSPORT["gases"]})
+    assert np.isfinite(table["measured"]).all() and (table["measured_err"] > 0).all()
 
 
 def test_a_liggghts_row_stands_beside_the_dsmc_at_its_k_lambda_and_delta_prime():

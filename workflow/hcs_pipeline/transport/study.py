@@ -47,7 +47,7 @@ __all__ = [
 ]
 
 #: What every run set of a gas uses (its mode, k lambda and amplitude are the rule's wildcards).
-RUN_KEYS = ("dimension", "particles", "seeds", "t_max", "cells_per_mfp", "step")
+RUN_KEYS = ("dimension", "particles", "seeds", "t_max", "cells_per_mfp", "step", "polarization")
 #: The Chapman-Enskog coefficient each table coefficient's elastic limit is (the others: 0).
 _EXACT_KIND = {"eta": "eta", "kappa_heat_mode": "kappa", "kappa": "kappa"}
 #: The coefficients each mode measures: eta / eta0; the heat mode's (kappa + mu (n_k/n)/(T_k/T) n/T) / kappa0,
@@ -70,8 +70,11 @@ _LABELS = {
 
 
 def run_settings(transport, name):
-    """The settings of :data:`RUN_KEYS` that gas ``name``'s run sets use, with its dimension."""
-    return {**{key: transport[key] for key in RUN_KEYS}, "dimension": gas_dimension(transport, name)}
+    """The settings of :data:`RUN_KEYS` that gas ``name``'s run sets use, with its dimension (a 2D gas's shear
+    wave is linear: it has one transverse direction)."""
+    dim = gas_dimension(transport, name)
+    polarization = transport["polarization"] if dim == 3 else "linear"
+    return {**{key: transport[key] for key in RUN_KEYS}, "dimension": dim, "polarization": polarization}
 
 
 def exact_elastic_value(coefficient, dim):
@@ -155,6 +158,7 @@ def run_set(settings, delta, mode, k_lambda, amplitude):
                 dim=settings["dimension"],
                 cells_per_mfp=settings["cells_per_mfp"],
                 step=settings["step"],
+                polarization=settings["polarization"] if mode == "shear" else "linear",
             ).samples
         frames.append(samples.assign(seed=seed))
     return pd.concat(frames, ignore_index=True)
