@@ -80,12 +80,16 @@ def _advance(x, v, length, cells, duration, step, rate_per_pair, law, counters, 
     x_out, v_out = np.empty_like(x), np.empty_like(v)
     starts = np.empty(cells**d + 1, dtype=np.int64)
     w, e = np.empty(d), np.empty(d)
-    flat = np.zeros(n)  # the cell kernel's mode coordinate: no mode here, so it counts no transfer
+    flat = np.zeros(n)  # the cell kernel's mode coordinate: no mode here, no harmonics, so it counts no transfer
+    no_harmonics, no_transfer = np.zeros(0, dtype=np.int64), np.zeros((0, 3))
     for _ in range(n_steps):
         _stream_and_sort(x, v, h, length, cells, x_out, v_out, starts)
         x[:], v[:] = x_out, v_out
         for c in range(cells**d):
-            _collide_cell(flat, v, 0.0, starts[c], starts[c + 1] - starts[c], rate_per_pair, h, law, counters, s, w, e)
+            n_c = starts[c + 1] - starts[c]
+            _collide_cell(
+                flat, v, 0.0, no_harmonics, starts[c], n_c, rate_per_pair, h, law, counters, no_transfer, s, w, e
+            )
 
 
 @numba.njit(cache=True)

@@ -62,9 +62,14 @@ POLARIZATIONS = ("linear", "circular")
 #: = 0.15 gave 13-39 in windows of 5 tau_c and 7 over 5-30 tau_c.
 MAX_CONDITION = 100.0
 _N_SUMS = 9
-#: The counters of a run.  Slot 4 is the shared kernel's count of impacts beyond the law's table (theory.dsmc_kernels).
-_COLLISIONS, _CANDIDATES, _ENERGY_REMOVED, _SHEAR_TRANSFER, _CLIPPED, _ENERGY_TRANSFER, _SHEAR_Z_TRANSFER = range(7)
-N_COUNTERS = 7
+#: The counters of a run: collisions, candidates, energy removed, (unused), and in slot 4, where the shared
+#: kernel (theory.dsmc_kernels) counts them, the impacts beyond the law's table.
+_COLLISIONS, _CANDIDATES, _ENERGY_REMOVED, _CLIPPED = 0, 1, 2, 4
+N_COUNTERS = 5
+#: The collisional transfers counted per harmonic (columns of the transfer array).
+_SHEAR_TRANSFER, _ENERGY_TRANSFER, _SHEAR_Z_TRANSFER = range(3)
+#: The most harmonics one box carries, and the highest mode number.
+MAX_HARMONICS, MAX_MODE_NUMBER = 8, 16
 
 
 def mean_free_path(dim=3):
@@ -121,14 +126,15 @@ def _stream_and_sort(x, v, h, length, cells, x_out, v_out, starts):
 
 
 @numba.njit(cache=True)
-def _collide_cell(x, v, k, first, n_c, rate_per_pair, h, law, counters, s, w, e):
+def _collide_cell(x, v, k, harmonics, first, n_c, rate_per_pair, h, law, counters, transfer, s, w, e):
     """Collisions over h among the particles first .. first + n_c - 1 (one cell); ``law`` is the tuple
     (code, constant epsilon, delta'(0), Chebyshev coefficients) of :func:`theory.dsmc.law_arguments`.
 
-    counters (:data:`N_COUNTERS` slots): collisions, candidates, energy removed, impacts beyond the law's table,
-    and what the collisions, between partners at different x, change in the sums of v_y sin kx, of v^2/2 cos kx
-    and (3D) of v_z cos kx: the collisional transfer of the shear, heat and circular shear modes, a cell-size
-    artefact in a dilute gas."""
+    counters (:data:`N_COUNTERS` slots): collisions, candidates, energy removed, impacts beyond the law's table.
+    transfer[m]: what the collisions, between partners at different x, change in the sums of v_y sin(n k x), of
+    v^2/2 cos(n k x) and (3D) of v_z cos(n k x), n = harmonics[m] (ascending): the collisional transfer of the
+    shear, heat and circular shear modes, a cell-size artefact in a dilute gas.  sin and cos of n k x come from
+    those of k x by the angle-addition recurrence, so the harmonics cost no further sines."""
     code, eps_const, dp0, cheb = law
     if n_c < 2:
         return
@@ -167,17 +173,29 @@ def _collide_cell(x, v, k, first, n_c, rate_per_pair, h, law, counters, s, w, e)
             gain_i += v[i, c] * v[i, c]
         gain_i *= 0.5  # the energy i gains (m = 1); j gains -gain_i - loss
         f = 0.5 * (1.0 + eps) * g
-        cos_difference = np.cos(k * x[i]) - np.cos(k * x[j])
         counters[_COLLISIONS] += 1
         counters[_ENERGY_REMOVED] += loss
-        counters[_SHEAR_TRANSFER] += f * e[1] * (np.sin(k * x[i]) - np.sin(k * x[j]))
-        counters[_ENERGY_TRANSFER] += (gain_i + 0.5 * loss) * cos_difference  # the loss, half each, is local
-        if d == 3:
-            counters[_SHEAR_Z_TRANSFER] += f * e[2] * cos_difference
+        if harmonics.size == 0:
+            continue
+        sin_i1, cos_i1, sin_j1, cos_j1 = np.sin(k * x[i]), np.cos(k * x[i]), np.sin(k * x[j]), np.cos(k * x[j])
+        sin_i, cos_i, sin_j, cos_j = sin_i1, cos_i1, sin_j1, cos_j1
+        m = 0
+        for n in range(1, harmonics[-1] + 1):
+            if n > 1:
+                sin_i, cos_i = sin_i * cos_i1 + cos_i * sin_i1, cos_i * cos_i1 - sin_i * sin_i1
+                sin_j, cos_j = sin_j * cos_j1 + cos_j * sin_j1, cos_j * cos_j1 - sin_j * sin_j1
+            if n != harmonics[m]:
+                continue
+            cos_difference = cos_i - cos_j
+            transfer[m, _SHEAR_TRANSFER] += f * e[1] * (sin_i - sin_j)
+            transfer[m, _ENERGY_TRANSFER] += (gain_i + 0.5 * loss) * cos_difference  # the loss, half each, is local
+            if d == 3:
+                transfer[m, _SHEAR_Z_TRANSFER] += f * e[2] * cos_difference
+            m += 1
 
 
 @numba.njit(cache=True)
-def _advance(x, v, k, length, cells, duration, step, rate_per_pair, law, counters, s):
+def _advance(x, v, k, harmonics, length, cells, duration, step, rate_per_pair, law, counters, transfer, s):
     """Stream and collide for ``duration`` in steps of at most ``step``; x and v end in cell order.
 
     Returns the Fourier sums (:func:`_fourier_sums`) and the cell sums (:func:`_cell_sums`) of the last step
@@ -190,37 +208,47 @@ def _advance(x, v, k, length, cells, duration, step, rate_per_pair, law, counter
     starts = np.empty(cells + 1, dtype=np.int64)
     w = np.empty(d)
     e = np.empty(d)
-    before, before_cells = np.zeros(_N_SUMS), np.zeros((cells, 3 + 2 * d))
+    before, before_cells = np.zeros((harmonics.size, _N_SUMS)), np.zeros((cells, 3 + 2 * d))
     for step_index in range(n_steps):
         _stream_and_sort(x, v, h, length, cells, x_out, v_out, starts)
         x[:], v[:] = x_out, v_out
         if step_index == n_steps - 1:
-            before, before_cells = _fourier_sums(x, v, k), _cell_sums(x, v, length, cells)
+            before, before_cells = _fourier_sums(x, v, k, harmonics), _cell_sums(x, v, length, cells)
         for c in range(cells):
-            _collide_cell(x, v, k, starts[c], starts[c + 1] - starts[c], rate_per_pair, h, law, counters, s, w, e)
+            n_c = starts[c + 1] - starts[c]
+            _collide_cell(x, v, k, harmonics, starts[c], n_c, rate_per_pair, h, law, counters, transfer, s, w, e)
     return before, before_cells
 
 
 @numba.njit(cache=True)
-def _fourier_sums(x, v, k):
-    """Per sample, over the particles: v^2; v_y sin; cos; v_x sin; v_x; v_y; v_x v_y cos; and in 3D v_z cos;
+def _fourier_sums(x, v, k, harmonics):
+    """Per sample and harmonic n (row m of the result for n = harmonics[m], ascending), over the particles, with
+    sin = sin(n k x), cos = cos(n k x): v^2; v_y sin; cos; v_x sin; v_x; v_y; v_x v_y cos; and in 3D v_z cos;
     v_x v_z sin (the circular shear wave's u_z and P_xz)."""
-    out = np.zeros(_N_SUMS)
+    out = np.zeros((harmonics.size, _N_SUMS))
     for i in range(x.shape[0]):
         v2 = 0.0
         for c in range(v.shape[1]):
             v2 += v[i, c] * v[i, c]
-        sin, cos = np.sin(k * x[i]), np.cos(k * x[i])
-        out[0] += v2
-        out[1] += v[i, 1] * sin
-        out[2] += cos
-        out[3] += v[i, 0] * sin
-        out[4] += v[i, 0]
-        out[5] += v[i, 1]
-        out[6] += v[i, 0] * v[i, 1] * cos
-        if v.shape[1] == 3:
-            out[7] += v[i, 2] * cos
-            out[8] += v[i, 0] * v[i, 2] * sin
+        sin1, cos1 = np.sin(k * x[i]), np.cos(k * x[i])
+        sin, cos = sin1, cos1
+        m = 0
+        for n in range(1, harmonics[-1] + 1):
+            if n > 1:
+                sin, cos = sin * cos1 + cos * sin1, cos * cos1 - sin * sin1
+            if n != harmonics[m]:
+                continue
+            out[m, 0] += v2
+            out[m, 1] += v[i, 1] * sin
+            out[m, 2] += cos
+            out[m, 3] += v[i, 0] * sin
+            out[m, 4] += v[i, 0]
+            out[m, 5] += v[i, 1]
+            out[m, 6] += v[i, 0] * v[i, 1] * cos
+            if v.shape[1] == 3:
+                out[m, 7] += v[i, 2] * cos
+                out[m, 8] += v[i, 0] * v[i, 2] * sin
+            m += 1
     return out
 
 
@@ -276,24 +304,31 @@ def _local_fields(after, before, particles, dim, k, length):
 
 
 def _sample(after, before, particles, dim, circular):
-    """One row of samples from the Fourier sums after the last step's collisions and before them (m = 1):
-    the global T and the fields from the state after; the fluxes as the mean of the two, their step average.
-    ``circular``: also the wave's u_z (cosine) and P_xz (sine)."""
+    """The rows of one sample, one per harmonic, from the Fourier sums (:func:`_fourier_sums`) after the last
+    step's collisions and before them (m = 1): the global T and the fields from the state after; the fluxes as
+    the mean of the two, their step average.  ``circular``: also the wave's u_z (cosine) and P_xz (sine).  T
+    is the thermal one: the flow of every harmonic's shear wave (u_y and u_z) is removed."""
     sums, flux = after / particles, 0.5 * (after + before) / particles
-    shear = 2 * sums[1]
-    row = {"shear": shear, "stress": 2 * flux[6]}
-    flow_energy = shear**2 / 2
-    if circular:
-        row |= {"shear_z": 2 * sums[7], "stress_z": 2 * flux[8]}
-        flow_energy += row["shear_z"] ** 2 / 2
-    T = (sums[0] - flow_energy) / dim  # m (<v^2> - <u^2>) / d, the wave's flow removed
-    return {
-        "T_over_T0": 2 * T,
-        **row,
-        "density": -2 * sums[2],  # n = n0 (1 - density cos kx)
-        "flow_x": 2 * sums[3],
-        "momentum": float(np.hypot(sums[4], sums[5])),
-    }
+    rows = []
+    for m in range(sums.shape[0]):
+        row = {"shear": 2 * sums[m, 1], "stress": 2 * flux[m, 6]}
+        if circular:
+            row |= {"shear_z": 2 * sums[m, 7], "stress_z": 2 * flux[m, 8]}
+        rows.append(
+            row
+            | {
+                "density": -2 * sums[m, 2],  # n = n0 (1 - density cos n k x)
+                "flow_x": 2 * sums[m, 3],
+                "momentum": float(np.hypot(sums[m, 4], sums[m, 5])),
+            }
+        )
+    flow_energy = 0.0
+    for row in rows:
+        flow_energy += row["shear"] ** 2 / 2
+        if circular:
+            flow_energy += row["shear_z"] ** 2 / 2
+    T = (sums[0, 0] - flow_energy) / dim  # m (<v^2> - <u^2>) / d
+    return [{"T_over_T0": 2 * T, **row} for row in rows]
 
 
 def _positions_by_rejection(particles, length, acceptance, rng):
@@ -307,7 +342,7 @@ def _positions_by_rejection(particles, length, acceptance, rng):
     return out[:particles]
 
 
-def _initial_state(mode, particles, length, amplitude, dim, rng, circular=False):
+def _initial_state(mode, particles, length, amplitude, dim, rng, circular=False, harmonics=(1,)):
     r"""The mode as Navier-Stokes has it, its fluxes included, so that the constitutive ratio holds from the
     start.
 
@@ -324,14 +359,19 @@ def _initial_state(mode, particles, length, amplitude, dim, rng, circular=False)
     10 % over 30 :math:`\tau_c` at :math:`k\lambda = 0.1`, and the line in :math:`(k\lambda)^2` missed the exact elastic
     conductivity by 3.5 % (docs/transport.md)."""
     k = 2 * pi / length
+    n = np.asarray(harmonics)[:, None]  # the shear wave: each harmonic n k carries the amplitude U
+
+    def waves(trig, x):
+        return trig(n * k * x).sum(axis=0)
+
     eta_unit, kappa_unit = elastic_units(dim)
     p0 = 0.5  # n0 = 1, T0 = m v_T(0)^2 / 2
     if mode == "shear":
         x = rng.uniform(0.0, length, particles)
         v = velocities(particles, 1.0, 0.5, rng, 0.0, dim)
-        v[:, 1] += amplitude * np.sin(k * x)
+        v[:, 1] += amplitude * waves(np.sin, x)
         if circular:
-            v[:, 2] += amplitude * np.cos(k * x)
+            v[:, 2] += amplitude * waves(np.cos, x)
         x = (x + v[:, 0] * eta_unit / p0) % length
     elif mode == "density":  # local equilibrium, n0 (1 + U cos kx) at T0: the heat mode and two sound waves
         x = _positions_by_rejection(particles, length, lambda x: (1 + amplitude * np.cos(k * x)) / (1 + amplitude), rng)
@@ -380,6 +420,7 @@ def run(
     step=0.05,
     sample_interval=0.5,
     polarization="linear",
+    harmonics=(1,),
 ):
     r"""One run of a decaying mode.
 
@@ -406,6 +447,11 @@ def run(
         Of the shear wave: ``circular`` adds :math:`u_z = U\cos kx` (3D only), an independent second
         measurement of η (its thermal noise, :math:`P_{xz}`, is uncorrelated with :math:`P_{xy}`'s), whose
         viscous heating, :math:`\propto (\partial_x u_y)^2 + (\partial_x u_z)^2`, is uniform in x.
+    harmonics : tuple of int
+        The mode numbers n the box carries at once, each a wave of wave number n k and amplitude U (the box is
+        one wavelength of k, the fundamental; the shear mode only; ascending, at most
+        :data:`MAX_HARMONICS`, each at most :data:`MAX_MODE_NUMBER`).  In linear order the modes are
+        independent, so one box measures every n k at the cost of one run; they couple at second order in U.
 
     Returns
     -------
@@ -422,7 +468,8 @@ def run(
         ``energy_transfer`` (what collisions between partners at different x changed ``shear`` and
         :math:`\frac2N\sum\frac{v^2}2\cos kx` by since the start; ``shear_z_transfer`` the same of
         ``shear_z``),
-        ``delta_prime`` (:math:`\delta'` at the sample's T, Eq. ``deltaprime``) and ``k``.
+        ``delta_prime`` (:math:`\delta'` at the sample's T, Eq. ``deltaprime``), ``k`` and ``harmonic``
+        (n): one row per sample and harmonic, the Fourier amplitudes at n k.
     """
     if mode not in MODES:
         raise ValueError(f"mode must be one of {MODES}, got {mode!r}")
@@ -432,6 +479,7 @@ def run(
     circular = polarization == "circular"
     if circular and (mode != "shear" or dim != 3):
         raise ValueError(f"polarization 'circular' needs the shear mode in 3D, got mode {mode!r} in {dim}D")
+    harmonics = _harmonics(harmonics, mode)
     k_lambda, t_max, step, sample_interval, cells_per_mfp = (
         positive(name, value)
         for name, value in (
@@ -445,6 +493,8 @@ def run(
     amplitude = positive("amplitude", amplitude)
     if k_lambda > 2 or amplitude > 0.5:
         raise ValueError(f"need k_lambda <= 2 and amplitude <= 0.5, got {k_lambda!r} and {amplitude!r}")
+    if k_lambda * harmonics[-1] > 2:
+        raise ValueError(f"harmonics: need k_lambda * {int(harmonics[-1])} <= 2, got k_lambda {k_lambda!r}")
     non_negative("delta", finite("delta", delta))
     lam = mean_free_path(dim)
     k = k_lambda / lam
@@ -455,38 +505,63 @@ def run(
     code, eps_const, cheb = law_arguments(law)
     law_args = (code, eps_const, float(delta_prime_reduced(delta)), cheb)
     rng = np.random.default_rng(seed)
-    x, v = _initial_state(mode, int(particles), length, amplitude, dim, rng, circular)
+    x, v = _initial_state(mode, int(particles), length, amplitude, dim, rng, circular, harmonics)
     state = rng.integers(1, 2**63, size=4, dtype=np.uint64)
-    counters = np.zeros(N_COUNTERS)
+    counters, transfer = np.zeros(N_COUNTERS), np.zeros((harmonics.size, 3))
     rate_per_pair = pair_rate_constant(dim) * cells / particles
     n_samples = max(1, int(round(t_max / sample_interval)))
     rows = []
-    before, before_cells = _fourier_sums(x, v, k), _cell_sums(x, v, length, cells)  # the start: no step before
+    # the start: no step before
+    before, before_cells = _fourier_sums(x, v, k, harmonics), _cell_sums(x, v, length, cells)
     for s in range(n_samples + 1):
         if s:
             interval = t_max / n_samples
             before, before_cells = _advance(
-                x, v, k, length, cells, interval, step, rate_per_pair, law_args, counters, state
+                x, v, k, harmonics, length, cells, interval, step, rate_per_pair, law_args, counters, transfer, state
             )
-        after, after_cells = _fourier_sums(x, v, k), _cell_sums(x, v, length, cells)
-        row = _sample(after, before, particles, dim, circular)
-        row |= _local_fields(after_cells, before_cells, particles, dim, k, length)
-        transfer = {
-            "shear_transfer": 2 * counters[_SHEAR_TRANSFER] / particles,
-            "energy_transfer": 2 * counters[_ENERGY_TRANSFER] / particles,
-        }
-        if circular:
-            transfer["shear_z_transfer"] = 2 * counters[_SHEAR_Z_TRANSFER] / particles
-        rows.append(
-            {"t_over_tauc0": s * t_max / n_samples, **row, **transfer, "collisions": int(counters[_COLLISIONS])}
-        )
+        after, after_cells = _fourier_sums(x, v, k, harmonics), _cell_sums(x, v, length, cells)
+        for m, row in enumerate(_sample(after, before, particles, dim, circular)):
+            n = int(harmonics[m])
+            row |= _local_fields(after_cells, before_cells, particles, dim, n * k, length)
+            transfers = {
+                "shear_transfer": 2 * transfer[m, _SHEAR_TRANSFER] / particles,
+                "energy_transfer": 2 * transfer[m, _ENERGY_TRANSFER] / particles,
+            }
+            if circular:
+                transfers["shear_z_transfer"] = 2 * transfer[m, _SHEAR_Z_TRANSFER] / particles
+            collisions = int(counters[_COLLISIONS])
+            rows.append(
+                {"t_over_tauc0": s * t_max / n_samples, **row, **transfers, "collisions": collisions, "harmonic": n}
+            )
     samples = pd.DataFrame(rows)
     samples["delta_prime"] = delta_prime_reduced(delta, samples["T_over_T0"].clip(lower=1e-12))
-    samples["k"] = k
+    samples["k"] = samples["harmonic"] * k
     interval = t_max / n_samples
     h = interval / max(1, int(np.ceil(interval / step - 1e-9)))
     totals = (int(counters[i]) for i in (_COLLISIONS, _CANDIDATES, _CLIPPED))
     return SpaceRun(mode, dim, k, length / cells, h, samples, *totals)
+
+
+def _harmonics(harmonics, mode):
+    """The harmonics as an ascending int64 array, checked (see :func:`run`)."""
+    values = tuple(harmonics) if isinstance(harmonics, (tuple, list)) else (harmonics,)
+    whole = all(isinstance(n, (int, np.integer)) and not isinstance(n, bool) for n in values)
+    if (
+        not values
+        or not whole
+        or len(values) > MAX_HARMONICS
+        or list(values) != sorted(set(values))
+        or not 1 <= values[0] <= values[-1] <= MAX_MODE_NUMBER
+    ):
+        raise ValueError(
+            f"harmonics must be ascending distinct integers in 1..{MAX_MODE_NUMBER}, at most {MAX_HARMONICS}, "
+            f"got {harmonics!r}"
+        )
+    if mode != "shear" and values != (1,):
+        # with T = T0 (1 + U sum cos n k x) at uniform pressure, n ~ 1 / (1 + U sum cos n k x) couples the harmonics at
+        # first order in U: at U = 0.2, n = 1 and 2, the density amplitudes started at 0.165 and 0.188, not 0.20
+        raise ValueError(f"harmonics: only the shear mode carries several, got {harmonics!r} in the {mode} mode")
+    return np.asarray(values, dtype=np.int64)
 
 
 def constitutive_ratio(samples, mode, dim=3):

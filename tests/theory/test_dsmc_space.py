@@ -49,6 +49,15 @@ def test_elastic_units_are_the_first_sonine_coefficients_in_collision_units():
         ({"polarization": "elliptic"}, "polarization"),
         ({"polarization": "circular", "mode": "heat"}, "polarization"),
         ({"polarization": "circular", "dim": 2}, "polarization"),
+        ({"harmonics": (0, 1)}, "harmonics"),
+        ({"harmonics": (2, 1)}, "harmonics"),
+        ({"harmonics": (1, 1)}, "harmonics"),
+        ({"harmonics": (1.0,)}, "harmonics"),
+        ({"harmonics": ()}, "harmonics"),
+        ({"harmonics": (1, 17)}, "harmonics"),
+        ({"harmonics": (1, 2), "mode": "density"}, "harmonics"),
+        ({"harmonics": (1, 2), "mode": "heat"}, "harmonics"),
+        ({"harmonics": (1, 7)}, "harmonics"),  # 7 k_lambda = 2.1 > 2
     ],
 )
 def test_bad_arguments_name_the_field(kwargs, field):
@@ -197,6 +206,30 @@ def test_a_circular_shear_wave_closes_both_momentum_balances_and_its_polarizatio
     assert abs(correlation) < 3 / np.sqrt(np.concatenate(products).size), correlation
     difference = np.array(y_values) - np.array(z_values)
     assert abs(difference.mean()) < 3 * difference.std(ddof=1) / np.sqrt(difference.size), (y_values, z_values)
+
+
+def test_one_box_carries_several_harmonics_each_with_its_own_balance_and_amplitude():
+    # A circular shear wave at n = 1, 2, 3 of k lambda = 0.1: each harmonic's u_y and u_z start at U (less the
+    # start's free-streaming blur, a few per cent at 3k) and change by their own flux plus their counted
+    # transfer (the angle-addition recurrence of the kernel against the sums'), to 1e-3; the thermal T is one.
+    run = dsmc_space.run(
+        "shear", 0.1, 0.25, 200000, 4, ELASTIC, 6.0, sample_interval=0.1, polarization="circular", harmonics=(1, 2, 3)
+    )
+    for n, s in run.samples.groupby("harmonic"):
+        t = s["t_over_tauc0"].to_numpy()
+        assert s["k"].iloc[0] == pytest.approx(n * run.k)
+        assert s["shear"].iloc[0] == pytest.approx(0.25, rel=0.05) and s["shear_z"].iloc[0] == pytest.approx(
+            0.25, rel=0.05
+        )
+        for field, flux, transfer, sign in (
+            ("shear", "stress", "shear_transfer", 1),
+            ("shear_z", "stress_z", "shear_z_transfer", -1),
+        ):
+            f = s[flux].to_numpy()
+            streamed = sign * n * run.k * np.sum(0.5 * (f[1:] + f[:-1]) * np.diff(t))
+            change = s[field].iloc[-1] - s[field].iloc[0]
+            assert streamed + s[transfer].iloc[-1] == pytest.approx(change, rel=1e-3), (n, field)
+    assert run.samples.groupby("t_over_tauc0")["T_over_T0"].nunique().max() == 1
 
 
 @pytest.mark.parametrize("mode, polarization", [("shear", "linear"), ("shear", "circular"), ("heat", "linear")])
