@@ -44,7 +44,7 @@ def _law(delta):
     return ConstantLaw(1.0) if delta == 0 else ExactLaw()
 
 
-def measure(particles, k_lambda, seeds, delta, t_max=30.0, start=5.0, amplitude=0.25):
+def measure(particles, k_lambda, seeds, delta, step, t_max=30.0, start=5.0, amplitude=0.25):
     law = _law(delta)
     dsmc_space.run("shear", 0.5, 0.1, 20000, 0, law, 0.5, delta=delta, polarization="circular")  # compile
     rows = []
@@ -52,7 +52,16 @@ def measure(particles, k_lambda, seeds, delta, t_max=30.0, start=5.0, amplitude=
         for polarization in dsmc_space.POLARIZATIONS:
             began = time.process_time()
             samples = dsmc_space.run(
-                "shear", k_lambda, amplitude, particles, seed, law, t_max, delta=delta, polarization=polarization
+                "shear",
+                k_lambda,
+                amplitude,
+                particles,
+                seed,
+                law,
+                t_max,
+                delta=delta,
+                step=step,
+                polarization=polarization,
             ).samples
             cpu = time.process_time() - began
             eta, eta_y, eta_z = _eta(samples, start, polarization)
@@ -60,7 +69,7 @@ def measure(particles, k_lambda, seeds, delta, t_max=30.0, start=5.0, amplitude=
     return pd.DataFrame(rows)
 
 
-def measure_shared(particles, k_lambda, seeds, delta, t_max=30.0, start=5.0, amplitude=0.25):
+def measure_shared(particles, k_lambda, seeds, delta, step, t_max=30.0, start=5.0, amplitude=0.25):
     """Per seed and k lambda: eta from a box of its own ("separate") and from the shared box, with the CPU
     seconds each arm spent on the seed."""
     law = _law(delta)
@@ -81,6 +90,7 @@ def measure_shared(particles, k_lambda, seeds, delta, t_max=30.0, start=5.0, amp
                     law,
                     t_max,
                     delta=delta,
+                    step=step,
                     polarization="circular",
                     harmonics=harmonics,
                 ).samples
@@ -120,12 +130,16 @@ def main():
     parser.add_argument("--k-lambda", type=float, nargs="+", default=[0.1])
     parser.add_argument("--seeds", type=int, default=40)
     parser.add_argument("--delta", type=float, default=0.0)
+    parser.add_argument("--step", type=float, default=0.1, help="time step [tau_c(0)]; the study's is 0.1")
     args = parser.parse_args()
-    print(f"N = {args.particles}, k lambda = {args.k_lambda}, delta = {args.delta}, {args.seeds} seeds, 5-30 tau_c(0)")
+    print(
+        f"N = {args.particles}, k lambda = {args.k_lambda}, delta = {args.delta}, {args.seeds} seeds, "
+        f"step {args.step}, 5-30 tau_c(0)"
+    )
     if args.lever == "shared-box":
-        _shared_report(measure_shared(args.particles, args.k_lambda, args.seeds, args.delta), args.seeds)
+        _shared_report(measure_shared(args.particles, args.k_lambda, args.seeds, args.delta, args.step), args.seeds)
         return
-    runs = measure(args.particles, args.k_lambda[0], args.seeds, args.delta)
+    runs = measure(args.particles, args.k_lambda[0], args.seeds, args.delta, args.step)
     table = runs.groupby("polarization").agg(eta=("eta", "mean"), sd=("eta", "std"), cpu=("cpu", "mean"))
     table["se"] = table["sd"] / np.sqrt(args.seeds)
     table["se2_x_cpu_s"] = table["sd"] ** 2 * table["cpu"]  # per seed: independent of the number of seeds
