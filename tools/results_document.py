@@ -420,6 +420,20 @@ def study_sections(text):
     return sections
 
 
+def reliability_of(text):
+    """The Reliability section of a document this tool wrote, or None."""
+    for part in re.split(r"^(?=## )", text, flags=re.M)[1:]:
+        if part.startswith("## Reliability\n"):
+            return part.rstrip("\n")
+    return None
+
+
+def reliability_to_write(earlier, tally=None):
+    """The Reliability section of the new document: a test run's ``tally`` (a path), else the one of the
+    ``earlier`` document's text, carried over (None if neither has one)."""
+    return "\n".join(reliability_section(tally)) if tally else reliability_of(earlier)
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument(
@@ -434,7 +448,8 @@ def main(argv=None):
         "--keep",
         metavar="DOCUMENT",
         help="carry over, unchanged and with their own provenance, the sections of DOCUMENT (an earlier "
-        "docs/results.md) whose configurations are not among the studies given",
+        "docs/results.md) whose configurations are not among the studies given, and its Reliability section unless "
+        "--reliability gives a newer tally",
     )
     args = parser.parse_args(argv)
     fresh = {}
@@ -467,8 +482,9 @@ def main(argv=None):
         ),
         "",
     ]
-    if args.reliability:
-        sections.append("\n".join(reliability_section(args.reliability)))
+    reliability = reliability_to_write(Path(args.keep).read_text() if args.keep else "", args.reliability)
+    if reliability:
+        sections.append(reliability)
     Path(args.output).write_text("\n".join(header) + "\n" + "\n\n".join(sections) + "\n")
 
 

@@ -50,3 +50,16 @@ def test_an_earlier_documents_sections_are_read_by_configuration():
     sections = study_sections(earlier)
     assert list(sections) == ["config/a.yaml", "config/b.yaml"]
     assert sections["config/b.yaml"] == "## `config/b.yaml`\n\nold b"  # up to the next heading, not beyond
+
+
+def test_an_earlier_documents_reliability_section_is_carried_over_unless_a_new_tally_is_given(tmp_path):
+    # regenerating one study's section with --keep once dropped the Reliability section silently
+    from results_document import reliability_to_write
+
+    earlier = "# Results\n\n## `config/a.yaml`\n\nold a\n\n## Reliability\n\nFrom the test run x\n"
+    assert reliability_to_write(earlier) == "## Reliability\n\nFrom the test run x"
+    assert reliability_to_write("# Results\n\n## `config/a.yaml`\n\nold a\n") is None
+    path = tmp_path / "reliability.json"
+    write_tally(path, [("configuration", "passed")], ["tests"], ROOT)
+    fresh = reliability_to_write(earlier, path)
+    assert fresh.startswith("## Reliability") and "From the test run x" not in fresh and "| all |  | 1 | 1 |" in fresh
