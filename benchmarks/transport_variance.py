@@ -6,7 +6,7 @@ theory.dsmc_space, polarization), at one k lambda; also the correlation of the t
 over the seeds (independent noises give 0, and a circular wave then halves SE^2 at the same cost).
 
 --lever shared-box: a box of its own per k lambda against one box that carries them all as harmonics of a
-fundamental (theory.dsmc_space, harmonics; transport.shared_box), each with N particles and a circular wave:
+fundamental (theory.dsmc_space, harmonics), each with N particles and a circular wave:
 each k lambda's value and SE^2 x CPU, and those of the k -> 0 line's intercept.
 
 Run: python benchmarks/transport_variance.py [--lever polarization] [--particles 200000] [--k-lambda 0.1]
@@ -15,9 +15,7 @@ Run: python benchmarks/transport_variance.py [--lever polarization] [--particles
 """
 
 import argparse
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -25,9 +23,6 @@ from scipy import stats
 
 from theory import dsmc_space
 from theory.laws import ConstantLaw, ExactLaw
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "workflow"))
-from hcs_pipeline.config.settings import shared_harmonics  # noqa: E402
 
 
 def _eta(samples, start, polarization):
@@ -73,7 +68,7 @@ def measure_shared(particles, k_lambda, seeds, delta, step, t_max=30.0, start=5.
     """Per seed and k lambda: eta from a box of its own ("separate") and from the shared box, with the CPU
     seconds each arm spent on the seed."""
     law = _law(delta)
-    fundamental, numbers = shared_harmonics(k_lambda)
+    fundamental, numbers = dsmc_space.shared_fundamental(k_lambda)
     dsmc_space.run("shear", 0.5, 0.1, 20000, 0, law, 0.5, delta=delta, polarization="circular")  # compile
     rows = []
     for seed in range(1, seeds + 1):

@@ -23,9 +23,7 @@ TINY = {
         "start": 2,
         "window": 2,
         "cells_per_mfp": 2,
-        # both k lambda in one box (0.5 and its second harmonic), and a circular shear wave in the 3D gas
-        "shared_box": True,
-        "polarization": "circular",
+        "polarization": "circular",  # the 3D gas's shear wave; the 2D gas's stays linear
         "modes": ["shear", "heat", "density", "cooling"],
         "gases": [{"name": "visco", "delta": 0.2}, {"name": "disks", "delta": 0.2, "dimension": 2}],
         # and the shear wave in LIGGGHTS, a few seconds: its window lies inside the DSMC's (2-6 tau_c)

@@ -46,6 +46,7 @@ from .transport import eta0, kappa0
 __all__ = [
     "MODES",
     "POLARIZATIONS",
+    "shared_fundamental",
     "SpaceRun",
     "run",
     "mean_free_path",
@@ -540,6 +541,20 @@ def run(
     h = interval / max(1, int(np.ceil(interval / step - 1e-9)))
     totals = (int(counters[i]) for i in (_COLLISIONS, _CANDIDATES, _CLIPPED))
     return SpaceRun(mode, dim, k, length / cells, h, samples, *totals)
+
+
+def shared_fundamental(k_lambda):
+    """The box that carries every k lambda of ``k_lambda`` at once as harmonics (:func:`run`'s ``harmonics``):
+    (its fundamental k lambda, the mode number n of each, k lambda = n times the fundamental), the largest
+    fundamental min(k lambda) / q (q = 1, 2, ...) of which every k lambda is a whole multiple up to
+    :data:`MAX_MODE_NUMBER`; None if there is none."""
+    smallest = min(k_lambda)
+    for q in range(1, MAX_MODE_NUMBER + 1):
+        ratios = [value * q / smallest for value in k_lambda]
+        numbers = [round(r) for r in ratios]
+        if all(abs(r - n) < 1e-6 and n <= MAX_MODE_NUMBER for r, n in zip(ratios, numbers, strict=True)):
+            return smallest / q, numbers
+    return None
 
 
 def _harmonics(harmonics, mode):

@@ -208,6 +208,12 @@ def test_a_circular_shear_wave_closes_both_momentum_balances_and_its_polarizatio
     assert abs(difference.mean()) < 3 * difference.std(ddof=1) / np.sqrt(difference.size), (y_values, z_values)
 
 
+def test_the_shared_fundamental_of_k_lambdas_makes_each_a_whole_multiple():
+    assert dsmc_space.shared_fundamental([0.1, 0.15, 0.2]) == (pytest.approx(0.05), [2, 3, 4])
+    assert dsmc_space.shared_fundamental([0.1, 0.2]) == (pytest.approx(0.1), [1, 2])
+    assert dsmc_space.shared_fundamental([0.1, 0.1234]) is None
+
+
 def test_one_box_carries_several_harmonics_each_with_its_own_balance_and_amplitude():
     # A circular shear wave at n = 1, 2, 3 of k lambda = 0.1: each harmonic's u_y and u_z start at U (less the
     # start's free-streaming blur, a few per cent at 3k) and change by their own flux plus their counted

@@ -1,15 +1,7 @@
 # The transport study (config key transport, config/transport.yaml): decaying modes in the space-resolved
 # DSMC (theory.dsmc_space), the coefficients along the cooling against Table I.
 from hcs_pipeline.config.wave_box import dem_settings
-from hcs_pipeline.transport.study import (
-    dem_run_name,
-    dem_run_sets,
-    dem_seeds,
-    harmonics_of,
-    run_set_name,
-    run_sets,
-    run_settings,
-)
+from hcs_pipeline.transport.study import dem_run_name, dem_run_sets, dem_seeds, run_set_name, run_sets, run_settings
 
 TRANSPORT = config.get("transport")
 TRANSPORT_SETS = {run_set_name(*s): s for s in run_sets(TRANSPORT)} if TRANSPORT else {}
@@ -33,7 +25,6 @@ rule run_transport_dsmc:
     params:
         settings=lambda wc: run_settings(TRANSPORT, wc.gas),
         delta=lambda wc: TRANSPORT_DELTA[wc.gas],
-        harmonics=lambda wc: harmonics_of(TRANSPORT, wc.mode, float(wc.kl), float(wc.amp)),
         code=code_of("run_transport_dsmc.py"),
     log:
         "logs/run_transport_dsmc/{gas}_{mode}_k{kl}_U{amp}.log",

@@ -229,7 +229,6 @@ properties:
       cells_per_mfp: {type: number, minimum: 1, maximum: 64, default: 8, description: "lambda / cell width (the cell-size error is (16/45 pi)/cells_per_mfp^2 of eta)"}
       step: {type: number, minimum: 0.001, maximum: 0.5, default: 0.1, description: "time step [tau_c(0)]"}
       polarization: {enum: [linear, circular], default: linear, description: "of the 3D gases' shear waves: circular adds u_z = U cos kx, a second measurement of eta in the same run with independent noise and a viscous heating uniform in x (a 2D gas has one transverse direction: linear)"}
-      shared_box: {type: boolean, default: false, description: "run each gas's shear mode at every k_lambda in one box, whose wavelength holds each a whole number of times (k_lambda = n times a fundamental, n <= 16): one run per seed instead of one per k_lambda; the shear mode's U/2 check keeps a box of its own"}
       modes:
         type: array
         minItems: 1

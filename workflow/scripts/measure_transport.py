@@ -4,14 +4,12 @@ from hcs_pipeline.config.wave_box import shear_wave
 from hcs_pipeline.engine.job import start
 from hcs_pipeline.engine.shear_wave_run import read_runs
 from hcs_pipeline.rundata.tables import read_table, write_table
-from hcs_pipeline.transport.study import coefficients, dem_rows, dem_seeds, split_harmonics
+from hcs_pipeline.transport.study import coefficients, dem_rows, dem_seeds
 
 start(snakemake.log[0])
 transport = snakemake.params.transport
 deltas = {g["name"]: g["delta"] for g in transport["gases"]}
-samples = split_harmonics(
-    {tuple(s): read_table(snakemake.input[key]) for key, s in snakemake.params.sets.items()}, transport
-)
+samples = {tuple(s): read_table(snakemake.input[key]) for key, s in snakemake.params.sets.items()}
 rows = []
 for key, (gas, kl, amp) in snakemake.params.dem_sets.items():
     wave = shear_wave(snakemake.params.dem_settings, gas, deltas[gas], kl, amp)

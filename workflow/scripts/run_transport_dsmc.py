@@ -6,6 +6,5 @@ from hcs_pipeline.transport.study import run_set
 
 start(snakemake.log[0])
 wc = snakemake.wildcards
-params = snakemake.params
-samples = run_set(params.settings, params.delta, wc.mode, float(wc.kl), float(wc.amp), params.harmonics)
+samples = run_set(snakemake.params.settings, snakemake.params.delta, wc.mode, float(wc.kl), float(wc.amp))
 write_table(samples, snakemake.output.table, snakemake.input)

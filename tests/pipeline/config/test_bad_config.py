@@ -226,17 +226,6 @@ BAD = {
         _set(["transport"], {"particles": 20000, "k_lambda": [0.05, 0.1], "gases": [{"name": "g", "delta": 0.1}]}),
         ["transport.particles = 20000", "k_lambda = 0.05", "cells"],
     ),
-    "transport shared box without a fundamental": (
-        _set(["transport"], {"shared_box": True, "k_lambda": [0.1, 0.1234], "gases": [{"name": "g", "delta": 0.1}]}),
-        ["transport.shared_box = true", "[0.1, 0.1234]", "whole multiples"],
-    ),
-    "transport shared box under-filled": (
-        _set(
-            ["transport"],
-            {"shared_box": True, "particles": 20000, "k_lambda": [0.1, 0.15], "gases": [{"name": "g", "delta": 0.1}]},
-        ),
-        ["transport.particles = 20000", "k_lambda = 0.05", "cells"],
-    ),
     "transport window beyond its runs": (
         _set(["transport"], {"t_max": 10, "start": 8, "window": 5, "gases": [{"name": "g", "delta": 0.1}]}),
         ["transport.start + transport.window = 13", "t_max = 10"],

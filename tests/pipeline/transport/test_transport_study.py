@@ -5,7 +5,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from hcs_pipeline.transport.study import coefficients, harmonics_of, run_set, run_sets, run_settings, split_harmonics
+from hcs_pipeline.transport.study import coefficients, run_set, run_sets, run_settings
 from theory.collision import delta_prime_reduced
 from theory.dsmc_space import elastic_units, mean_free_path
 from theory.laws import ExactLaw
@@ -123,33 +123,6 @@ def test_a_real_run_set_has_the_columns_the_table_reads():
     assert sorted(samples["seed"].unique()) == [1, 2, 3]
     table = coefficients({("visco", "heat", 0.5, 0.2): samples}, {**TRANSPORT, "k_lambda": [0.5]} | {"modes": ["heat"]})
     assert np.isfinite(table["measured"]).all() and (table["seeds"] == 3).all()
-
-
-def test_a_shared_box_runs_every_k_lambda_of_the_shear_mode_at_once_and_its_rows_go_to_their_k_lambda():
-    # k lambda 0.2 and 0.3 are the harmonics 2 and 3 of 0.1: one shear run set per gas at 0.1; the heat mode
-    # and the U/2 check keep their own boxes
-    transport = {**TRANSPORT, "k_lambda": [0.2, 0.3], "shared_box": True}
-    sets = run_sets(transport)
-    assert [s for s in sets if s[0] == "visco"] == [
-        ("visco", "shear", pytest.approx(0.1), 0.2),
-        ("visco", "heat", 0.2, 0.2),
-        ("visco", "heat", 0.3, 0.2),
-        ("visco", "shear", 0.2, 0.1),
-    ]
-    assert harmonics_of(transport, "shear", 0.1, 0.2) == (2, 3)
-    assert harmonics_of(transport, "shear", 0.2, 0.1) == (1,) and harmonics_of(transport, "heat", 0.2, 0.2) == (1,)
-    rng = np.random.default_rng(6)
-    shared = pd.concat(
-        [_samples("shear", kl, 0.2, 1.05, rng).assign(harmonic=n) for kl, n in ((0.2, 2), (0.3, 3))], ignore_index=True
-    )
-    split = split_harmonics({("visco", "shear", 0.1, 0.2): shared}, transport)
-    assert sorted(split) == [("visco", "shear", 0.2, 0.2), ("visco", "shear", 0.3, 0.2)]
-    assert (split["visco", "shear", 0.3, 0.2]["harmonic"] == 3).all()
-    limits = coefficients(split, {**transport, "gases": TRANSPORT["gases"][1:]}).query("k_lambda == 0")
-    assert np.abs(limits["measured"] - 1.05).max() < 4 * limits["measured_err"].max()
-    # a real shared box: its rows carry both k lambda
-    real = run_set(run_settings(transport, "visco"), 0.2, "shear", 0.1, 0.2, harmonics=(2, 3))
-    assert sorted(real["harmonic"].unique()) == [2, 3]
 
 
 def test_a_circular_shear_wave_runs_in_the_3d_gases_and_a_linear_one_in_the_2d_gases():

@@ -19,7 +19,6 @@ from functools import cached_property
 from theory import delta as delta_of
 from theory import delta_prime_reduced, hertz_contact_time
 from theory.collision import DELTA_MAX
-from theory.dsmc_space import MAX_MODE_NUMBER
 from theory.hcs import constant_restitution_variants, hcs_reduced
 from theory.moments import mu2_expansion_ratio
 
@@ -32,7 +31,6 @@ from .settings import (
     base_material,
     case_setup,
     initial_temperature,
-    shared_harmonics,
     steps_per_collision,
     transport_gas_dimension,
 )
@@ -227,19 +225,10 @@ def transport_is_resolved(s):
     transport = config.get("transport")
     if not transport:
         return
-    longest = min(transport["k_lambda"])  # the longest box's k lambda
-    if transport.get("shared_box"):
-        shared = shared_harmonics(transport["k_lambda"])
-        if shared is None:
-            return (
-                f"transport.shared_box = true: transport.k_lambda = {transport['k_lambda']!r} are not whole multiples "
-                f"(up to {MAX_MODE_NUMBER}) of one fundamental, so no box carries them all"
-            )
-        longest = shared[0]
-    cells = round(2 * math.pi / longest * transport["cells_per_mfp"])
+    cells = round(2 * math.pi / min(transport["k_lambda"]) * transport["cells_per_mfp"])
     if transport["particles"] < 20 * cells:
         return (
-            f"transport.particles = {transport['particles']!r}: k_lambda = {longest:.6g} with "
+            f"transport.particles = {transport['particles']!r}: k_lambda = {min(transport['k_lambda'])!r} with "
             f"cells_per_mfp = {transport['cells_per_mfp']!r} needs {cells} cells, at least {20 * cells} particles"
         )
     if transport["start"] + transport["window"] > transport["t_max"]:

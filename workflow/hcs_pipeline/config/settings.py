@@ -15,7 +15,6 @@ from theory import (
     mean_free_time,
     temperature_from_thermal_speed,
 )
-from theory.dsmc_space import MAX_MODE_NUMBER
 
 from .box import box_length
 from .contact import time_step
@@ -23,7 +22,6 @@ from .restitution import VISCOELASTIC, Restitution
 
 __all__ = [
     "ConfigError",
-    "shared_harmonics",
     "CaseSetup",
     "case_setup",
     "base_material",
@@ -197,20 +195,6 @@ def transport_gas_dimension(transport, name):
     """The dimension of the transport study's gas ``name``: its own ``dimension``, else the study's."""
     gas = next(g for g in transport["gases"] if g["name"] == name)
     return gas.get("dimension", transport["dimension"])
-
-
-def shared_harmonics(k_lambda):
-    """The box that carries every k lambda at once (``transport.shared_box``): (its fundamental, the mode
-    number n of each k lambda, k lambda = n times the fundamental), the largest fundamental min(k lambda) / q
-    (q = 1, 2, ...) of which every k lambda is a whole multiple up to theory.dsmc_space.MAX_MODE_NUMBER; None
-    if there is none."""
-    smallest = min(k_lambda)
-    for q in range(1, MAX_MODE_NUMBER + 1):
-        ratios = [value * q / smallest for value in k_lambda]
-        numbers = [round(r) for r in ratios]
-        if all(abs(r - n) < 1e-6 and n <= MAX_MODE_NUMBER for r, n in zip(ratios, numbers, strict=True)):
-            return smallest / q, numbers
-    return None
 
 
 def binary_material(config):

@@ -27,7 +27,6 @@ from theory.statistics import standard_error
 from theory.transport import reduced_coefficient
 from theory.transport_quadrature import first_sonine, first_sonine_zeta_at
 
-from ..config.settings import shared_harmonics
 from ..config.settings import transport_gas_dimension as gas_dimension
 from .shear_wave_fit import decay_fit
 
@@ -37,8 +36,6 @@ __all__ = [
     "run_settings",
     "COEFFICIENTS",
     "run_sets",
-    "harmonics_of",
-    "split_harmonics",
     "run_set_name",
     "run_set",
     "dem_run_sets",
@@ -86,53 +83,20 @@ def exact_elastic_value(coefficient, dim):
     return exact_elastic(_EXACT_KIND[coefficient], dim) if coefficient in _EXACT_KIND else 0.0
 
 
-#: The modes whose k lambda can share one box (``transport.shared_box``; theory.dsmc_space.run's ``harmonics``).
-SHARED_MODES = ("shear",)
-
-
 def run_sets(transport):
     """Every run set of the study: (gas, mode, k_lambda, amplitude); the shear mode also at half the
-    amplitude at the smallest k lambda, the linearity check (in a box of its own); the cooling one (k lambda
-    and amplitude 0) of each dissipative gas.  With ``shared_box``, the shear mode runs every k
-    lambda in one box, whose run set has the fundamental's k lambda (:func:`harmonics_of`)."""
-    shared = shared_harmonics(transport["k_lambda"]) if transport.get("shared_box") else None
+    amplitude at the smallest k lambda, the linearity check; the cooling one (k lambda and amplitude 0) of
+    each dissipative gas."""
     sets = []
     for gas in transport["gases"]:
         for mode in transport["modes"]:
             if mode == "cooling":
                 sets += [(gas["name"], mode, 0.0, 0.0)] if gas["delta"] > 0 else []
                 continue
-            if shared and mode in SHARED_MODES:
-                sets.append((gas["name"], mode, shared[0], transport["amplitude"]))
-                continue
             sets += [(gas["name"], mode, kl, transport["amplitude"]) for kl in transport["k_lambda"]]
         if "shear" in transport["modes"]:
             sets.append((gas["name"], "shear", min(transport["k_lambda"]), transport["amplitude"] / 2))
     return sets
-
-
-def harmonics_of(transport, mode, k_lambda, amplitude):
-    """The mode numbers the run set's box carries (theory.dsmc_space.run's ``harmonics``): those of every k
-    lambda for a shared box (``shared_box``, the shear mode at the main amplitude), else (1,)."""
-    if not transport.get("shared_box") or mode not in SHARED_MODES or amplitude != transport["amplitude"]:
-        return (1,)
-    fundamental, numbers = shared_harmonics(transport["k_lambda"])
-    return tuple(sorted(numbers)) if np.isclose(k_lambda, fundamental) else (1,)
-
-
-def split_harmonics(run_set_samples, transport):
-    """{(gas, mode, k_lambda, amplitude): samples} per k lambda, from the run sets' samples: a shared box's
-    rows go to the k lambda of their harmonic (the configured value); a box of its own keeps its key."""
-    out = {}
-    for (gas, mode, k_lambda, amplitude), samples in run_set_samples.items():
-        harmonics = harmonics_of(transport, mode, k_lambda, amplitude)
-        if harmonics == (1,):
-            out[gas, mode, k_lambda, amplitude] = samples
-            continue
-        _, numbers = shared_harmonics(transport["k_lambda"])
-        for kl, n in zip(transport["k_lambda"], numbers, strict=True):
-            out[gas, mode, kl, amplitude] = samples[samples["harmonic"] == n].reset_index(drop=True)
-    return out
 
 
 def dem_run_sets(transport):
@@ -164,11 +128,10 @@ def _law(delta):
     return ConstantLaw(1.0) if delta == 0 else ExactLaw()
 
 
-def run_set(settings, delta, mode, k_lambda, amplitude, harmonics=(1,)):
+def run_set(settings, delta, mode, k_lambda, amplitude):
     """All seeds of one run set (``settings``: :func:`run_settings`): their samples with a column ``seed``
-    (1 .. seeds), of :func:`theory.dsmc_space.run` (its box carrying ``harmonics``, :func:`harmonics_of`), or
-    for the ``cooling`` mode of the homogeneous :func:`theory.dsmc.run` (sampled every ``step``) with the
-    samples' ``delta_prime``."""
+    (1 .. seeds), of :func:`theory.dsmc_space.run`, or for the ``cooling`` mode of the homogeneous
+    :func:`theory.dsmc.run` (sampled every ``step``) with the samples' ``delta_prime``."""
     frames = []
     for seed in range(1, settings["seeds"] + 1):
         if mode == "cooling":
@@ -196,7 +159,6 @@ def run_set(settings, delta, mode, k_lambda, amplitude, harmonics=(1,)):
                 cells_per_mfp=settings["cells_per_mfp"],
                 step=settings["step"],
                 polarization=settings["polarization"] if mode == "shear" else "linear",
-                harmonics=tuple(harmonics),
             ).samples
         frames.append(samples.assign(seed=seed))
     return pd.concat(frames, ignore_index=True)
