@@ -39,6 +39,13 @@ def _law(delta):
     return ConstantLaw(1.0) if delta == 0 else ExactLaw()
 
 
+def _shear(k_lambda, amplitude, particles, seed, law, t_max, delta, step, **options):
+    """One shear wave's samples (theory.dsmc_space.run; ``options``: its polarization and harmonics)."""
+    return dsmc_space.run(
+        "shear", k_lambda, amplitude, particles, seed, law, t_max, delta=delta, step=step, **options
+    ).samples
+
+
 def measure(particles, k_lambda, seeds, delta, step, t_max=30.0, start=5.0, amplitude=0.25):
     law = _law(delta)
     dsmc_space.run("shear", 0.5, 0.1, 20000, 0, law, 0.5, delta=delta, polarization="circular")  # compile
@@ -46,18 +53,7 @@ def measure(particles, k_lambda, seeds, delta, step, t_max=30.0, start=5.0, ampl
     for seed in range(1, seeds + 1):
         for polarization in dsmc_space.POLARIZATIONS:
             began = time.process_time()
-            samples = dsmc_space.run(
-                "shear",
-                k_lambda,
-                amplitude,
-                particles,
-                seed,
-                law,
-                t_max,
-                delta=delta,
-                step=step,
-                polarization=polarization,
-            ).samples
+            samples = _shear(k_lambda, amplitude, particles, seed, law, t_max, delta, step, polarization=polarization)
             cpu = time.process_time() - began
             eta, eta_y, eta_z = _eta(samples, start, polarization)
             rows.append({"seed": seed, "polarization": polarization, "cpu": cpu, "eta": eta, "y": eta_y, "z": eta_z})
@@ -76,19 +72,18 @@ def measure_shared(particles, k_lambda, seeds, delta, step, t_max=30.0, start=5.
         for arm, boxes in runs.items():
             began, values = time.process_time(), []
             for kl, harmonics in boxes:
-                samples = dsmc_space.run(
-                    "shear",
+                samples = _shear(
                     kl,
                     amplitude,
                     particles,
                     seed,
                     law,
                     t_max,
-                    delta=delta,
-                    step=step,
+                    delta,
+                    step,
                     polarization="circular",
                     harmonics=harmonics,
-                ).samples
+                )
                 window = samples[samples["t_over_tauc0"] >= start]
                 ratio = dsmc_space.constitutive_ratio(window, "shear")
                 values += list(ratio.groupby(window["harmonic"]).mean().to_numpy())
