@@ -101,16 +101,27 @@ def _pre_collision(dim):
     return g, Z, s1, s2, w, s1 + (Z - g / 2) ** 2, s2 + (Z + g / 2) ** 2
 
 
+@cache
+def _pair_sonines(dim):
+    """:func:`_pre_collision` and S_k(c1^2), S_l(c2^2) at its pairs, k, l over (0, 2, 3): what the collision
+    integrals share whatever the moment's order and the restitution (computed once a dimension; read-only)."""
+    g, Z, s1, s2, w, c1, c2 = _pre_collision(dim)
+    orders = (0, *SONINE_ORDERS)
+    S1 = np.array([_sonine(k, c1, dim) for k in orders])
+    S2 = np.array([_sonine(k, c2, dim) for k in orders])
+    arrays = (g, Z, s1, s2, w, c1, c2, S1, S2)
+    for a in arrays:
+        a.setflags(write=False)
+    return arrays
+
+
 def _basis_integrands(p, eps, dim):
     """E[S_k(c1^2) S_l(c2^2) Delta psi_p] for k, l in (0, 2, 3), at each g node: array (3, 3, n_g)."""
-    g, Z, s1, s2, w, c1, c2 = _pre_collision(dim)
+    g, Z, s1, s2, w, c1, c2, S1, S2 = _pair_sonines(dim)
     eps = np.broadcast_to(eps, g.shape[:1])[:, None]
     c1p, c2p = s1 + (Z + eps * g / 2) ** 2, s2 + (Z - eps * g / 2) ** 2
     half = p // 2
     dpsi = c1p**half + c2p**half - c1**half - c2**half
-    orders = (0, *SONINE_ORDERS)
-    S1 = [_sonine(k, c1, dim) for k in orders]
-    S2 = [_sonine(k, c2, dim) for k in orders]
     return np.array([[(S1[i] * S2[j] * dpsi) @ w for j in range(3)] for i in range(3)])
 
 
@@ -118,10 +129,7 @@ def _basis_integrands(p, eps, dim):
 def _pair_basis(dim):
     """The g nodes and, at each, E[S_k(c1^2) S_l(c2^2)] times the node's weight of g e^{-g^2/2}: the pair
     density of the flux-weighted normal speed is a_k a_l times it (k, l over 0, 2, 3)."""
-    g, _Z, _s1, _s2, w, c1, c2 = _pre_collision(dim)
-    orders = (0, *SONINE_ORDERS)
-    S1 = [_sonine(k, c1, dim) for k in orders]
-    S2 = [_sonine(k, c2, dim) for k in orders]
+    g, _Z, _s1, _s2, w, _c1, _c2, S1, S2 = _pair_sonines(dim)
     basis = np.array([[(S1[i] * S2[j]) @ w for j in range(3)] for i in range(3)])  # (3, 3, n_g)
     return g[:, 0], np.moveaxis(basis, -1, 0) * _outer_rule()[1][:, None, None]
 

@@ -16,6 +16,7 @@ Units: T [J], n [m^-3] (3D) or [m^-2] (2D); :math:`\eta` [Pa s] (3D) or
 gradient in J/m, :math:`k_B = 1`); :math:`\mu` [J m^2/s] (3D); :math:`\zeta` [1/s].
 """
 
+from functools import cache
 from math import pi
 
 import numpy as np
@@ -86,9 +87,12 @@ def reduced_coefficient(name, delta_prime, dim=3):
     return elastic + c[first] * dp + c[second] * dp**2
 
 
-#: Gauss-Legendre nodes in z = (g^2/2)^(1/10) on [0, 2] (g^2/2 = 1024 at the end): x = delta' (2u)^(1/10) is then
-#: linear in z and the weight u e^-u du = 10 z^19 e^(-z^10) dz smooth, so the rule converges fast.
-_LOSS_NODES = np.polynomial.legendre.leggauss(400)
+@cache
+def _loss_nodes():
+    """Gauss-Legendre nodes in z = (g^2/2)^(1/10) on [0, 2] (g^2/2 = 1024 at the end): x = delta' (2u)^(1/10) is
+    then linear in z and the weight u e^-u du = 10 z^19 e^(-z^10) dz smooth, so the rule converges fast.  Made
+    on first use: numpy's rule of 400 nodes takes half a second, which every import of theory would pay."""
+    return np.polynomial.legendre.leggauss(400)
 
 
 def cooling_equivalent_restitution(delta_prime, law=None):
@@ -109,7 +113,7 @@ def cooling_equivalent_restitution(delta_prime, law=None):
     """
     dp = np.asarray(non_negative("delta_prime", delta_prime), dtype=float)
     law = ExactLaw() if law is None else law
-    t, w = _LOSS_NODES
+    t, w = _loss_nodes()
     z = 1 + t  # [-1, 1] -> [0, 2]
     weight = w * 10 * z**19 * np.exp(-(z**10))
     x = np.minimum(dp[..., None] * 2**0.1 * z, X_MAX)  # beyond the law's table the weight is below 1e-80
