@@ -22,6 +22,7 @@ script imports change (its code trigger sees the script alone).
 import ast
 import hashlib
 import json
+from functools import cache
 from pathlib import Path
 
 __all__ = [
@@ -286,7 +287,15 @@ def code_version(script, root):
         if path in seen:
             continue
         seen.add(path)
-        tree = ast.parse(path.read_text(), filename=str(path))
-        digest.update(str(path.relative_to(root)).encode() + ast.dump(tree).encode())
-        todo.extend(sorted(set(_local_imports(path, tree, root)) - seen, reverse=True))
+        tree_bytes, imports = _module_facts(path, root, path.read_text())
+        digest.update(tree_bytes)
+        todo.extend(sorted(set(imports) - seen, reverse=True))
     return digest.hexdigest()
+
+
+@cache
+def _module_facts(path, root, text):
+    """(the bytes code_version hashes of one module, the project's modules it imports), once per content: the
+    Snakefile asks for every rule's version, and their scripts share most modules."""
+    tree = ast.parse(text, filename=str(path))
+    return str(path.relative_to(root)).encode() + ast.dump(tree).encode(), tuple(_local_imports(path, tree, root))
