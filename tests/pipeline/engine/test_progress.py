@@ -20,7 +20,7 @@ def test_progress_lines_are_rate_limited_and_say_what_is_left(logged):
     ke0 = setup.particles * 3 / 2 * setup.T0  # T = T0
     for sample, t, ke in [(0, 0.0, ke0), (1, 10.0, ke0), (3, 31.0, ke0 / 2), (4, 40.0, ke0 / 2), (10, 90.0, ke0 / 4)]:
         now[0] = t
-        progress(f"{100 * sample:>8} {setup.particles:>6} {ke:.6e} {sample} 1e-17 57.5 4.2\n")
+        progress(f"{100 * sample:>8} {setup.particles:>6} {ke:.6e} {sample} 4.2\n")
     progress("Loop time of 90 on 1 procs for 1000 steps with 300 atoms\n")  # not a thermo line
     lines = logged().splitlines()
     assert len(lines) == 2  # at 31 s (the first after 30 s) and at the last sample

@@ -10,9 +10,9 @@ __all__ = ["Progress", "PROGRESS_INTERVAL"]
 
 #: Seconds between two progress lines in the log (and one at the end).
 PROGRESS_INTERVAL = 30.0
-# in.hcs: thermo_style custom step atoms ke v_done (samples finished) and the reductions it makes current
+# in.hcs: thermo_style custom step atoms ke v_done (samples finished) and the fastest speed it makes current
 _NUMBER = r"\s+([-+0-9.eE]+)"
-_THERMO = re.compile(r"^\s*(\d+)\s+(\d+)" + _NUMBER * 2 + r"(?:\s+\S+){3,}\s*$")
+_THERMO = re.compile(r"^\s*(\d+)\s+(\d+)" + _NUMBER * 2 + r"(?:\s+\S+)+\s*$")
 
 
 def _duration(seconds):
