@@ -30,7 +30,9 @@ from hcs_pipeline.rundata.rebuilt_collisions import (
     contact_stride,
     read_collisions,
     read_dump,
+    read_sightings,
     sample_sums,
+    sighting_records,
 )
 from theory import dsmc
 from theory.collision_quadrature import impact_statistics
@@ -137,6 +139,67 @@ def test_a_new_impact_within_a_stride_is_a_new_collision():
     )
     table = collisions(sightings, lambda s: np.asarray(s) * 1e-7, force, setup.material, 10)
     assert len(table) == 2 and (table["sightings"] == 2).all()
+
+
+def _random_sightings(n, seed=3):
+    rng = np.random.default_rng(seed)
+    return pd.DataFrame(
+        {
+            "step": 10 * np.arange(n),
+            "id_lo": rng.integers(1, 50, n),
+            "id_hi": rng.integers(50, 100, n),
+            "overlap": rng.random(n) * 1e-6,
+            "approach": rng.normal(size=n) / 3,
+            "tangential": rng.random(n) * np.pi,
+            "multiple": rng.integers(0, 2, n),
+        }
+    )
+
+
+def test_the_checkpoint_keeps_sightings_exactly(tmp_path):
+    seen = _random_sightings(1000)
+    path = tmp_path / "sightings.bin"
+    path.write_bytes(sighting_records(seen.iloc[:400]) + sighting_records(seen.iloc[400:]))  # two segments
+    back = read_sightings(path)
+    pd.testing.assert_frame_equal(back, seen, check_dtype=False)
+    doubles = ["overlap", "approach", "tangential"]
+    assert (back[doubles].to_numpy() == seen[doubles].to_numpy()).all()  # bit for bit, not to a tolerance
+
+
+@pytest.mark.fault("run data")
+def test_a_cut_sightings_file_is_refused(tmp_path):
+    path = tmp_path / "sightings.bin"
+    path.write_bytes(sighting_records(_random_sightings(10))[:-3])
+    with pytest.raises(ValueError, match="not a whole number"):
+        read_sightings(path)
+
+
+def test_only_contacts_with_a_third_sphere_are_integrated_and_the_others_are_unchanged():
+    """A pair with a third sphere gets its damping work along the two-body motion; every other contact keeps
+    the two-body (m/4)(g_in^2 - g_out^2), whatever the busy pair's sightings are."""
+    setup = _setup()
+    force = ContactForce.of(setup)
+    rows = []
+    for pair, multiple in ((1, 0), (2, 1), (3, 0)):
+        for k, (xi, u) in enumerate(((2e-7, 0.4), (4e-7, 0.1), (3e-7, -0.3))):
+            rows.append(
+                {
+                    "step": 10 * (k + 1),
+                    "id_lo": pair,
+                    "id_hi": 10 + pair,
+                    "overlap": xi,
+                    "approach": u,
+                    "tangential": 0.05,
+                    "multiple": multiple,
+                }
+            )
+    sightings = pd.DataFrame(rows)
+    table = collisions(sightings, lambda s: np.asarray(s) * 1e-7, force, setup.material, 10)
+    two_body = 0.25 * setup.material.mass * (table["impact_speed"] ** 2 - table["rebound_speed"] ** 2)
+    alone = table["multiple"] == 0
+    assert len(table) == 3 and alone.sum() == 2
+    assert (table["energy_lost"][alone] == two_body[alone]).all()
+    assert table["energy_lost"][~alone].iloc[0] != pytest.approx(two_body[~alone].iloc[0], rel=1e-6)
 
 
 def test_the_stride_sees_the_shortest_contact_several_times():

@@ -4,8 +4,8 @@ A run is a sequence of engine runs, segments of a fixed number of samples; each 
 The checkpoint folder (``results/hcs/<case>/seed<N>/checkpoint/``, not a declared output, so
 Snakemake's clean-up of incomplete outputs leaves it) holds:
 
-- ``moments.txt``, ``sightings.txt`` and ``engine.log``: the verified rows, the contacts seen
-  (collisions.py) and the logs of the finished segments;
+- ``moments.txt``, ``sightings.bin`` and ``engine.log``: the verified rows, the contacts seen
+  (rebuilt_collisions.py's binary records) and the logs of the finished segments;
 - ``restart.<sample>``: the engine's state after a segment (the last :data:`KEEP` are kept);
 - ``manifest.json``: the settings' fingerprint and, per checkpoint, its last sample, the restart file's size
   and SHA-256, how many bytes of each appended file belong to it and the SHA-256 of those bytes.
@@ -69,7 +69,7 @@ class CheckpointFolder:
     def __init__(self, folder, fingerprint, header):
         self.folder, self.fingerprint, self.header = Path(folder), fingerprint, header
         self.moments, self.log_file = self.folder / "moments.txt", self.folder / "engine.log"
-        self.sightings = self.folder / "sightings.txt"
+        self.sightings = self.folder / "sightings.bin"
 
     def _appended(self, c=None):
         """The files segments append to, with the bytes checkpoint ``c`` holds of each."""
@@ -143,13 +143,17 @@ class CheckpointFolder:
         _fsync_write(tmp, json.dumps({"fingerprint": self.fingerprint, "checkpoints": [asdict(c) for c in entries]}))
         os.replace(tmp, self.folder / MANIFEST)
 
-    def commit(self, sample, restart, rows, log_text, sightings=""):
-        """Record a finished segment: its restart file (moved in), its verified moment rows, its log and
-        the contacts it saw.  Returns its Checkpoint."""
+    def commit(self, sample, restart, rows, log_text, sightings=b""):
+        """Record a finished segment: its restart file (moved in), its verified moment rows, its log (text)
+        and the contacts it saw (bytes).  Returns its Checkpoint."""
         entries = self._entries() or []
-        for file, text in ((self.moments, rows), (self.log_file, log_text), (self.sightings, sightings)):
-            with open(file, "a") as fh:
-                fh.write(text)
+        for file, data in (
+            (self.moments, rows.encode()),
+            (self.log_file, log_text.encode()),
+            (self.sightings, sightings),
+        ):
+            with open(file, "ab") as fh:
+                fh.write(data)
                 fh.flush()
                 os.fsync(fh.fileno())
         name = f"restart.{sample}"

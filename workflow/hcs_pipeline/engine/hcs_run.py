@@ -19,10 +19,10 @@ from ..rundata.rebuilt_collisions import (
     collisions,
     contact_stride,
     read_sightings,
+    sighting_records,
     step_lengths,
     step_times,
     write_collisions,
-    write_sightings,
 )
 from .checkpoint import CheckpointFolder
 from .engines import EngineError, engine_named
@@ -142,14 +142,14 @@ def run_hcs(
                 rows = read_segment(work / "moments.txt", done + 1, n)
                 steps = pd.read_csv(io.StringIO(rows), sep=" ", header=None, names=list(MOMENT_COLUMNS))
                 seen = engine.read_contacts(work, setup, force, step_lengths(steps))
-                sightings_text = write_sightings(seen)
+                records = sighting_records(seen)
             if vtk_every and (work / "post").exists():
                 (folder.folder / "vtk").mkdir(exist_ok=True)
                 for dump in (work / "post").iterdir():
                     os.replace(dump, folder.folder / "vtk" / dump.name)
             log_text = (work / engine.log).read_text()
             with phases("checkpoint"):
-                latest = folder.commit(done + n, work / "state.restart", rows, log_text, sightings_text)
+                latest = folder.commit(done + n, work / "state.restart", rows, log_text, records)
             done += n
         try:
             wall, steps, atoms, procs = loop_timing(folder.log_file.read_text())

@@ -35,7 +35,7 @@ __all__ = [
     "read_dump",
     "read_contact_dump",
     "sightings_of_pairs",
-    "write_sightings",
+    "sighting_records",
     "write_collisions",
     "read_collisions",
     "read_sightings",
@@ -53,8 +53,11 @@ __all__ = [
 #: The stride is chosen so that a head-on impact at g_max (whose contact lasts n_dt steps) is seen
 #: this many times; the contact time falls only as g^(-1/5), so an impact at 2 g_max is still seen 4 times.
 SIGHTINGS_PER_CONTACT = 5
-#: Columns of a sighting (sightings.txt in the checkpoint folder).
+#: Columns of a sighting (a record of sightings.bin in the checkpoint folder).
 SIGHTING_COLUMNS = ("step", "id_lo", "id_hi", "overlap", "approach", "tangential", "multiple")
+SIGHTING_RECORD = np.dtype(
+    [(c, "<f8" if c in ("overlap", "approach", "tangential") else "<i8") for c in SIGHTING_COLUMNS]
+)
 #: Columns of collisions.csv, one row per collision (SI units).
 COLLISION_COLUMNS = (
     "onset",  # time the spheres touched [s]
@@ -215,23 +218,22 @@ def sightings_of_pairs(step, values, box, force, dt_of_step):
     return df.sort_values(["step", "id_lo", "id_hi"]).reset_index(drop=True)
 
 
-def write_sightings(sightings):
-    """Text lines of the sightings (no header), for the checkpoint folder."""
-    if not len(sightings):
-        return ""
-    s = sightings
-    return "".join(
-        f"{int(a)} {int(b)} {int(c)} {d:.17g} {e:.17g} {f:.17g} {int(g)}\n"
-        for a, b, c, d, e, f, g in zip(*(s[col].to_numpy() for col in SIGHTING_COLUMNS), strict=True)
-    )
+def sighting_records(sightings):
+    """The sightings as the checkpoint folder keeps them: fixed-size binary records (:data:`SIGHTING_RECORD`),
+    exact in every double, so that a segment's are appended and cut back on resume by bytes."""
+    records = np.empty(len(sightings), dtype=SIGHTING_RECORD)
+    for column in SIGHTING_COLUMNS:
+        records[column] = sightings[column].to_numpy()
+    return records.tobytes()
 
 
 def read_sightings(path):
-    """Sightings written by :func:`write_sightings` (the file holds no header)."""
-    text = Path(path).read_text()
-    if not text.strip():
-        return pd.DataFrame({c: np.array([], dtype=float) for c in SIGHTING_COLUMNS})
-    df = pd.read_csv(path, sep=" ", header=None, names=list(SIGHTING_COLUMNS))
+    """Sightings written by :func:`sighting_records`."""
+    raw = Path(path).read_bytes()
+    if len(raw) % SIGHTING_RECORD.itemsize:
+        raise ValueError(f"{path}: {len(raw)} bytes, not a whole number of {SIGHTING_RECORD.itemsize}-byte sightings")
+    records = np.frombuffer(raw, dtype=SIGHTING_RECORD)
+    df = pd.DataFrame({column: records[column] for column in SIGHTING_COLUMNS})
     return df.drop_duplicates(["step", "id_lo", "id_hi"]).reset_index(drop=True)
 
 
@@ -337,7 +339,8 @@ def collisions(sightings, time_of, force: ContactForce, material, stride):
     multiple = groups["multiple"].max().to_numpy()
     lost = 0.25 * m * (g_in**2 - g_out**2)
     if multiple.any():  # a third sphere's force changes the pair's speeds: add up the pair's own damping work
-        lost[multiple > 0] = _damping_work(s, time_of, force, material, g_in, g_out, first, last)[multiple > 0]
+        busy = multiple > 0
+        lost[busy] = _damping_work(s, time_of, force, material, g_in, g_out, first, last, busy)[busy]
     out = pd.DataFrame(
         {
             "onset": t_first - back_time,
@@ -380,10 +383,11 @@ def _work_between(xi, u, v_t, duration, force, material, substeps=_WORK_SUBSTEPS
     return work
 
 
-def _damping_work(s, time_of, force, material, g_in, g_out, first, last):
+def _damping_work(s, time_of, force, material, g_in, g_out, first, last, busy):
     """The energy each contact's damping removed [J]: the two-body head and tail (from the surface to the
     first sighting, from the last one back to it), and between two sightings the damping work along the
-    two-body motion from the earlier one (a third sphere's push then errs only at second order)."""
+    two-body motion from the earlier one (a third sphere's push then errs only at second order).  Only
+    the contacts ``busy`` (a mask) are integrated; the others' values are not meaningful."""
     m_eff, sigma = material.effective_mass, material.diameter
     swirl_first = (sigma - first["overlap"].to_numpy()) * first["tangential"].to_numpy()
     swirl_last = (sigma - last["overlap"].to_numpy()) * last["tangential"].to_numpy()
@@ -396,6 +400,7 @@ def _damping_work(s, time_of, force, material, g_in, g_out, first, last):
     t = time_of(s["step"].to_numpy())
     contact = s["contact"].to_numpy()
     start = np.flatnonzero(contact[1:] == contact[:-1])  # sightings followed by one of the same contact
+    start = start[busy[contact[start] - 1]]
     pieces = _work_between(*(s[c].to_numpy()[start] for c in _STATE), t[start + 1] - t[start], force, material)
     seen = np.bincount(contact[start] - 1, pieces, minlength=len(g_in))
     return m_eff * (head + seen + tail)
