@@ -26,7 +26,7 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT), str(ROOT / "workflow")]
 
-from hcs_pipeline.analysis.beyond import SHARES  # noqa: E402
+from hcs_pipeline.analysis.beyond import CONTACT_SPLIT, SHARES  # noqa: E402
 from hcs_pipeline.analysis.engine_check import PHASES  # noqa: E402
 from hcs_pipeline.config.validation import validate_config  # noqa: E402
 from hcs_pipeline.report.builder import beyond_section, engine_sentences, instability_sentences, summary_table, table  # noqa: E402
@@ -273,7 +273,11 @@ def _cooling_lines(hcs, checked):
         "The contact-loss share predicted",
         "contact_loss_predicted: isolated frictionless collisions of finite duration (the turning normal spares "
         "part of the damping; theory.collision.oblique_loss_ratio) averaged over molecular chaos at the measured "
-        "T, propagated through the cooling; no number from the DEM's collisions.",
+        "T, propagated through the cooling; no number from the DEM's collisions. contact_loss_two_body: the share "
+        "of the contacts that touched no third sphere (their loss over head-on collisions', as if every contact were "
+        "one of them), which is what the prediction is of; contact_loss_three_body: what the contacts with a third "
+        "sphere add (the two add up to contact_loss).",
+        split=tuple(CONTACT_SPLIT),
     )
     lines += _predicted_share_lines(
         beyond,
@@ -304,9 +308,11 @@ def _cooling_lines(hcs, checked):
     return lines
 
 
-def _predicted_share_lines(beyond, share, heading, explanation):
+def _predicted_share_lines(beyond, share, heading, explanation, split=None):
     """A table of one share of (iv) at each case's last time against its independent prediction
-    (beyond.csv's ``<share>_predicted``), where the table has one; z in the measured share's error."""
+    (beyond.csv's ``<share>_predicted``), where the table has one; z in the measured share's error.
+    ``split``: (the part of the share the prediction is of, the rest), columns of beyond.csv: both are shown,
+    the part against the prediction with its own z."""
     predicted = f"{share}_predicted"
     if predicted not in beyond:
         return []
@@ -314,8 +320,16 @@ def _predicted_share_lines(beyond, share, heading, explanation):
     last = last[np.isfinite(last[predicted])]
     shown = last[["case", "t_over_tauc0", share, f"{share}_err", predicted]].copy()
     shown["measured - predicted"] = last[share] - last[predicted]
+    percent = [share, f"{share}_err", predicted, "measured - predicted"]
     shown["z"] = shown["measured - predicted"] / last[f"{share}_err"]
-    shown[shown.columns[2:6]] = 100 * shown[shown.columns[2:6]]
+    if split and all(c in last for c in split):
+        part, rest = split
+        shown[[part, f"{part}_err"]] = last[[part, f"{part}_err"]]
+        shown[f"{part} - predicted"] = last[part] - last[predicted]
+        shown[f"z ({part})"] = shown[f"{part} - predicted"] / last[f"{part}_err"]
+        shown[[rest, f"{rest}_err"]] = last[[rest, f"{rest}_err"]]
+        percent += [part, f"{part}_err", f"{part} - predicted", rest, f"{rest}_err"]
+    shown[percent] = 100 * shown[percent]
     return [
         f"### {heading} [% of the Boltzmann T, last time]",
         "",

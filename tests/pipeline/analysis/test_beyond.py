@@ -26,6 +26,7 @@ DEM_SHARES = {
     "share_uncounted": -0.001,
     "share_stored": 0.0005,
 }
+CONTACT_SPLIT = {"share_two_body": 0.0035, "share_three_body": -0.0005}  # of share_realised
 SIZE_SHARES = {"share_rate": -0.001, "share_impact": -0.0015}
 
 
@@ -39,7 +40,8 @@ def _frame(T, columns, err=1e-3):
 def _dem(T, flow):
     shares = {**DEM_SHARES, "share_flow": flow}
     ratios = {c: 1.0 for c in ("rate_ratio", "g1_ratio", "g2_ratio", "g3_ratio", "realised_ratio")}
-    return _frame(T, {**shares, **ratios, "T_rebuilt_over_T0": T * np.exp(-sum(shares.values()))})
+    rebuilt = T * np.exp(-sum(shares.values()))
+    return _frame(T, {**shares, **CONTACT_SPLIT, **ratios, "T_rebuilt_over_T0": rebuilt})
 
 
 def _size(T):
@@ -58,6 +60,8 @@ def test_the_shares_and_remainder_add_up_to_part_iv():
     assert row["sum_of_shares"] == pytest.approx(sum(row[s] for s in SHARES))
     assert row["sum_of_shares"] + row["remainder"] == pytest.approx(row["beyond"], abs=2e-4)  # first order
     assert row["collision_rate_err"] == pytest.approx(np.hypot(1e-3, 1e-3))
+    assert row["contact_loss_two_body"] + row["contact_loss_three_body"] == pytest.approx(row["contact_loss"])
+    assert row["contact_loss_three_body_err"] == pytest.approx(1e-3)
 
 
 def test_a_dem_gas_without_defects_has_no_remainder():

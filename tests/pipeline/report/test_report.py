@@ -53,12 +53,12 @@ def test_engine_versions_from_log_headers_each_once():
 def test_the_beyond_sentence_says_which_way_the_collision_frequency_goes():
     import pandas as pd
 
-    from hcs_pipeline.analysis.beyond import SHARES
+    from hcs_pipeline.analysis.beyond import CONTACT_SPLIT, SHARES
     from hcs_pipeline.report.builder import beyond_section
 
     row = {"case": "a", "t_over_tauc0": 60.0, "beyond": 0.02, "beyond_err": 0.01, "sum_of_shares": 0.02}
     row |= {"remainder": 0.0, "remainder_err": 0.001} | {
-        c: v for s in SHARES for c, v in ((s, 0.001), (f"{s}_err", 0.0))
+        c: v for s in (*SHARES, *CONTACT_SPLIT) for c, v in ((s, 0.001), (f"{s}_err", 0.0))
     }
     limits = pd.DataFrame(columns=["cases", "quantity", "limit", "limit_err"])
     for ratio, rarer, size in ((0.9938, True, "0.62"), (1.004, False, "0.40")):

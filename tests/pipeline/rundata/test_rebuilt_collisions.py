@@ -288,6 +288,7 @@ def test_the_energy_balance_of_the_dsmc_closes(dim):
     energy lost (from T) over the counted losses is 1, interval by interval; this also checks the units."""
     r = dsmc.run(0.3, 5.0, 2000, 1, ExactLaw(), dim=dim)
     gas = r.samples.assign(flow=0.0, contact_energy_fraction=0.0, binary_loss=r.samples["energy_removed"])
+    gas = gas.assign(energy_removed_multiple=0.0, binary_loss_multiple=0.0)
     out = run_diagnostics(gas, 2000, dim, ExactLaw(), 0.3)
     assert np.abs(out["share_uncounted"]).max() < 1e-12
 
@@ -351,6 +352,7 @@ def _chaos_counts(t, T, law, particles):
     n = 0.5 * particles * mean["rate"] * np.diff(t)
     sums = {"collisions": n, **{f"sum_g{k}": n * mean[f"g{k}"] for k in (1, 2, 3)}, "energy_removed": n * mean["loss"]}
     sums["binary_loss"] = sums["energy_removed"]
+    sums["energy_removed_multiple"] = sums["binary_loss_multiple"] = np.zeros_like(n)
     return {k: np.concatenate([[0.0], v]) for k, v in sums.items()}
 
 
@@ -387,6 +389,37 @@ def test_energy_held_in_flow_and_contacts_is_rebuilt():
     assert T[-1] / boltzmann[-1] - 1 > 2 * (f0 + u0)  # the effect accumulates beyond the held fraction
     assert np.abs(out["rate_ratio"][1:] - 1).max() < 1e-12 and np.abs(out["loss_ratio"][1:] - 1).max() < 1e-12
     assert np.abs(out["T_rebuilt_over_T0"] / boltzmann - 1).max() < (f0 + u0) ** 2
+
+
+@pytest.mark.parametrize("busy_ratio", [0.99, 1.05])
+def test_the_contacts_with_a_third_sphere_move_only_the_three_body_part_of_the_contact_loss_share(busy_ratio):
+    """The split of the contact-loss share can fail: a Haff gas of molecular chaos's collisions whose contacts
+    without a third sphere lose 0.99 times what head-on collisions at their speeds would (oblique contacts
+    spare some damping), and 3 % of whose head-on loss is in contacts with a third sphere, losing
+    ``busy_ratio`` times it.  The two-body part is the propagated defect of -1 % whatever those do; the
+    three-body part is 0 when they lose as the others do, and the propagated 3 % of (busy_ratio - 0.99)
+    when they lose more; the two parts add up to the share."""
+    law, particles = ConstantLaw(0.9), 1000
+    zeta0 = chaos_cooling_rate([1.0], [0.0], [0.0], 3, law, 0.0)[0][0]
+    t = np.linspace(0, 40, 161)
+    T = (1 + zeta0 * t / 2) ** -2
+    counts = _chaos_counts(t, T, law, particles)
+    busy = 0.03 * counts["binary_loss"]
+    removed_busy = busy_ratio * busy
+    counts.update(energy_removed=removed_busy + 0.99 * (counts["binary_loss"] - busy))
+    counts.update(energy_removed_multiple=removed_busy, binary_loss_multiple=busy)
+    ts = pd.DataFrame(
+        {"t_over_tauc0": t, "T_over_T0": T, "a2": 0.0, "a3": 0.0, "flow": 0.0, "contact_energy_fraction": 0.0}
+    ).assign(**counts)
+    out = run_diagnostics(ts, particles, 3, law, 0.0)
+    zeta, beta = chaos_cooling_rate(T, np.zeros_like(T), np.zeros_like(T), 3, law, 0.0)
+    defect = np.full(len(t) - 1, 1.0)
+    assert out["share_two_body"].to_numpy() == pytest.approx(propagate(t, zeta, beta, -0.01 * defect), rel=1e-9)
+    three_body = propagate(t, zeta, beta, 0.03 * (busy_ratio - 0.99) * defect)
+    assert out["share_three_body"].to_numpy() == pytest.approx(three_body, rel=1e-9, abs=1e-15)
+    assert (abs(out["share_three_body"].iloc[-1]) > 1e-3) == (busy_ratio > 0.99)
+    total = (out["share_two_body"] + out["share_three_body"]).to_numpy()
+    assert out["share_realised"].to_numpy() == pytest.approx(total, abs=1e-15)
 
 
 def _dump_text(snapshots, digits, trailing=""):

@@ -37,7 +37,7 @@ from ..rundata.tables import at
 from .fluctuations import box_ensemble
 from .molecular_chaos import predicted_contact_loss, predicted_finite_n
 
-__all__ = ["SHARES", "beyond_boltzmann", "hard_sphere_dilute_limit", "softness", "LIMIT_AXES"]
+__all__ = ["SHARES", "CONTACT_SPLIT", "beyond_boltzmann", "hard_sphere_dilute_limit", "softness", "LIMIT_AXES"]
 
 #: Column stem and meaning of each share of (iv).
 SHARES = {
@@ -57,6 +57,9 @@ _FROM_ENSEMBLE = {
     "stored_energy": "share_stored",
     "flow": "share_flow",
 }
+#: The contact-loss share split (columns.CONTACT_SPLIT_COLUMNS): the contacts without a third sphere, as if
+#: every contact were one of them (what isolated collisions predict), and what those with one add.
+CONTACT_SPLIT = {"contact_loss_two_body": "share_two_body", "contact_loss_three_body": "share_three_body"}
 #: The shares the DSMC of the DEM's N has too: the DEM's are measured against its.
 _AGAINST_SIZE = tuple(stem for stem, column in _FROM_ENSEMBLE.items() if column in DSMC_SHARE_COLUMNS)
 
@@ -73,6 +76,8 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=Non
     ``beyond_box`` (T_DEM over the Boltzmann gas in the box, whose T carries its flow share, - 1) and
     ``beyond_predicted`` (T_DEM over the Boltzmann gas of the DEM's N in the DEM's box, the DSMC at the DEM's
     N times the box's flow share, - 1: what the predicted shares leave to the collision-side ones).
+    The contact-loss share is split (:data:`CONTACT_SPLIT`) into ``contact_loss_two_body`` and
+    ``contact_loss_three_body``, with their errors; they add up to it.
     ``setup`` (the case's CaseSetup) adds ``contact_loss_predicted``, the contact-loss share isolated
     frictionless collisions of finite duration give (molecular_chaos.predicted_contact_loss), and
     ``contact_loss_beyond``, the measured share minus it; and ``finite_n_predicted``, the finite-N share that
@@ -91,6 +96,8 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=Non
         if stem in _AGAINST_SIZE:
             out[stem] = out[stem] - at(dsmc_size, column, times)
             out[err(stem)] = np.hypot(out[err(stem)], at(dsmc_size, err(column), times))
+    for stem, column in CONTACT_SPLIT.items():
+        out[stem], out[err(stem)] = at(ensemble, column, times), at(ensemble, err(column), times)
     out["finite_n"] = sized / boltz - 1
     out["finite_n_err"] = sized / boltz * np.hypot(sized_err / sized, boltz_err / boltz)
     rebuilt, rebuilt_err = at(ensemble, "T_rebuilt_over_T0", times), at(ensemble, "T_rebuilt_over_T0_err", times)

@@ -167,7 +167,9 @@ def run_diagnostics(ts, particles, dim, law, delta):
     ``share_realised`` (:func:`propagate` of each D), ``share_uncounted`` (of the energy balance's
     loss, the drop of E (1 + u), over the counted losses - 1: what the collision count misses, e.g.
     contacts that touched a third sphere, counted with their two-body loss), ``share_flow`` (of
-    -(1 + beta) f) and ``share_stored`` (of -(1 + beta) u, and -u: T misses the energy in contacts).
+    -(1 + beta) f) and ``share_stored`` (of -(1 + beta) u, and -u: T misses the energy in contacts);
+    ``share_realised`` split into ``share_two_body`` (of the defect of the contacts without a third sphere)
+    and ``share_three_body`` (the rest; columns.CONTACT_SPLIT_COLUMNS).
     ``T_rebuilt_over_T0`` = T exp(-sum of the shares): the temperature the run would have had without
     the measured defects, i.e. its estimate of the Boltzmann gas's; its seed-to-seed scatter is far
     below T's, because the shares follow each seed's own fluctuations (a control variate).  Row 0 of
@@ -187,8 +189,18 @@ def run_diagnostics(ts, particles, dim, law, delta):
     undissipated = -(1 + _interval_mean(beta))
     out["share_flow"] = propagate(t, zeta, beta, undissipated * _interval_mean(flow))
     out["share_stored"] = propagate(t, zeta, beta, undissipated * _interval_mean(stored)) - stored
+    out["share_two_body"] = propagate(t, zeta, beta, _two_body_ratio(ts) - 1)
+    out["share_three_body"] = out["share_realised"] - out["share_two_body"]
     out["T_rebuilt_over_T0"] = ts["T_over_T0"].to_numpy() * np.exp(-sum(out[c] for c in SHARE_COLUMNS))
     return pd.DataFrame(out)
+
+
+def _two_body_ratio(ts):
+    """Per interval: the loss of the contacts that touched no third sphere over what head-on collisions at
+    their impact speeds remove (NaN without such contacts: no defect)."""
+    removed = ts["energy_removed"].to_numpy()[1:] - ts["energy_removed_multiple"].to_numpy()[1:]
+    binary = ts["binary_loss"].to_numpy()[1:] - ts["binary_loss_multiple"].to_numpy()[1:]
+    return np.divide(removed, binary, out=np.full_like(removed, np.nan), where=binary > 0)
 
 
 def _uncounted(ts, particles, dim):
@@ -207,7 +219,13 @@ def dsmc_diagnostics(samples, particles, dim, law, delta):
     molecular chaos's: in a gas of zero total momentum a particle's partners move against it on average
     (<v_1.v_2> = -<v^2>/(N - 1)), which the counts see as more and harder collisions than T, a2, a3
     predict, a 1/N effect.  Its diagnosed shares are what the DEM's are measured against."""
-    gas = samples.assign(flow=0.0, contact_energy_fraction=0.0, binary_loss=samples["energy_removed"])
+    gas = samples.assign(
+        flow=0.0,
+        contact_energy_fraction=0.0,
+        binary_loss=samples["energy_removed"],
+        energy_removed_multiple=0.0,
+        binary_loss_multiple=0.0,
+    )
     out = run_diagnostics(gas, particles, dim, law, delta)
     return {c: out[c].to_numpy() for c in (*DSMC_SHARE_COLUMNS, "T_rebuilt_over_T0")}
 

@@ -313,6 +313,13 @@ def beyond_section(beyond, limits, timestep=None):
                 "remainder_z": f"{z:+.1f}",
                 "contact_measured": _points(r["contact_loss"], r[err("contact_loss")]),
                 "contact_predicted": _optional_points(r.get("contact_loss_predicted", np.nan)),
+                **{
+                    key: _points(r[column], r[err(column)])
+                    for key, column in (
+                        ("contact_two_body", "contact_loss_two_body"),
+                        ("contact_three_body", "contact_loss_three_body"),
+                    )
+                },
                 "finite_measured": _points(r["finite_n"], r[err("finite_n")]),
                 "finite_predicted": _optional_points(r.get("finite_n_predicted", np.nan)),
             }

@@ -61,7 +61,12 @@ DEFECTS = {
 #: flow and of the stored energy.
 SHARE_COLUMNS = tuple(f"share_{d}" for d in DEFECTS) + ("share_uncounted", "share_flow", "share_stored")
 
-DIAGNOSTIC_COLUMNS = RATIO_COLUMNS + ("zeta_chaos",) + SHARE_COLUMNS + ("T_rebuilt_over_T0",)
+#: ``share_realised`` split exactly into the share the contacts without a third sphere make (their loss
+#: over head-on collisions', as if every contact were one of them: what isolated collisions predict) and
+#: what the contacts that touched a third sphere change beyond it.
+CONTACT_SPLIT_COLUMNS = ("share_two_body", "share_three_body")
+
+DIAGNOSTIC_COLUMNS = RATIO_COLUMNS + ("zeta_chaos",) + SHARE_COLUMNS + CONTACT_SPLIT_COLUMNS + ("T_rebuilt_over_T0",)
 
 #: The shares a DSMC run can have: its collisions are binary and its gas has neither flow nor contacts.
 DSMC_SHARE_COLUMNS = ("share_rate", "share_impact")

@@ -71,7 +71,18 @@ COLLISION_COLUMNS = (
 #: Values per pair in contact: positions (6), velocities (6), the two ids and a periodic flag (3), the overlap.
 PAIR_FIELDS = 16
 #: Per-sample sums of :func:`sample_sums` (reduced units, as theory.dsmc.run's samples).
-SUM_COLUMNS = ("collisions", "sum_g1", "sum_g2", "sum_g3", "energy_removed", "binary_loss", "multiple", "seen_once")
+SUM_COLUMNS = (
+    "collisions",
+    "sum_g1",
+    "sum_g2",
+    "sum_g3",
+    "energy_removed",
+    "binary_loss",
+    "multiple",
+    "seen_once",
+    "energy_removed_multiple",  # energy_removed and binary_loss of the contacts that touched a third sphere
+    "binary_loss_multiple",
+)
 _STATE = ("overlap", "approach", "tangential")
 _RK4_STEPS_PER_CONTACT = 400
 _REFINE, _REFINEMENTS = 16, 3
@@ -419,7 +430,8 @@ def sample_sums(table, setup, epsilon=None):
     """Per sample of the run (rows 1 .. samples; row 0, t = 0, holds zeros): the collisions whose
     onset falls in the sample and their sums, in theory.dsmc's units (speeds in v_T(0), energies in
     m v_T(0)^2): :data:`SUM_COLUMNS`.  ``binary_loss`` is what isolated binary collisions at the same
-    impact speeds would remove; ``epsilon`` the control's realised restitution."""
+    impact speeds would remove; ``epsilon`` the control's realised restitution.  The ``_multiple`` sums are
+    those of the contacts that touched a third sphere alone."""
     v_T0 = math.sqrt(2 * setup.T0 / setup.material.mass)
     sample = np.ceil(table["onset"].to_numpy() / setup.sample_time - 1e-12).astype(int)
     sample = np.clip(sample, 1, setup.samples)
@@ -434,6 +446,8 @@ def sample_sums(table, setup, epsilon=None):
         "multiple": table["multiple"].to_numpy(dtype=float),
         "seen_once": (table["sightings"].to_numpy() == 1).astype(float),
     }
+    for name in ("energy_removed", "binary_loss"):
+        values[f"{name}_multiple"] = values[name] * (values["multiple"] > 0)
     out = {name: np.bincount(sample, weights=v, minlength=setup.samples + 1) for name, v in values.items()}
     return pd.DataFrame(out)
 
