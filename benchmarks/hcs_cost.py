@@ -2,7 +2,7 @@
 side by side, in rotating order, for several rounds.
 
     python benchmarks/hcs_cost.py DIR [--case delta01] [--rounds 3] [--configfile config/config.yaml]
-                                      [--engine liggghts|lammps] [--baseline OTHER_CHECKOUT]
+                                      [--engine liggghts|lammps] [--baseline OTHER_CHECKOUT] [--output FILE.json]
 
 - ``bare``: the engine alone on its in.hcs, with the -var arguments the rule passes, at the fixed time step
   (``engine_command``; no Python around it);
@@ -19,7 +19,8 @@ and of the engine's loop; the steps and the particle-steps per second of the loo
 of each phase of the job (run.json's ``phase_s``).  Then, each the median over the rounds of the ratio
 within a round: the rule's job over the bare engine (the rule's overhead per run), the whole snakemake
 command over the bare engine (with the once-per-command start-up), each rule's job over its own loop, and
-adaptive over fixed (time and steps) and over the baseline (job and loop).
+adaptive over fixed (time and steps) and over the baseline (job and loop).  ``--output``: every run's figures
+and both checkouts' commits as JSON, which ``tools/results_document.py --cost`` tabulates.
 """
 
 import argparse
@@ -104,6 +105,7 @@ def main(argv=None):
     parser.add_argument("--configfile", default=str(ROOT / "config/config.yaml"))
     parser.add_argument("--engine", choices=sorted(ENGINES), help="run the case in this engine (default: its own)")
     parser.add_argument("--baseline", type=Path, help="another checkout: its rule run_hcs joins the rotation")
+    parser.add_argument("--output", type=Path, help="write every run's figures and the commits as JSON")
     args = parser.parse_args(argv)
     configs = prepare(ROOT, args.folder, args.configfile, args.case, args.engine)
     runners = {
@@ -117,12 +119,17 @@ def main(argv=None):
         runners["baseline"] = lambda: run_rule(args.baseline.resolve(), baseline, base_configs[True], args.case)
     modes = tuple(runners)
     results = {mode: [] for mode in modes}
+    records = []
     for r in range(args.rounds):
         for mode in modes[r % len(modes) :] + modes[: r % len(modes)]:  # rotating order: no mode always runs first
             start = time.perf_counter()
             steps, rate, job, loop, phases = runners[mode]()
             wall = time.perf_counter() - start
             results[mode].append((wall, steps, rate, job, loop))
+            records.append(
+                {"round": r + 1, "mode": mode, "command_s": wall, "steps": steps, "particle_steps_per_s": rate}
+                | {"job_s": job, "loop_s": loop, "phase_s": phases}
+            )
             phase_text = ", ".join(f"{k} {v:.2f} s" for k, v in phases.items())
             print(
                 f"round {r + 1} {mode:>8}: {wall:6.2f} s the command, {job:6.2f} s the job, {loop:6.2f} s the engine's "
@@ -149,6 +156,17 @@ def main(argv=None):
     for mode in modes:
         wall, rate = (statistics.median(x[i] for x in results[mode]) for i in (0, 2))
         print(f"  {mode:>8}: median {wall:.2f} s, {rate:.3g} particle-steps/s")
+    if args.output:
+        engine = configs[True]["cases"][0].get("engine", configs[True].get("engine", "liggghts"))
+        record = {"case": args.case, "configfile": Path(args.configfile).name, "engine": engine}
+        record |= {"commit": _commit(ROOT), "baseline_commit": _commit(args.baseline) if args.baseline else None}
+        record |= {"date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), "runs": records}
+        args.output.write_text(json.dumps(record, indent=1, default=float))
+
+
+def _commit(checkout):
+    out = subprocess.run(["git", "-C", str(checkout), "rev-parse", "--short", "HEAD"], capture_output=True, text=True)
+    return out.stdout.strip() or None
 
 
 if __name__ == "__main__":

@@ -424,6 +424,50 @@ def reliability_section(path):
     ]
 
 
+def cost_section(paths):
+    """What a run costs beyond the engine, from benchmarks/hcs_cost.py's ``--output`` files: per engine and
+    case, the rule's job at this commit (``adaptive``) and at the baseline commit, medians over the rounds."""
+    rows, sources = [], []
+    for path in paths:
+        record = json.loads(Path(path).read_text())
+        sources.append(f"`{record['configfile']}` {record['case']} in {record['engine']} ({record['date']})")
+        runs = pd.DataFrame(record["runs"])
+        by_round = {mode: runs[runs["mode"] == mode].set_index("round") for mode in ("adaptive", "baseline")}
+        for mode, commit in (("adaptive", record["commit"]), ("baseline", record["baseline_commit"])):
+            done = by_round[mode]
+            if done.empty:
+                continue
+            phases = pd.DataFrame(list(done["phase_s"]), index=done.index)
+            rows.append(
+                {
+                    "engine": record["engine"],
+                    "case": record["case"],
+                    "commit": commit,
+                    "rounds": len(done),
+                    "job [s]": done["job_s"].median(),
+                    "engine's loop [s]": done["loop_s"].median(),
+                    "job / loop - 1": (done["job_s"] / done["loop_s"] - 1).median(),
+                    "engine beyond its loop [s]": (phases["engine_process"] - done["loop_s"]).median(),
+                    "contact dump [s]": phases["contact_dump"].median(),
+                    "collisions [s]": phases["collisions"].median(),
+                    "rest of the job [s]": (done["job_s"] - phases.sum(axis=1)).median(),
+                    "job / baseline's (same round)": (done["job_s"] / by_round["baseline"]["job_s"]).median(),
+                }
+            )
+    return [
+        "## What a run costs beyond the engine",
+        "",
+        "From `python3 benchmarks/hcs_cost.py ... --baseline OTHER_CHECKOUT --output FILE` on "
+        + "; ".join(sources)
+        + ": the rule run_hcs at this commit and at the baseline commit, in rotating order on the same initial "
+        "state, medians over the rounds (the machine had other work beside it). The job's time beyond the engine's "
+        "loop: the engine's own set-ups and start, reading its contact dump, rebuilding and writing the collisions, "
+        "and the rest (the script's Python process and imports, checks, provenance).",
+        "",
+        _markdown(table(pd.DataFrame(rows), 3)),
+    ]
+
+
 def study_sections(text):
     """{config file: its section} of a document this tool wrote, in their order (the Reliability section aside)."""
     sections = {}
@@ -434,10 +478,10 @@ def study_sections(text):
     return sections
 
 
-def reliability_of(text):
-    """The Reliability section of a document this tool wrote, or None."""
+def named_section(text, heading):
+    """The section ``## <heading>`` of a document this tool wrote, or None."""
     for part in re.split(r"^(?=## )", text, flags=re.M)[1:]:
-        if part.startswith("## Reliability\n"):
+        if part.startswith(f"## {heading}\n"):
             return part.rstrip("\n")
     return None
 
@@ -445,7 +489,12 @@ def reliability_of(text):
 def reliability_to_write(earlier, tally=None):
     """The Reliability section of the new document: a test run's ``tally`` (a path), else the one of the
     ``earlier`` document's text, carried over (None if neither has one)."""
-    return "\n".join(reliability_section(tally)) if tally else reliability_of(earlier)
+    return "\n".join(reliability_section(tally)) if tally else named_section(earlier, "Reliability")
+
+
+def cost_to_write(earlier, paths=()):
+    """The cost section of the new document: from hcs_cost.py's files, else the earlier document's, carried over."""
+    return "\n".join(cost_section(paths)) if paths else named_section(earlier, "What a run costs beyond the engine")
 
 
 def main(argv=None):
@@ -458,12 +507,13 @@ def main(argv=None):
     )
     parser.add_argument("-o", "--output", default=str(ROOT / "docs" / "results.md"))
     parser.add_argument("--reliability", help="a test run's tally (test-artifacts/reliability.json)")
+    parser.add_argument("--cost", nargs="+", default=(), help="benchmarks/hcs_cost.py --output files")
     parser.add_argument(
         "--keep",
         metavar="DOCUMENT",
         help="carry over, unchanged and with their own provenance, the sections of DOCUMENT (an earlier "
-        "docs/results.md) whose configurations are not among the studies given, and its Reliability section unless "
-        "--reliability gives a newer tally",
+        "docs/results.md) whose configurations are not among the studies given, and its cost and Reliability "
+        "sections unless --cost or --reliability give newer ones",
     )
     args = parser.parse_args(argv)
     fresh = {}
@@ -487,6 +537,7 @@ def main(argv=None):
         f"Generated {datetime.now(UTC):%Y-%m-%d %H:%M UTC} by `python3 tools/results_document.py` from the "
         f"results of {', '.join(f'`{c}`' for c in fresh)}"
         + (" and a test run's reliability tally" if args.reliability else "")
+        + (" and benchmarks/hcs_cost.py's measurements" if args.cost else "")
         + "; do not edit by hand. The full report of each study is its `results/report/index.html`."
         + (
             f" The sections of {', '.join(f'`{c}`' for c in carried)} are carried over from the earlier document, "
@@ -496,9 +547,10 @@ def main(argv=None):
         ),
         "",
     ]
-    reliability = reliability_to_write(Path(args.keep).read_text() if args.keep else "", args.reliability)
-    if reliability:
-        sections.append(reliability)
+    earlier = Path(args.keep).read_text() if args.keep else ""
+    for section in (cost_to_write(earlier, args.cost), reliability_to_write(earlier, args.reliability)):
+        if section:
+            sections.append(section)
     Path(args.output).write_text("\n".join(header) + "\n" + "\n\n".join(sections) + "\n")
 
 

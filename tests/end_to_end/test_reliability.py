@@ -63,3 +63,27 @@ def test_an_earlier_documents_reliability_section_is_carried_over_unless_a_new_t
     write_tally(path, [("configuration", "passed")], ["tests"], ROOT)
     fresh = reliability_to_write(earlier, path)
     assert fresh.startswith("## Reliability") and "From the test run x" not in fresh and "| all |  | 1 | 1 |" in fresh
+
+
+def test_the_cost_section_sets_each_commits_job_against_its_loop_and_the_baseline_round_by_round(tmp_path):
+    from results_document import cost_section, cost_to_write
+
+    def run(r, mode, job, loop, process):
+        phases = {"engine_process": process, "contact_dump": 1.0, "checkpoint": 0.0, "collisions": 2.0}
+        return {"round": r, "mode": mode, "job_s": job, "loop_s": loop, "phase_s": phases}
+
+    runs = [run(1, "adaptive", 12.0, 10.0, 10.5), run(1, "baseline", 15.0, 10.0, 11.0)]
+    runs += [run(2, "adaptive", 24.0, 20.0, 20.5), run(2, "baseline", 40.0, 20.0, 22.0)]  # a slower round
+    record = {"case": "c", "configfile": "beyond.yaml", "engine": "lammps", "commit": "new1", "baseline_commit": "old1"}
+    path = tmp_path / "cost.json"
+    path.write_text(json.dumps(record | {"date": "d", "runs": runs}))
+    lines = "\n".join(cost_section([path])).splitlines()
+    new, old = (next(line for line in lines if f"| {c} |" in line).strip("| ").split(" | ") for c in ("new1", "old1"))
+    header = next(line for line in lines if line.startswith("| engine")).strip("| ").split(" | ")
+    new, old = dict(zip(header, new, strict=True)), dict(zip(header, old, strict=True))
+    assert float(new["job / loop - 1"]) == pytest.approx(0.2) and float(old["job / loop - 1"]) == pytest.approx(0.75)
+    assert float(new["job / baseline's (same round)"]) == pytest.approx((12 / 15 + 24 / 40) / 2)
+    assert float(new["rest of the job [s]"]) == pytest.approx(((12 - 13.5) + (24 - 23.5)) / 2)
+    earlier = "# Results\n\n## What a run costs beyond the engine\n\nold\n\n## Reliability\n\nx\n"
+    assert cost_to_write(earlier) == "## What a run costs beyond the engine\n\nold"
+    assert cost_to_write(earlier, [path]).startswith("## What a run costs beyond the engine\n\nFrom `python3")
