@@ -55,9 +55,6 @@ __all__ = [
 SIGHTINGS_PER_CONTACT = 5
 #: Columns of a sighting (a record of sightings.bin in the checkpoint folder).
 SIGHTING_COLUMNS = ("step", "id_lo", "id_hi", "overlap", "approach", "tangential", "multiple")
-SIGHTING_RECORD = np.dtype(
-    [(c, "<f8" if c in ("overlap", "approach", "tangential") else "<i8") for c in SIGHTING_COLUMNS]
-)
 #: Columns of collisions.csv, one row per collision (SI units).
 COLLISION_COLUMNS = (
     "onset",  # time the spheres touched [s]
@@ -84,6 +81,8 @@ SUM_COLUMNS = (
     "binary_loss_multiple",
 )
 _STATE = ("overlap", "approach", "tangential")
+#: A sighting in the checkpoint folder: the pair's state in doubles, the rest integers.
+SIGHTING_RECORD = np.dtype([(c, "<f8" if c in _STATE else "<i8") for c in SIGHTING_COLUMNS])
 _RK4_STEPS_PER_CONTACT = 400
 _REFINE, _REFINEMENTS = 16, 3
 _WORK_SUBSTEPS = 40
