@@ -232,6 +232,6 @@ def all_outputs():
     # the targets of the default rule: the report, the tables it is made from, and the transport study's
     # when the configuration has one (TRANSPORT_OUTPUTS, transport.smk)
     return ["results/report/index.html", "results/hcs/comparison.csv", "results/hcs/attribution.csv",
-            "results/hcs/beyond.csv", "results/hcs/beyond_limits.csv", "results/hcs/summary.csv",
+            "results/hcs/beyond.csv", "results/hcs/beyond_limits.csv", "results/hcs/summary.csv", "results/hcs/zeta.csv",
             "results/contact/restitution.csv", "results/contact/timestep.csv",
             *TRANSPORT_OUTPUTS, *INSTABILITY_OUTPUTS, *ENGINE_OUTPUTS]

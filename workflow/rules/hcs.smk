@@ -193,6 +193,25 @@ rule analyze_beyond_boltzmann:
         "../scripts/analyze_beyond_boltzmann.py"
 
 
+rule compare_cooling_coefficient:
+    input:
+        unpack(by_run(runs="results/hcs/{case}/seed{seed}/timeseries.csv")),
+        unpack(by_case(CASES, dsmc=lambda case: dsmc_files(case)[0])),
+        unpack(by_case(CONTROL_CASES, control_sweep=lambda case: control_sweep_of(case)[0])),
+    output:
+        table=report("results/hcs/zeta.csv", caption="../report/zeta.rst", category="Comparison"),
+        stamp=stamp_of("results/hcs/zeta.csv"),
+    params:
+        settings=settings_by_case(CASES),
+        window=config["comparison"]["cooling_window"],
+    conda:
+        "../envs/pipeline.yaml"
+    log:
+        "logs/compare_cooling_coefficient/zeta.log",
+    script:
+        "../scripts/compare_cooling_coefficient.py"
+
+
 rule summarize_cases:
     input:
         unpack(by_case(CONTROL_CASES, ensemble="results/hcs/{case}/ensemble.csv", theory="results/hcs/{case}/theory.csv")),

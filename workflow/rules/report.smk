@@ -44,6 +44,7 @@ rule render_report:
         beyond="results/hcs/beyond.csv",
         beyond_limits="results/hcs/beyond_limits.csv",
         beyond_timestep="results/hcs/beyond_timestep.csv",
+        zeta="results/hcs/zeta.csv",
         summary="results/hcs/summary.csv",
         summary_figure="results/report/summary.png",
         templates=[str(ROOT / "workflow/templates" / name) for name in ("report.html.j2", "macros.html.j2")],

@@ -138,6 +138,7 @@ properties:
     properties:
       early_window: {type: number, exclusiveMinimum: 0, maximum: 10000, default: 5.0, description: "[0, early_window] tau_c(0)"}
       late_window_start: {type: number, exclusiveMinimum: 0, maximum: 10000, default: 20.0, description: "[tau_c(0)]"}
+      cooling_window: {type: number, exclusiveMinimum: 0, maximum: 10000, default: 10.0, description: "length of each window of the cooling coefficient zeta eta0/(nT) from the counted collisions (results/hcs/zeta.csv) [tau_c(0)]"}
   dsmc:
     type: object
     additionalProperties: false

@@ -62,6 +62,7 @@ sections = {
     ),
     "claims": b.table(read_table(inp.claims), 3),
     "contact_energy": b.contact_energy_section(b.contact_energy_table(config, ensembles)),
+    "cooling": b.cooling_section(read_table(inp.zeta)),
     "transport": b.transport_section(read_table(inp.transport[0]), inp.transport[1]) if inp.transport else None,
     "instability": (
         b.instability_section(read_table(inp.instability[1]), inp.instability[2]) if inp.instability else None

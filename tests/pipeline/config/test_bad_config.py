@@ -195,6 +195,10 @@ BAD = {
         _set(["comparison"], {"early_window": 0.1}),
         ["comparison.early_window = 0.1", "sampling_interval (0.25)"],
     ),
+    "a cooling window shorter than a sample": (
+        _set(["comparison"], {"cooling_window": 0.2}),
+        ["comparison.cooling_window = 0.2", "sampling_interval (0.25)"],
+    ),
     "family values that coincide": (
         _case(family={"packing_fraction": [0.02, 0.02 * (1 + 1e-12)]}),
         ["family.packing_fraction[1]", "coincides with another member's"],

@@ -24,7 +24,7 @@ SCHEMA = str(SCHEMA)
 def test_defaults_filled_in():
     config = valid_config()
     assert config["initial_thermal_speed"] == 1.0 and config["steps_per_collision"] == 50
-    assert config["comparison"] == {"early_window": 5.0, "late_window_start": 20.0}
+    assert config["comparison"] == {"early_window": 5.0, "late_window_start": 20.0, "cooling_window": 10.0}
     assert config["binary_collisions"]["timestep_study"] == [25, 50, 100]
     assert config["cases"][0]["a2_initial"] == 0.0
     assert validate_config(config) == []

@@ -64,3 +64,24 @@ def test_the_beyond_sentence_says_which_way_the_collision_frequency_goes():
     for ratio, rarer, size in ((0.9938, True, "0.62"), (1.004, False, "0.40")):
         (sentence,) = beyond_section(pd.DataFrame([{**row, "rate_ratio": ratio}]), limits)["sentences"]
         assert sentence["rarer"] is rarer and sentence["rate_size"] == size
+
+
+def test_the_cooling_sentence_gives_each_cases_first_and_last_window_and_its_z_ranges():
+    import pandas as pd
+
+    from hcs_pipeline.report.builder import cooling_sentences
+
+    row = {"case": "visco", "dimension": 3, "seeds": 4, "counted_err": 0.002, "from_temperature": 0.2}
+    row |= {"first_sonine_measured_a2": 0.2, "dsmc": 0.2}
+    zeta = pd.DataFrame(
+        [
+            {**row, "t_start": 0.0, "t_end": 10.0, "delta_prime": 0.30, "counted": 0.22, "table_I": 0.176},
+            {**row, "t_start": 10.0, "t_end": 20.0, "delta_prime": 0.27, "counted": 0.20, "table_I": 0.17},
+            {**row, "case": "control", "t_start": 0.0, "t_end": 10.0, "delta_prime": 0.0, "counted": 0.078},
+        ]
+    ).assign(table_I_z=[-22.0, -15.0, float("nan")], first_sonine_z=[0.4, -0.2, 1.5], dsmc_z=[-1.0, 0.3, 1.2])
+    visco, control = cooling_sentences(zeta)
+    assert "counted 0.2200 ± 0.0020 (t = 0–10 τc(0), δ′ = 0.300) … 0.2000 ± 0.0020 (t = 10–20 τc(0)" in visco
+    assert "Table I -20.0 % … -15.0 % of it (z -22.0 to -15.0)" in visco
+    assert "first Sonine at the measured a2 z -0.2 to +0.4; the homogeneous DSMC z -1.0 to +0.3" in visco
+    assert "Table I" not in control and "δ′" not in control and "DSMC z +1.2" in control

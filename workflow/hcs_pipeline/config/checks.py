@@ -348,6 +348,11 @@ def comparison_windows_are_ordered(s):
             f"comparison.early_window = {cmp['early_window']!r} is shorter than one sampling_interval "
             f"({config['sampling_interval']!r}): the window would hold no sample after t = 0"
         )
+    if cmp["cooling_window"] < config["sampling_interval"]:
+        return (
+            f"comparison.cooling_window = {cmp['cooling_window']!r} is shorter than one sampling_interval "
+            f"({config['sampling_interval']!r}): a window of the cooling coefficient would hold no sample interval"
+        )
     return None
 
 

@@ -506,6 +506,46 @@ def contact_energy_section(contact_energy):
     }
 
 
+def _z_range(values):
+    values = np.asarray(values, dtype=float)
+    return f"{values.min():+.1f}" if values.min() == values.max() else f"{values.min():+.1f} to {values.max():+.1f}"
+
+
+def cooling_sentences(zeta):
+    """Per case of zeta.csv: the DEM's counted zeta eta0/(nT) in its first and last window, how far Table I
+    lies from it (viscoelastic cases), and the z-scores of the first Sonine approximation at the measured a2
+    and of the homogeneous DSMC over every window."""
+    sentences = []
+    for case, rows in zeta.groupby("case", sort=False):
+        first, last = rows.iloc[0], rows.iloc[-1]
+
+        def at(row):
+            where = f"t = {row['t_start']:.3g}–{row['t_end']:.3g} τc(0)"
+            where += f", δ′ = {row['delta_prime']:.3f}" if row["delta_prime"] > 0 else ""
+            return f"{row['counted']:.4f} ± {row['counted_err']:.4f} ({where})"
+
+        text = f"{case} ({first['dimension']}D, {first['seeds']} seeds): counted {at(first)}"
+        if len(rows) > 1:
+            text += f" … {at(last)}"
+        if rows["table_I"].notna().all():
+            off = rows["table_I"] / rows["counted"] - 1
+            text += (
+                f"; Table I {100 * off.iloc[0]:+.1f} % … {100 * off.iloc[-1]:+.1f} % of it "
+                f"(z {_z_range(rows['table_I_z'])})"
+            )
+        text += (
+            f"; first Sonine at the measured a2 z {_z_range(rows['first_sonine_z'])}; "
+            f"the homogeneous DSMC z {_z_range(rows['dsmc_z'])}"
+        )
+        sentences.append(text)
+    return sentences
+
+
+def cooling_section(zeta):
+    """The cooling coefficient section: :func:`cooling_sentences` and the table zeta.csv."""
+    return {"sentences": cooling_sentences(zeta), "table": table(zeta, 4)}
+
+
 def _at_measured_a2(row):
     """For a cooling row: the first-Sonine value at the gas's measured a2, which says how much of the gap the
     a2 transient makes."""
@@ -770,6 +810,7 @@ _TOC = (
     ("limit", "Hard-sphere limit", "extrapolation"),
     ("claims", "The paper's claims", None),
     ("contacts", "Energy in contacts", None),
+    ("cooling", "The cooling coefficient", None),
     ("transport", "Transport coefficients", "transport"),
     ("instability", "Hydrodynamic instability", "instability"),
     ("details", "Details", None),
