@@ -37,7 +37,7 @@ for _path in workflow.configfiles:
     for _key in duplicate_keys(_path):
         logger.warning(f"config warning: {_path}: key {_key} appears twice; YAML keeps the last one")
 try:
-    CONFIG_WARNINGS = validate_config(config)
+    CONFIG_WARNINGS = validate_config(config, checks=not workflow.remote_exec)
 except ConfigError as err:
     raise WorkflowError(f"Invalid configuration: {err}")
 for _warning in CONFIG_WARNINGS:
@@ -171,8 +171,9 @@ def stamp_of(table):
 
 def code_of(script):
     """The version of the code a rule's script runs (provenance.code_version): a param, so that a DSMC's
-    results are remade when theory/ changes, not only when the script does."""
-    return code_version(ROOT / "workflow/scripts" / script, ROOT)
+    results are remade when theory/ changes, not only when the script does.  A function of the wildcards, so
+    that only the jobs in the DAG pay for it (a cluster job's Snakemake builds its own job alone)."""
+    return lambda wildcards: code_version(ROOT / "workflow/scripts" / script, ROOT)
 
 
 def seeds_of(case):

@@ -79,10 +79,12 @@ def _run(check, subject, warnings):
         warnings.append(message)
 
 
-def validate_config(config):
+def validate_config(config, checks=True):
     """Check ``config`` (filling in the schema's defaults, expanding families into their members: the
     member cases replace the family's case, and ``config["families"]`` names them); raise ConfigError or
-    return the warnings."""
+    return the warnings.  ``checks=False`` fills in and expands alone, for the Snakemake of a job that a
+    cluster runs: the run that submitted it has checked the same configuration (its ``--configfiles`` and
+    ``--config``), and the checks (the HCS ODE among them) would cost each job a second of start-up."""
     from snakemake.utils import validate
 
     schema = yaml.safe_load(SCHEMA.read_text())
@@ -91,22 +93,23 @@ def validate_config(config):
         shown = f"an integer of {len(str(abs(value)))} digits" if isinstance(value, int) else repr(value)
         raise ConfigError(f"{path} = {shown}: must be a finite number")
     warnings, study = [], Subject(config, schema)
-    for check in (c for c in CHECKS if c.over == "raw"):
+    selected = CHECKS if checks else ()
+    for check in (c for c in selected if c.over == "raw"):
         _run(check, study, warnings)
     validate(config, str(SCHEMA))
-    for check in (c for c in CHECKS if c.over == "written"):
+    for check in (c for c in selected if c.over == "written"):
         _run(check, study, warnings)
     config["cases"], families = expand_families(config["cases"], config["material"]["youngs_modulus"])
     config["families"] = {**config.get("families", {}), **families}  # validating twice keeps them
     for case in config["cases"]:  # a LIGGGHTS case keeps the settings (and results) it had before engines
         if case.setdefault("engine", config["engine"]) == "liggghts":
             del case["engine"]
-    for check in (c for c in CHECKS if c.over == "study" and not c.warns):
+    for check in (c for c in selected if c.over == "study" and not c.warns):
         _run(check, study, warnings)
     for i, case in enumerate(config["cases"]):
         subject = Subject(config, schema, case, i)
-        for check in (c for c in CHECKS if c.over == "case"):
+        for check in (c for c in selected if c.over == "case"):
             _run(check, subject, warnings)
-    for check in (c for c in CHECKS if c.over == "study" and c.warns):  # when every case has passed
+    for check in (c for c in selected if c.over == "study" and c.warns):  # when every case has passed
         _run(check, study, warnings)
     return warnings

@@ -17,7 +17,6 @@ left the homogeneous state (a mean flow or clusters at the box scale).
 import math
 
 import numpy as np
-from scipy.stats import gamma
 
 __all__ = ["FALSE_ALARM", "mode_sums", "signals", "limits", "homogeneous_until"]
 
@@ -31,6 +30,8 @@ def _modes(dim):
 
 def limits(dim):
     """(shear, density) thresholds of the signals for a gas in ``dim`` dimensions."""
+    from scipy.stats import gamma  # here: importing scipy.stats costs every Snakemake start-up half a second
+
     return tuple(float(gamma.isf(FALSE_ALARM, k) / k) for k in _modes(dim))
 
 
