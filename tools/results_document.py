@@ -29,7 +29,14 @@ sys.path[:0] = [str(ROOT), str(ROOT / "workflow")]
 from hcs_pipeline.analysis.beyond import CONTACT_SPLIT, SHARES  # noqa: E402
 from hcs_pipeline.analysis.engine_check import PHASES  # noqa: E402
 from hcs_pipeline.config.validation import validate_config  # noqa: E402
-from hcs_pipeline.report.builder import beyond_section, engine_sentences, instability_sentences, summary_table, table  # noqa: E402
+from hcs_pipeline.report.builder import (  # noqa: E402
+    beyond_section,
+    cooling_sentences,
+    engine_sentences,
+    instability_sentences,
+    summary_table,
+    table,
+)
 from hcs_pipeline.rundata.columns import column  # noqa: E402
 
 _ELAPSED = re.compile(r"Elapsed time: (\d+):(\d\d):(\d\d)")
@@ -294,6 +301,7 @@ def _cooling_lines(hcs, checked):
         heading = "### (iv) and its shares against the time step (last time; linear in 1 / n_dt, paired seeds)"
         lines += [heading, "", _markdown(context["timestep"]), ""]
     lines += _fluctuation_lines(hcs, cases, beyond)
+    lines += _zeta_lines(hcs)
     lines += [
         "### Precision per core-hour",
         "",
@@ -306,6 +314,28 @@ def _cooling_lines(hcs, checked):
         "",
     ]
     return lines
+
+
+def _zeta_lines(hcs):
+    """Table I's zeta row against the DEM's counted collisions (zeta.csv), where the study made it."""
+    path = hcs / "zeta.csv"
+    if not path.exists():
+        return []
+    zeta = pd.read_csv(path)
+    return [
+        "### The cooling coefficient: Table I's zeta row in the DEM",
+        "",
+        "zeta eta0/(nT) per window from the energy the counted collisions removed (counted) and from the DEM's T "
+        "(from_temperature), in the DEM's own tau_c(T) (Enskog's factor cancels; hcs_pipeline.analysis."
+        "cooling_coefficient); beside Table I at the window's delta', the first Sonine approximation at the measured "
+        "a2 without the delta' expansion, and the homogeneous DSMC of the case (exact law); z = (theory - counted) / "
+        "its standard error over seeds.",
+        "",
+        *(f"- {sentence}" for sentence in cooling_sentences(zeta)),
+        "",
+        _markdown(table(zeta.drop(columns=["dimension", "seeds"]), 4)),
+        "",
+    ]
 
 
 def _predicted_share_lines(beyond, share, heading, explanation, split=None):
