@@ -94,6 +94,16 @@ def test_the_control_has_no_table_I_and_its_first_sonine_is_its_restitutions():
     assert table["first_sonine_measured_a2"].iloc[0] == pytest.approx(5 / 12 * 0.19 * (1 - 3 * 0.01 / 16), rel=1e-6)
 
 
+def test_the_windows_end_where_the_runs_and_the_dsmc_all_have_samples():
+    # a DEM run's last sample may fall a rounding beyond t_max, its DSMC's at it (found through SLURM: 6.00015
+    # against 6.0)
+    runs = [_haff_run(0.2, 3, 1000, t_max=6.0).assign(t_over_tauc0=lambda r: r["t_over_tauc0"] * (1 + 2.5e-5))]
+    table = cooling_table(
+        "visco", runs * 2, _haff_run(0.2, 3, 1000, t_max=6.0), _Setup(0.3, 3, Restitution()), ExactLaw(), 10.0
+    )
+    assert list(zip(table["t_start"], table["t_end"], strict=True)) == [(0.0, 6.0)]
+
+
 def test_a_window_beyond_the_reference_is_refused():
     with pytest.raises(ValueError, match="outside the table's times"):
         zeta_from_temperature(_haff_run(0.2, 3, 1000, t_max=10.0), 3, 0.0, 20.0)

@@ -90,7 +90,8 @@ def cooling_table(name, runs, dsmc, setup, law, length):
     and the z-scores (theory - DEM counted) / its error."""
     dim, rows = setup.dimension, []
     viscoelastic = not setup.restitution.constant
-    for start, end in windows(min(float(r["t_over_tauc0"].iloc[-1]) for r in runs), length):
+    t_max = min(float(table["t_over_tauc0"].iloc[-1]) for table in (*runs, dsmc))  # the times all of them cover
+    for start, end in windows(t_max, length):
         counted = np.array([counted_zeta(r, setup.particles, dim, start, end) for r in runs])
         cooled = np.array([zeta_from_temperature(r, dim, start, end) for r in runs])
         thermal = pd.concat([r.assign(thermal=r["T_over_T0"] * (1 - r["flow"])) for r in runs])
