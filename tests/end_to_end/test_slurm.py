@@ -16,6 +16,7 @@ import pytest
 import yaml
 
 from paths import ROOT
+from tiny_run import TINY
 
 pytestmark = [pytest.mark.slurm, pytest.mark.liggghts]
 CLUSTER = ROOT / "tools/slurm/local-cluster.sh"
@@ -83,18 +84,19 @@ def _submitted(output):
 
 
 def test_default_study_with_two_ranks_through_slurm(cluster, tmp_path):
-    # every rule of the default study, made cheaper where only the physics would change: one case of each
-    # kind (restitution law and dimension: every rule runs), two seeds a case instead of four, at most 600
-    # particles, 25 tau_c(0) instead of 60 (the late window still starts at 20) and a DSMC of 20,000
-    # particles instead of 200,000 (the test took 11 minutes at 30 tau_c(0) and N up to 2000), and the box DSMC
-    # at two seeds instead of 12 (at 12 the test took 22 minutes)
+    # every rule of the default study through SLURM, at the tiny run's size: what is tested is the
+    # orchestration (each job submitted, its resources accepted, LIGGGHTS on two ranks through srun), not the
+    # physics. One case of each kind (restitution law and dimension: every rule runs), two seeds, at most 300
+    # particles, 6 tau_c(0) with the tiny run's windows and binary collisions, a DSMC of 20,000 particles and the
+    # box DSMC at two seeds. At 600 particles and 25 tau_c(0) the test took 12 min 20 s (61 jobs, idle machine).
     config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
     kinds = {(case.get("restitution", "viscoelastic"), case.get("dimension", 3)): case for case in config["cases"]}
     assert len(kinds) == 3 < len(config["cases"])
     config["cases"] = [
-        {**case, "seeds": case["seeds"][:2], "t_max": 25, "particles": min(case["particles"], 600)}
+        {**case, "seeds": case["seeds"][:2], "t_max": 6, "particles": min(case["particles"], 300)}
         for case in kinds.values()
     ]
+    config |= {key: TINY[key] for key in ("comparison", "binary_collisions")}
     config["dsmc"] = {"particles": 20000}
     config["box_dsmc"] = {"seeds": 2}
     (tmp_path / "config.yaml").write_text(yaml.safe_dump(config))

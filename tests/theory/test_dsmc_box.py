@@ -9,6 +9,8 @@ from theory.fourier_shells import SHELLS, component_excess, shell_sums
 from theory.laws import ConstantLaw, ExactLaw
 from theory.statistics import standard_error
 
+from cores import on_cores
+
 BOX = hydrodynamics.box_edge(1200, 0.05, 3)  # the default study's delta03 box
 
 
@@ -25,12 +27,13 @@ def test_the_kernel_reduces_the_shells_as_the_dem_estimator_does():
 
 def _excess(law, particles, seeds, t_max, delta=0.0, start=0.0, **kw):
     """Per seed, the time mean of each shell's excess per component after ``start``."""
-    rows = []
-    for seed in seeds:
-        run = dsmc_box.run(BOX, particles, seed, law, t_max, delta=delta, **kw)
-        x = component_excess(run.samples, particles, 3)
-        rows.append(x[x["t_over_tauc0"] > start].drop(columns="t_over_tauc0").mean())
-    return rows
+    return on_cores(_excess_of_seed, [(law, particles, seed, t_max, delta, start, kw) for seed in seeds])
+
+
+def _excess_of_seed(law, particles, seed, t_max, delta, start, kw):
+    run = dsmc_box.run(BOX, particles, seed, law, t_max, delta=delta, **kw)
+    x = component_excess(run.samples, particles, 3)
+    return x[x["t_over_tauc0"] > start].drop(columns="t_over_tauc0").mean()
 
 
 def test_the_elastic_gas_collides_once_per_particle_per_mean_free_time():

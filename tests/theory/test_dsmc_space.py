@@ -19,6 +19,8 @@ import pytest
 from theory import dsmc, dsmc_space
 from theory.laws import ConstantLaw, ExactLaw
 
+from cores import on_cores
+
 ELASTIC = ConstantLaw(1.0)
 #: Exact Boltzmann viscosity and conductivity of elastic hard spheres over their first Sonine approximations
 #: (Chapman & Cowling).
@@ -105,7 +107,7 @@ def test_collisions_across_a_cell_transfer_momentum_as_the_cell_width_squared():
     # lambda / 8 either is 0.15-0.18 % of eta). From t = 0 the old start (no flux) had hidden it: 0.1117.
     per_size = []
     for cells_per_mfp in (1, 2):
-        runs = [_steady_transfer(cells_per_mfp, seed) for seed in range(3)]
+        runs = on_cores(_steady_transfer, [(cells_per_mfp, seed) for seed in range(3)])
         for change, balance, _, _ in runs:
             assert balance == pytest.approx(change, rel=1e-3), (change, balance)
         coefficient = [ratio / width**2 for _, _, ratio, width in runs]
@@ -134,7 +136,7 @@ def test_collisions_across_a_cell_conduct_heat_as_alexander_garcia_alder_say():
     # Measured 0.039 +- 0.005 at dx = lambda and 0.052 +- 0.008 at lambda / 2 (3 seeds each), against 0.0453.
     coefficients = []
     for cells_per_mfp in (1, 2):
-        runs = [_conducted_transfer(cells_per_mfp, seed) for seed in range(3)]
+        runs = on_cores(_conducted_transfer, [(cells_per_mfp, seed) for seed in range(3)])
         c = [ratio / width**2 for ratio, width in runs]
         coefficients.append((np.mean(c), np.std(c, ddof=1) / np.sqrt(len(c))))
     (wide, wide_err), (narrow, narrow_err) = coefficients
@@ -146,17 +148,19 @@ def test_collisions_across_a_cell_conduct_heat_as_alexander_garcia_alder_say():
     assert abs(pooled - 32 / (225 * np.pi)) < 3 * pooled_err, (pooled, pooled_err)
 
 
+def _constitutive_ratio(mode, k_lambda, seed):
+    run = dsmc_space.run(mode, k_lambda, 0.25, 1_000_000, seed, ELASTIC, 25.0, step=0.1)
+    ratio = dsmc_space.constitutive_ratio(run.samples, mode)
+    return ratio[run.samples["t_over_tauc0"] >= 5.0].mean()
+
+
 def _navier_stokes_limit(mode, k_lambda, seeds=5):
     """The constitutive ratio of elastic hard spheres, sample by sample from 5 tau_c on, 1e6 particles, 25
     tau_c, ``seeds`` seeds per k lambda, extrapolated linearly in (k lambda)^2: (limit, error, per k values
     and errors)."""
     values, errors = [], []
     for kl in k_lambda:
-        ratios = []
-        for seed in range(seeds):
-            run = dsmc_space.run(mode, kl, 0.25, 1_000_000, seed, ELASTIC, 25.0, step=0.1)
-            ratio = dsmc_space.constitutive_ratio(run.samples, mode)
-            ratios.append(ratio[run.samples["t_over_tauc0"] >= 5.0].mean())
+        ratios = on_cores(_constitutive_ratio, [(mode, kl, seed) for seed in range(seeds)])
         values.append(np.mean(ratios))
         errors.append(np.std(ratios, ddof=1) / np.sqrt(len(ratios)))
     limit, limit_err, _, _ = dsmc_space.hydrodynamic_limit(k_lambda, values, errors)
@@ -313,14 +317,14 @@ def test_the_density_mode_starts_as_a_density_wave_at_uniform_temperature():
 def _viscosity_at_step(step, seeds):
     """eta / eta0 of elastic hard spheres at k lambda = 0.2 from 5 tau_c on, 5e5 particles, time step ``step``
     (sampled every max(0.5, step) tau_c, a whole number of steps): one value per seed."""
-    values = []
-    for seed in range(seeds):
-        run = dsmc_space.run(
-            "shear", 0.2, 0.25, 500_000, seed, ELASTIC, 20.0, step=step, sample_interval=max(0.5, step)
-        )
-        assert run.step == pytest.approx(step)
-        values.append(dsmc_space.constitutive_ratio(run.samples, "shear")[run.samples["t_over_tauc0"] >= 5.0].mean())
+    values = on_cores(_viscosity_of_seed, [(step, seed) for seed in range(seeds)])
     return np.mean(values), np.std(values, ddof=1) / np.sqrt(seeds)
+
+
+def _viscosity_of_seed(step, seed):
+    run = dsmc_space.run("shear", 0.2, 0.25, 500_000, seed, ELASTIC, 20.0, step=step, sample_interval=max(0.5, step))
+    assert run.step == pytest.approx(step)
+    return dsmc_space.constitutive_ratio(run.samples, "shear")[run.samples["t_over_tauc0"] >= 5.0].mean()
 
 
 @pytest.mark.slow
