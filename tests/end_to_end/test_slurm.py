@@ -103,7 +103,8 @@ def test_default_study_with_two_ranks_through_slurm(cluster, tmp_path):
     proc = _slurm_snakemake(tmp_path, "--configfile", str(tmp_path / "config.yaml"), "--config", "mpi_ranks=2")
     output = proc.stdout + proc.stderr
     assert proc.returncode == 0, output[-4000:]
-    assert (tmp_path / "results/report/index.html").is_file()
+    # the report's job (a Snakemake of its own) still shows the configuration's warnings: delta03's expansion
+    assert "is not converged" in (tmp_path / "results/report/index.html").read_text()
     jobs = int(re.search(r"^total\s+(\d+)", output, re.M).group(1))
     submitted = _submitted(output)
     assert len(submitted) == jobs - 1  # every job but the target rule `all` (a localrule) went to SLURM

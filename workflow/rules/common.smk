@@ -37,7 +37,7 @@ for _path in workflow.configfiles:
     for _key in duplicate_keys(_path):
         logger.warning(f"config warning: {_path}: key {_key} appears twice; YAML keeps the last one")
 try:
-    CONFIG_WARNINGS = validate_config(config, checks=not workflow.remote_exec)
+    CONFIG_WARNINGS = validate_config(config, refusals=not workflow.remote_exec)
 except ConfigError as err:
     raise WorkflowError(f"Invalid configuration: {err}")
 for _warning in CONFIG_WARNINGS:

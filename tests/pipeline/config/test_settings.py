@@ -163,12 +163,14 @@ def test_a_cases_restitution_gives_its_contact_dsmc_laws_and_law():
     assert control.initial_restitution == 0.9 and 0.8 < viscoelastic.initial_restitution < 1
 
 
-def test_a_cluster_jobs_validation_fills_in_and_expands_as_the_submitting_runs_does():
-    written = yaml.safe_load((ROOT / "config/limits.yaml").read_text())  # with families
-    submitting, job = copy.deepcopy(written), copy.deepcopy(written)
-    validate_config(submitting)
-    assert validate_config(job, checks=False) == [] and job == submitting
+def test_a_cluster_jobs_validation_fills_in_expands_and_warns_as_the_submitting_runs_does():
+    for name in ("limits.yaml", "config.yaml"):  # with families; with a warning (delta03's expansion)
+        written = yaml.safe_load((ROOT / "config" / name).read_text())
+        submitting, job = copy.deepcopy(written), copy.deepcopy(written)
+        warnings = validate_config(submitting)
+        assert validate_config(job, refusals=False) == warnings and job == submitting
+    assert any("not converged" in w for w in warnings)
     bad = {**copy.deepcopy(written), "comparison": {"early_window": 30.0}}  # after late_window_start: refused
     with pytest.raises(ConfigError):
         validate_config(copy.deepcopy(bad))
-    validate_config(bad, checks=False)  # a job's Snakemake trusts the run that submitted it
+    validate_config(bad, refusals=False)  # a job's Snakemake trusts the run that submitted it

@@ -79,12 +79,13 @@ def _run(check, subject, warnings):
         warnings.append(message)
 
 
-def validate_config(config, checks=True):
+def validate_config(config, refusals=True):
     """Check ``config`` (filling in the schema's defaults, expanding families into their members: the
     member cases replace the family's case, and ``config["families"]`` names them); raise ConfigError or
-    return the warnings.  ``checks=False`` fills in and expands alone, for the Snakemake of a job that a
+    return the warnings.  ``refusals=False`` skips the checks that refuse, for the Snakemake of a job that a
     cluster runs: the run that submitted it has checked the same configuration (its ``--configfiles`` and
-    ``--config``), and the checks (the HCS ODE among them) would cost each job a second of start-up."""
+    ``--config``), and those checks (the HCS ODE among them) would cost each job a second of start-up; the
+    warnings are still made (the report's job shows them)."""
     from snakemake.utils import validate
 
     schema = yaml.safe_load(SCHEMA.read_text())
@@ -93,7 +94,7 @@ def validate_config(config, checks=True):
         shown = f"an integer of {len(str(abs(value)))} digits" if isinstance(value, int) else repr(value)
         raise ConfigError(f"{path} = {shown}: must be a finite number")
     warnings, study = [], Subject(config, schema)
-    selected = CHECKS if checks else ()
+    selected = [c for c in CHECKS if refusals or c.warns]
     for check in (c for c in selected if c.over == "raw"):
         _run(check, study, warnings)
     validate(config, str(SCHEMA))
