@@ -63,8 +63,9 @@ def counted_zeta(ts, particles, dim, start, end):
 
 
 def zeta_from_temperature(table, dim, start, end, column="T_over_T0"):
-    """zeta eta0/(nT) over [start, end] from a temperature curve: 2 (theta_e^-1/2 - theta_s^-1/2)/(end - start)
-    times (d + 2)/4, theta interpolated at the window's ends."""
+    """zeta eta0/(nT) over [start, end] from a temperature curve: with theta = T/T0 and s = t/tau_c(0),
+    zeta tau_c(0)/sqrt(theta) = 2 d(theta^-1/2)/ds, whose mean is 2 (theta_e^-1/2 - theta_s^-1/2)/(end - start),
+    times eta0/(n T tau_c) = (d + 2)/4; theta interpolated at the window's ends."""
     t = table["t_over_tauc0"].to_numpy()
     if start < t[0] - 1e-9 or end > t[-1] + 1e-9:
         raise ValueError(f"the window [{start}, {end}] tau_c(0) is outside the table's times [{t[0]}, {t[-1]}]")

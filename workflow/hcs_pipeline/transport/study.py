@@ -27,6 +27,7 @@ from theory.statistics import standard_error
 from theory.transport import reduced_coefficient
 from theory.transport_quadrature import first_sonine, first_sonine_zeta_at
 
+from ..analysis.cooling_coefficient import zeta_from_temperature
 from ..config.settings import transport_gas_dimension as gas_dimension
 from .shear_wave_fit import decay_fit
 
@@ -207,15 +208,12 @@ def dem_rows(runs, wave, gas, delta, dem):
 
 
 def _measured_zeta(window, dim):
-    """zeta eta0 / (n T) per seed over ``window``: with theta = T/T0 and s = t/tau_c(0), zeta tau_c(0) /
-    sqrt(theta) = 2 d(theta^-1/2)/ds, so its mean over the window is exact from the window's first and last
-    samples; eta0 / (n T tau_c) = 2 eta0 / (n m v_T^2 tau_c) (theory.dsmc_space.elastic_units)."""
-    unit = 2 * dsmc_space.elastic_units(dim)[0]
+    """zeta eta0 / (n T) per seed over ``window``, from its first and last samples
+    (:func:`..analysis.cooling_coefficient.zeta_from_temperature`: exact for the homogeneous gas)."""
 
     def mean(run):
-        ends = run.sort_values("t_over_tauc0").iloc[[0, -1]]
-        s, theta = ends["t_over_tauc0"].to_numpy(), ends["T_over_T0"].to_numpy()
-        return unit * 2 * (theta[1] ** -0.5 - theta[0] ** -0.5) / (s[1] - s[0])
+        run = run.sort_values("t_over_tauc0")
+        return zeta_from_temperature(run, dim, run["t_over_tauc0"].iloc[0], run["t_over_tauc0"].iloc[-1])
 
     return window.groupby("seed").apply(mean, include_groups=False)
 
