@@ -25,7 +25,7 @@ sys.path[:0] = [{tests!r}]
 import conftest  # its SIGTERM handler, as in a test run
 from cores import on_cores
 def busy(i):
-    print(os.getpid(), flush=True)
+    os.write(1, f"{{os.getpid()}}\\n".encode())  # one write: two workers' lines never interleave
     sum(range(10**11))  # minutes in C, as a compiled kernel: no Python signal handler runs meanwhile
 on_cores(busy, [(i,) for i in range(2)])
 """
