@@ -11,6 +11,7 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import pytest
 import yaml
@@ -66,13 +67,15 @@ class _Completed:
         self.returncode, self.stdout, self.stderr = returncode, output, ""
 
 
-def _slurm_snakemake(workdir, *args, timeout=2700):
-    """Snakemake through SLURM in its own session; whatever ends the test (a failure, a timeout, SIGTERM
-    on pytest), the run is stopped and its jobs are cancelled."""
+def _slurm_snakemake(workdir, *args, timeout=2700, meanwhile=None):
+    """Snakemake through SLURM in its own session, ``meanwhile(process)`` called while it runs; whatever ends
+    the test (a failure, a timeout, SIGTERM on pytest), the run is stopped and its jobs are cancelled."""
     output_path = workdir / "snakemake.out"
     with open(output_path, "w") as out:
         proc = subprocess.Popen(_command(workdir, *args), stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
     try:
+        if meanwhile:
+            meanwhile(proc)
         proc.wait(timeout)
     finally:
         _stop(proc, output_path)
@@ -143,15 +146,17 @@ def test_sigterm_to_snakemake_cancels_its_slurm_jobs(cluster, tmp_path):
 
 @pytest.mark.fault("slurm")
 def test_a_run_killed_at_its_time_limit_resumes_when_resubmitted(cluster, tmp_path):
-    # about 2.5 minutes of LIGGGHTS (measured; this machine's speed varies up to 2x) in segments of about
-    # 6 s, with a limit of 1 minute on the first attempt: it is killed (SLURM enforces a limit up to about a
-    # minute late: a run of 80 s once finished); the retry (profile: retries 1; 12 minutes) resumes from the
-    # last checkpoint (a 5-minute retry timed out too while two other DSMC processes shared the 2 cores)
+    # a cooling run of about 30 s of LIGGGHTS in segments of about 6 s, with a limit of 1 minute on the first
+    # attempt. Once its first checkpoint is written the test freezes the job's processes (SIGSTOP, as an
+    # overloaded node would stall them), so SLURM's limit ends the attempt whatever this machine's speed (SLURM
+    # enforces it up to about a minute late); the retry (profile: retries 1; 12 minutes) resumes from the
+    # checkpoint and finishes the run
     config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
-    config["cases"] = [{**config["cases"][0], "name": "long", "t_max": 600, "seeds": [1, 2]}]
+    config["cases"] = [{**config["cases"][0], "name": "long", "t_max": 120, "seeds": [1, 2]}]
     config["checkpoint_minutes"] = 0.1
     (tmp_path / "config.yaml").write_text(yaml.safe_dump(config))
     target = "results/hcs/long/seed1/moments.txt"
+    manifest = tmp_path / "results/hcs/long/seed1/checkpoint/manifest.json"
     proc = _slurm_snakemake(
         tmp_path,
         target,
@@ -159,6 +164,7 @@ def test_a_run_killed_at_its_time_limit_resumes_when_resubmitted(cluster, tmp_pa
         str(tmp_path / "config.yaml"),
         "--set-resources",
         "run_hcs:runtime=11*attempt-10",
+        meanwhile=lambda snakemake: _freeze_after_first_checkpoint(snakemake, tmp_path, manifest),
     )
     output = proc.stdout + proc.stderr
     assert proc.returncode == 0, output[-4000:]
@@ -170,3 +176,32 @@ def test_a_run_killed_at_its_time_limit_resumes_when_resubmitted(cluster, tmp_pa
     samples = [int(line.split()[0]) for line in lines[1:]]
     assert 0 < resumed < samples[-1] and samples == list(range(1, len(samples) + 1))
     assert not (tmp_path / "results/hcs/long/seed1/checkpoint").exists()
+
+
+def _freeze_after_first_checkpoint(snakemake, workdir, manifest, timeout=600):
+    """SIGSTOP to the SLURM job's processes (those working in ``workdir`` outside the test's own Snakemake)
+    once ``manifest`` lists a checkpoint; the run script first, so that it starts no new segment."""
+    deadline = time.monotonic() + timeout
+    while not (manifest.is_file() and '"sample"' in manifest.read_text()):
+        assert snakemake.poll() is None and time.monotonic() < deadline, "no checkpoint before the run ended"
+        time.sleep(0.5)
+    job = [pid for pid in _working_in(workdir) if os.getsid(pid) != snakemake.pid]
+    for pid in sorted(job, key=lambda pid: "liggghts" in _command_line(pid)):
+        os.kill(pid, signal.SIGSTOP)
+    assert job, f"no process of the SLURM job works in {workdir}"
+
+
+def _working_in(folder):
+    for entry in os.listdir("/proc"):
+        try:
+            if entry.isdigit() and Path(os.readlink(f"/proc/{entry}/cwd")).is_relative_to(folder):
+                yield int(entry)
+        except OSError:  # ended meanwhile
+            continue
+
+
+def _command_line(pid):
+    try:
+        return Path(f"/proc/{pid}/cmdline").read_bytes().decode(errors="replace")
+    except OSError:
+        return ""

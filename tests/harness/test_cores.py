@@ -34,7 +34,10 @@ on_cores(busy, [(i,) for i in range(2)])
 def test_sigterm_to_the_test_process_stops_its_workers_at_once(tmp_path):
     script = tmp_path / "busy.py"
     script.write_text(_BUSY.format(tests=str(ROOT / "tests")))
-    proc = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, text=True, cwd=tmp_path)
+    # in a session of its own, so that whatever fails here its workers go with it (the finally's killpg)
+    proc = subprocess.Popen(
+        [sys.executable, str(script)], stdout=subprocess.PIPE, text=True, cwd=tmp_path, start_new_session=True
+    )
     workers = []
     try:
         workers = [int(proc.stdout.readline()) for _ in range(2)]
@@ -44,9 +47,10 @@ def test_sigterm_to_the_test_process_stops_its_workers_at_once(tmp_path):
         assert time.monotonic() - started < 10  # not the workers' minutes
         assert [pid for pid in workers if _alive(pid)] == [], "workers outlived the interrupted process"
     finally:
-        for pid in [proc.pid, *workers]:
-            if _alive(pid):
-                os.kill(pid, signal.SIGKILL)
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
         proc.wait()
 
 
