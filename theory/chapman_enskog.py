@@ -26,7 +26,7 @@ Alterman, PNAS 43, 998 (1957)); about 1.022 and 1.029 for hard disks (Gass, J. C
 from functools import cache
 
 import numpy as np
-from scipy.special import eval_genlaguerre, roots_genlaguerre, roots_hermite
+import scipy  # its submodules load when first used: SciPy costs only the jobs that need it
 
 from ._checks import dimension
 
@@ -52,7 +52,7 @@ def _sonine_functions(kind, c, order, dim):
         tensor, alpha, degrees = np.stack(parts, axis=-1), dim / 2 + 1, range(order)
     else:
         tensor, alpha, degrees = c, dim / 2, range(1, order + 1)
-    return np.stack([eval_genlaguerre(p, alpha, c2)[..., None] * tensor for p in degrees])
+    return np.stack([scipy.special.eval_genlaguerre(p, alpha, c2)[..., None] * tensor for p in degrees])
 
 
 def _bracket_nodes(order, dim):
@@ -60,11 +60,11 @@ def _bracket_nodes(order, dim):
     (weight e^{-2G^2}), the relative speed g (weight g^d e^{-g^2/2}, along e_1) and the angle theta between
     g and the apse line n (weight cos theta sin^{d-2} theta), n in the (e_1, e_2) plane."""
     # the integrand is a polynomial of degree 4 order in G and of degree 2 order + 2 in u = g^2 / 2
-    x, wx = roots_hermite(2 * order + 2)
+    x, wx = scipy.special.roots_hermite(2 * order + 2)
     grids = np.meshgrid(*[x / np.sqrt(2.0)] * dim, indexing="ij")
     G = np.stack([grid.ravel() for grid in grids], axis=-1)
     wG = np.prod(np.meshgrid(*[wx] * dim, indexing="ij"), axis=0).ravel()
-    u, wu = roots_genlaguerre(order + 4, (dim - 1) / 2)
+    u, wu = scipy.special.roots_genlaguerre(order + 4, (dim - 1) / 2)
     t, wt = np.polynomial.legendre.leggauss(_ANGLES)
     theta = np.pi / 4 * (t + 1)
     wtheta = np.pi / 4 * wt * np.cos(theta) * np.sin(theta) ** (dim - 2)
@@ -88,7 +88,7 @@ def _bracket_matrix(kind, order, dim):
             )
             M += wgi * wth * np.einsum("pnk,qnk,n->pq", delta, delta, wG)
     # the source: c_i c_j - delta_ij c^2/d (viscosity), c_i (c^2 - (d+2)/2) = -c_i L_1^{(d/2)}(c^2) (conduction)
-    r, wr = roots_genlaguerre(order + 4, dim / 2 - 1)  # c^2 = r with weight r^{d/2-1} e^{-r}, c along e_1
+    r, wr = scipy.special.roots_genlaguerre(order + 4, dim / 2 - 1)  # c^2 = r with weight r^{d/2-1} e^{-r}, c along e_1
     c = np.sqrt(r)[:, None] * e1
     phi = _sonine_functions(kind, c, order, dim)
     b = np.einsum("pnk,nk,n->p", phi, phi[0], wr)  # the source is Phi_0 (viscosity), -Phi_1 (conduction)

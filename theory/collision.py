@@ -16,8 +16,7 @@ from functools import cached_property
 from math import gamma, pi, sqrt
 
 import numpy as np
-from scipy.integrate import solve_ivp
-from scipy.special import roots_genlaguerre, roots_legendre
+import scipy  # its submodules load when first used: SciPy costs only the jobs that need it
 
 from ._checks import dimension, non_negative, open_interval, positive
 from .coefficients import C1
@@ -177,7 +176,9 @@ def _epsilon_reduced(b, c=0.0, s=0.0):
         return y[0]
 
     separated.terminal, separated.direction = True, -1
-    sol = solve_ivp(rhs, (0.0, 50.0), [0.0, 1.0], method="DOP853", events=separated, rtol=1e-12, atol=1e-14)
+    sol = scipy.integrate.solve_ivp(
+        rhs, (0.0, 50.0), [0.0, 1.0], method="DOP853", events=separated, rtol=1e-12, atol=1e-14
+    )
     if not sol.t_events[0].size:
         raise RuntimeError(f"collision did not end (reduced damping b={b}, centrifugal c={c})")
     return -sol.y_events[0][0][1], sol.t_events[0][0]
@@ -288,8 +289,8 @@ def oblique_loss_ratio(T, material, dim=3, nodes=8):
     ``dim`` = 2: spheres confined to a plane (the paper's Section VI)."""
     if material.A == 0:
         raise ValueError("oblique_loss_ratio: the material is elastic (A = 0): its collisions remove no energy")
-    x, wx = roots_genlaguerre(nodes, (dimension(dim) - 1) / 2)  # x = m v^2 / (4 T)
-    u, wu = roots_legendre(nodes)
+    x, wx = scipy.special.roots_genlaguerre(nodes, (dimension(dim) - 1) / 2)  # x = m v^2 / (4 T)
+    u, wu = scipy.special.roots_legendre(nodes)
     u, wu = (u + 1) / 2, wu / 2  # (b / sigma)^(d - 1) on [0, 1]
     b2 = u ** (2 / (dim - 1))
     v = np.sqrt(4 * positive("T", T) / material.mass * x)

@@ -49,8 +49,8 @@ from functools import cache
 from math import gamma, pi, sqrt
 
 import numpy as np
+import scipy  # its submodules load when first used: SciPy costs only the jobs that need it
 from numpy.polynomial import chebyshev
-from scipy.special import eval_genlaguerre, roots_genlaguerre, roots_hermitenorm, roots_legendre
 
 from ._checks import dimension, finite, non_negative
 
@@ -71,9 +71,9 @@ def _surface(dim):
 def _inner_rule(dim):
     """Nodes and weights (s1, s2, Z, w) of the expectation over s_i ~ Gamma((d-1)/2) and Z ~ N(0, 1/4)."""
     alpha = (dim - 3) / 2
-    s, ws = roots_genlaguerre(_N_S, alpha)
+    s, ws = scipy.special.roots_genlaguerre(_N_S, alpha)
     ws = ws / gamma(alpha + 1)
-    z, wz = roots_hermitenorm(_N_Z)
+    z, wz = scipy.special.roots_hermitenorm(_N_Z)
     z, wz = z / 2, wz / sqrt(2 * pi)
     s1, s2, Z = (a.ravel() for a in np.meshgrid(s, s, z, indexing="ij"))
     w = (ws[:, None, None] * ws[None, :, None] * wz[None, None, :]).ravel()
@@ -83,14 +83,14 @@ def _inner_rule(dim):
 @cache
 def _outer_rule():
     """Nodes g and weights of int_0^inf dg g e^{-g^2/2} (...), through g = u^5."""
-    u, wu = roots_legendre(_N_U)
+    u, wu = scipy.special.roots_legendre(_N_U)
     u, wu = (u + 1) * _U_MAX / 2, wu * _U_MAX / 2
     g = u**5
     return g, wu * 5 * u**4 * g * np.exp(-g * g / 2)
 
 
 def _sonine(k, x, dim):
-    return np.ones_like(x) if k == 0 else eval_genlaguerre(k, dim / 2 - 1, x)
+    return np.ones_like(x) if k == 0 else scipy.special.eval_genlaguerre(k, dim / 2 - 1, x)
 
 
 def _pre_collision(dim):
@@ -240,7 +240,7 @@ def sonine_moment_matrix(dim, n_max=3):
     :math:`x^{d/2-1}e^{-x}`, exact for these polynomial degrees.
     """
     alpha = dim / 2 - 1
-    x, w = roots_genlaguerre(8, alpha)
+    x, w = scipy.special.roots_genlaguerre(8, alpha)
     w = w / gamma(alpha + 1)
     return np.array([[(x**n * _sonine(k, x, dim)) @ w for k in (0, *SONINE_ORDERS)] for n in range(n_max + 1)])
 

@@ -19,7 +19,7 @@ or one restitution coefficient measured at one impact speed (the exact law, :fun
 
 import math
 
-from scipy.optimize import brentq
+import scipy  # its submodules load when first used: SciPy costs only the jobs that need it
 
 from ._checks import open_interval, positive
 from .collision import B_MAX, epsilon_exact, hertz_contact_time
@@ -61,7 +61,7 @@ def tsuji_argument(epsilon):
 
     if not alpha(1.0) < wanted < alpha(0.0):
         raise ValueError(f"epsilon = {epsilon!r}: LAMMPS's tsuji damping cannot give LIGGGHTS's damping")
-    return brentq(lambda c: alpha(c) - wanted, 0.0, 1.0, xtol=1e-15)
+    return scipy.optimize.brentq(lambda c: alpha(c) - wanted, 0.0, 1.0, xtol=1e-15)
 
 
 def dissipation_for_restitution(material, epsilon, speed):
@@ -73,7 +73,9 @@ def dissipation_for_restitution(material, epsilon, speed):
     b_max = B_MAX * 0.999
     if float(epsilon_exact(speed, material.with_A(b_max / unit))) > epsilon:
         raise ValueError(f"epsilon = {epsilon!r} at {speed!r} m/s is below what the viscoelastic model reaches (2e-4)")
-    x = brentq(lambda b: float(epsilon_exact(speed, material.with_A(b / unit))) - epsilon, 1e-12, b_max, xtol=1e-15)
+    x = scipy.optimize.brentq(
+        lambda b: float(epsilon_exact(speed, material.with_A(b / unit))) - epsilon, 1e-12, b_max, xtol=1e-15
+    )
     return x / unit
 
 

@@ -36,12 +36,11 @@ import numpy as np
 import pandas as pd
 
 from ._checks import dimension, finite, non_negative, positive
-from .collision import Material, delta_prime_reduced
+from .collision import delta_prime_reduced
 from .dsmc_kernels import candidate, collide_candidate, law_arguments, pair_rate_constant, poisson, uniform
 from .sonine import velocities
 from .statistics import weighted_least_squares
-from .structure import mean_free_time
-from .transport import eta0, kappa0
+from .transport import elastic_units
 
 __all__ = [
     "MODES",
@@ -78,28 +77,6 @@ def mean_free_path(dim=3):
     :math:`\Gamma((d+1)/2)/\Gamma(d/2)`, i.e. :math:`2/\sqrt\pi` (3D), :math:`\sqrt\pi/2` (2D)."""
     dim = dimension(dim)
     return gamma((dim + 1) / 2) / gamma(dim / 2)
-
-
-def elastic_units(dim=3):
-    r"""The elastic first-Sonine :math:`\eta_0` (Eq. ``etaelastic``) and :math:`\kappa_0` (Eq. ``kapelastic``;
-    2D: ``eq:eta012_2D_visco``, ``eq:kappa012_2D_visco``) in the units of this module, at :math:`T_0`.
-
-    Computed from :mod:`theory.transport` for a gas whose :math:`\tau_c(0)` (:func:`theory.structure.mean_free_time`,
-    :math:`g_2 = 1`) is 1 s: :math:`\eta_0/(n m v_T(0)^2\tau_c(0))` and :math:`\kappa_0/(n v_T(0)^2\tau_c(0))`
-    (dimensionless, the same for any material).
-
-    Examples
-    --------
-    >>> [round(x, 6) for x in elastic_units(3)]
-    [0.625, 2.34375]
-    """
-    dim = dimension(dim)
-    material = Material(1e9, 0.3, 1000.0, 1e-3)
-    T = 1e-9
-    m = material.mass
-    n = mean_free_time(1.0, material.diameter, m, T, g2=1.0, dim=dim)  # tau_c is 1/n at n = 1: n for 1 s
-    v_t2 = 2 * T / m
-    return float(eta0(T, material, dim) / (n * m * v_t2)), float(kappa0(T, material, dim) / (n * v_t2))
 
 
 @numba.njit(cache=True)

@@ -43,8 +43,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
-from scipy.integrate import solve_ivp
-from scipy.special import expi
+import scipy  # its submodules load when first used: SciPy costs only the jobs that need it
 
 from ._checks import dimension, finite, non_negative, open_interval, positive
 from .coefficients import A21, A21_2D, A22, A22_2D, OMEGA2, OMEGA2_2D, Q0
@@ -169,7 +168,7 @@ def _exp_scaled_ei(x):
     x = np.asarray(x, dtype=float)
     out = np.empty_like(x)
     small = x <= 50
-    out[small] = np.exp(-x[small]) * expi(x[small])
+    out[small] = np.exp(-x[small]) * scipy.special.expi(x[small])
     xl = x[~small]
     term, total = 1 / xl, 1 / xl
     for k in range(1, 40):  # truncation error < 40!/50^41 ~ 1e-22
@@ -191,7 +190,7 @@ def _linear(delta, s, a2_0):
 
 
 def _integrate(rhs, y0, s):
-    sol = solve_ivp(rhs, (0.0, float(s[-1])), y0, method="LSODA", t_eval=s, rtol=1e-9, atol=1e-12)
+    sol = scipy.integrate.solve_ivp(rhs, (0.0, float(s[-1])), y0, method="LSODA", t_eval=s, rtol=1e-9, atol=1e-12)
     if not sol.success:
         raise RuntimeError(f"HCS integration failed: {sol.message}")
     return sol.y

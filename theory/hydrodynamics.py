@@ -63,19 +63,16 @@ from math import pi, sqrt
 
 import numpy as np
 import pandas as pd
-from scipy.integrate import solve_ivp
-from scipy.interpolate import PchipInterpolator
-from scipy.optimize import brentq
+import scipy  # its submodules load when first used: SciPy costs only the jobs that need it
 
 from ._checks import dimension, open_interval, positive
 from .collision import delta_prime_reduced
 from .collision_quadrature import MomentTable
-from .dsmc_space import elastic_units
 from .fourier_shells import SHELLS, modes
 from .hcs import cooling_rate, van_noije_ernst_a2
 from .laws import ConstantLaw, ExactLaw
 from .structure import carnahan_starling, collision_units, henderson
-from .transport import cooling_equivalent_restitution, enskog_viscosity_factor, reduced_coefficient
+from .transport import cooling_equivalent_restitution, elastic_units, enskog_viscosity_factor, reduced_coefficient
 from .transport_quadrature import adiabatic_a2_of, first_sonine
 
 __all__ = [
@@ -309,7 +306,7 @@ def critical_wavenumber(gas, theta=1.0, mode="shear"):
     small = 1e-6 * k_high
     if growth_rate(gas, small, theta, mode) <= 0:
         return 0.0
-    return brentq(lambda k: growth_rate(gas, k, theta, mode), small, k_high, xtol=1e-12 * k_high)
+    return scipy.optimize.brentq(lambda k: growth_rate(gas, k, theta, mode), small, k_high, xtol=1e-12 * k_high)
 
 
 def critical_size(gas, theta=1.0, mode="shear"):
@@ -326,7 +323,11 @@ def restabilisation(gas, box, mode="shear", theta_min=1e-8):
     if critical_size(gas, theta_min, mode) < box:
         return 0.0
     return float(
-        np.exp(brentq(lambda x: critical_size(gas, np.exp(x), mode) - box, np.log(theta_min), 0.0, xtol=1e-10))
+        np.exp(
+            scipy.optimize.brentq(
+                lambda x: critical_size(gas, np.exp(x), mode) - box, np.log(theta_min), 0.0, xtol=1e-10
+            )
+        )
     )
 
 
@@ -340,7 +341,9 @@ def restabilisation_time(gas, box, mode="shear", t_max=1e6):
         return float("inf")
     reached = lambda _, y: y[0] - np.log(theta_star)  # noqa: E731
     reached.terminal = True
-    ode = solve_ivp(lambda _, y: [-gas.cooling_rate(np.exp(y[0]))], (0.0, t_max), [0.0], events=reached, rtol=1e-10)
+    ode = scipy.integrate.solve_ivp(
+        lambda _, y: [-gas.cooling_rate(np.exp(y[0]))], (0.0, t_max), [0.0], events=reached, rtol=1e-10
+    )
     return float(ode.t_events[0][0]) if ode.t_events[0].size else float("inf")
 
 
@@ -351,7 +354,7 @@ def shear_amplitude(gas, k, t, theta=None):
     :math:`\nu` is the theory's."""
     t = np.asarray(t, dtype=float)
     if theta is None:
-        ode = solve_ivp(
+        ode = scipy.integrate.solve_ivp(
             lambda _, y: [-gas.cooling_rate(np.exp(y[0])), shear_rate(gas, k, np.exp(y[0]))],
             (0.0, t[-1]),
             [0.0, 0.0],
@@ -379,9 +382,11 @@ def _temperature_history(gas, t, theta):
     t = np.asarray(t, dtype=float)
     if theta is None:
         grid = np.linspace(0.0, t[-1], 400)
-        ode = solve_ivp(lambda _, y: [-gas.cooling_rate(np.exp(y[0]))], (0.0, t[-1]), [0.0], t_eval=grid, rtol=1e-9)
-        return PchipInterpolator(grid, ode.y[0])
-    return PchipInterpolator(t, np.log(np.asarray(theta, dtype=float)))
+        ode = scipy.integrate.solve_ivp(
+            lambda _, y: [-gas.cooling_rate(np.exp(y[0]))], (0.0, t[-1]), [0.0], t_eval=grid, rtol=1e-9
+        )
+        return scipy.interpolate.PchipInterpolator(grid, ode.y[0])
+    return scipy.interpolate.PchipInterpolator(t, np.log(np.asarray(theta, dtype=float)))
 
 
 #: Points per decade of T/T0 at which :func:`mode_excess` tabulates the rates (interpolated linearly in
@@ -427,7 +432,7 @@ def mode_excess(gas, k, t, theta=None, initial=None, noise=1.0, longitudinal=Tru
 
     C0 = np.diag([gas.structure_factor(), 1.0 + initial.get("longitudinal", 0.0), 2 / d])
     y0 = [1.0 + initial.get("transverse", 0.0)] + (list(C0.ravel()) if longitudinal else [])
-    ode = solve_ivp(rhs, (0.0, t[-1]), y0, t_eval=t, rtol=1e-8, atol=1e-10, method="LSODA")
+    ode = scipy.integrate.solve_ivp(rhs, (0.0, t[-1]), y0, t_eval=t, rtol=1e-8, atol=1e-10, method="LSODA")
     if not ode.success:
         raise RuntimeError(f"the mode's moment equations failed: {ode.message}")
     out = {"t_over_tauc0": t, "transverse": ode.y[0] - 1}

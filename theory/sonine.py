@@ -9,8 +9,7 @@ Eq. ``eq:SonineMoments``, :math:`a_2 = \langle c^4\rangle/\langle c^4\rangle_0 -
 import math
 
 import numpy as np
-from scipy.optimize import brentq, root
-from scipy.special import gammaln, genlaguerre
+import scipy  # its submodules load when first used: SciPy costs only the jobs that need it
 
 __all__ = ["sonine_coefficient", "velocities", "speed_family", "A2_RANGE"]
 
@@ -29,14 +28,16 @@ def sonine_coefficient(p, moments, dim=3):
     0.0
     """
     alpha = dim / 2 - 1
-    coeffs = genlaguerre(p, alpha).coeffs[::-1]  # ascending powers
-    norm = math.exp(gammaln(p + alpha + 1) - gammaln(p + 1) - gammaln(alpha + 1))
+    coeffs = scipy.special.genlaguerre(p, alpha).coeffs[::-1]  # ascending powers
+    norm = math.exp(
+        scipy.special.gammaln(p + alpha + 1) - scipy.special.gammaln(p + 1) - scipy.special.gammaln(alpha + 1)
+    )
     return np.tensordot(np.asarray(moments)[..., : p + 1], coeffs, axes=([-1], [0])) / norm
 
 
 def _family_sonine(q, k, dim):
     """(a2, a3) of the isotropic density with speeds ~ c^(d-1+k) exp(-c^q): <c^2n> ~ G((d+k+2n)/q)/G((d+k)/q)."""
-    m = np.exp([gammaln((dim + k + 2 * n) / q) - gammaln((dim + k) / q) for n in range(4)])
+    m = np.exp([scipy.special.gammaln((dim + k + 2 * n) / q) - scipy.special.gammaln((dim + k) / q) for n in range(4)])
     x = m / (2 * m[1] / dim) ** np.arange(4)  # <x^n>, x = c^2 / v_T^2
     return float(sonine_coefficient(2, x, dim)), float(sonine_coefficient(3, x, dim))
 
@@ -54,11 +55,11 @@ def speed_family(a2, dim=3):
     >>> [round(v, 10) for v in _family_sonine(q, k, 3)]
     [0.1, 0.0]
     """
-    solution = root(lambda p: np.array(_family_sonine(p[0], p[1], dim)) - [a2, 0.0], [2.0, 0.0])
+    solution = scipy.optimize.root(lambda p: np.array(_family_sonine(p[0], p[1], dim)) - [a2, 0.0], [2.0, 0.0])
     q, k = solution.x
     if solution.success and q > 0 and dim + k > 0 and np.allclose(_family_sonine(q, k, dim), [a2, 0.0], atol=1e-10):
         return float(q), float(k)
-    return float(brentq(lambda x: _family_sonine(x, 0.0, dim)[0] - a2, 0.8, 20.0)), 0.0
+    return float(scipy.optimize.brentq(lambda x: _family_sonine(x, 0.0, dim)[0] - a2, 0.8, 20.0)), 0.0
 
 
 def _speeds_with_a2(n, a2, rng, dim):

@@ -23,10 +23,10 @@ import numpy as np
 
 from ._checks import dimension, finite, non_negative, open_interval, positive
 from .coefficients import table
-from .collision import delta_prime
+from .collision import Material, delta_prime
 from .hcs import cooling_rate
 from .laws import X_MAX, ExactLaw
-from .structure import carnahan_starling, contact_value, henderson
+from .structure import carnahan_starling, contact_value, henderson, mean_free_time
 
 __all__ = [
     "eta0",
@@ -38,6 +38,7 @@ __all__ = [
     "reduced_coefficient",
     "enskog_viscosity_factor",
     "cooling_equivalent_restitution",
+    "elastic_units",
 ]
 
 _TABLES = {d: table(d) for d in (2, 3)}
@@ -66,6 +67,29 @@ _REDUCED = {
     "mu": ("mu1", "mu2", 0.0),
     "zeta": ("zeta1", "zeta2", 0.0),
 }
+
+
+def elastic_units(dim=3):
+    r"""The elastic first-Sonine :math:`\eta_0` (Eq. ``etaelastic``) and :math:`\kappa_0` (Eq. ``kapelastic``;
+    2D: ``eq:eta012_2D_visco``, ``eq:kappa012_2D_visco``) in the DSMCs' units (:mod:`theory.dsmc`: m = 1,
+    :math:`v_T(0) = 1`, time in :math:`\tau_c(0)`), at :math:`T_0`.
+
+    Computed from :mod:`theory.transport` for a gas whose :math:`\tau_c(0)` (:func:`theory.structure.mean_free_time`,
+    :math:`g_2 = 1`) is 1 s: :math:`\eta_0/(n m v_T(0)^2\tau_c(0))` and :math:`\kappa_0/(n v_T(0)^2\tau_c(0))`
+    (dimensionless, the same for any material).
+
+    Examples
+    --------
+    >>> [round(x, 6) for x in elastic_units(3)]
+    [0.625, 2.34375]
+    """
+    dim = dimension(dim)
+    material = Material(1e9, 0.3, 1000.0, 1e-3)
+    T = 1e-9
+    m = material.mass
+    n = mean_free_time(1.0, material.diameter, m, T, g2=1.0, dim=dim)  # tau_c is 1/n at n = 1: n for 1 s
+    v_t2 = 2 * T / m
+    return float(eta0(T, material, dim) / (n * m * v_t2)), float(kappa0(T, material, dim) / (n * v_t2))
 
 
 def reduced_coefficient(name, delta_prime, dim=3):

@@ -47,9 +47,8 @@ from functools import cache
 from math import gamma, pi, sqrt
 
 import numpy as np
+import scipy  # its submodules load when first used: SciPy costs only the jobs that need it
 from numpy.polynomial import chebyshev
-from scipy.optimize import brentq
-from scipy.special import roots_genlaguerre, roots_hermitenorm
 
 from ._checks import dimension, non_negative
 from .collision_quadrature import _outer_rule, _sonine, moment_basis, mu
@@ -68,9 +67,9 @@ _DELTA_PRIME_MAX = 0.9
 def _inner_rule(dim):
     """(s1, s2, p, Z, w): t1^2, t2^2, t1.t2 and Z at the nodes of the expectation over the transverse
     components (d - 1 each, N(0, 1/2)) and Z (N(0, 1/4)), with their weights."""
-    x, wx = roots_hermitenorm(_N_T)
+    x, wx = scipy.special.roots_hermitenorm(_N_T)
     x, wx = x / sqrt(2), wx / sqrt(2 * pi)
-    z, wz = roots_hermitenorm(_N_Z)
+    z, wz = scipy.special.roots_hermitenorm(_N_Z)
     z, wz = z / 2, wz / sqrt(2 * pi)
     n = dim - 1
     grids = np.meshgrid(*([x] * (2 * n) + [z]), indexing="ij")
@@ -128,12 +127,12 @@ def adiabatic_a2_of(M2, M4, dim):
         a = np.array([1.0, a2, 0.0])
         return (dim + 2) * (a @ M2 @ a) * (1 + a2) - a @ M4 @ a
 
-    return brentq(balance, -0.2, 0.2, xtol=1e-15)
+    return scipy.optimize.brentq(balance, -0.2, 0.2, xtol=1e-15)
 
 
 def _maxwell_average(poly, dim):
     """Average of a polynomial in x = c^2 over the d-dimensional Maxwellian (x ~ Gamma(d/2))."""
-    x, w = roots_genlaguerre(8, dim / 2 - 1)
+    x, w = scipy.special.roots_genlaguerre(8, dim / 2 - 1)
     return float(poly(x) @ (w / gamma(dim / 2)))
 
 

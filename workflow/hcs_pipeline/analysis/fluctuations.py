@@ -11,7 +11,6 @@ flow share is Boltzmann physics (``flow_boltzmann`` in beyond.csv) and what is b
 import numpy as np
 import pandas as pd
 
-from theory import dsmc_box
 from theory.fourier_shells import SHELLS, component_excess, modes
 from theory.hcs import constant_restitution_variants, hcs_reduced
 from theory.hydrodynamics import CoolingGas, box_edge, mode_excess, wavenumbers
@@ -41,6 +40,8 @@ def run_box_dsmc(setup, t_max, law, seeds, sample_interval, settings, reference)
     the DEM's estimator, with the cooling rate of molecular chaos along the large-N ``reference`` (its
     T_over_T0, a2, a3 on the same grid).  ``settings``: box_dsmc's particles_per_cell, cells_per_mfp, step.
     The DSMC simulates particles_per_cell per cell (N', usually more than the DEM's N)."""
+    from theory import dsmc_box  # here: its numba kernels cost the jobs that only read the fluctuations 0.3 s
+
     box = box_of(setup)
     cells = dsmc_box.cells_per_edge(box, setup.dimension, settings["cells_per_mfp"])
     simulated = int(settings["particles_per_cell"] * cells**setup.dimension)

@@ -4,7 +4,6 @@ segments with it, and the SLURM profile sets time limits from it."""
 
 import math
 
-from theory.dsmc_box import cells_per_edge
 from theory.hydrodynamics import box_edge
 
 __all__ = [
@@ -58,6 +57,8 @@ def runtime_minutes(setup, tasks=1, attempt=1):
 def box_dsmc_seconds(config, setup, case):
     """Core-seconds of the case's box DSMC: its particles (particles_per_cell per cell of the case's box)
     times its steps, over all seeds."""
+    from theory.dsmc_box import cells_per_edge  # here: numba's import (0.3 s) only where a box DSMC is costed
+
     box = config["box_dsmc"]
     edge = box_edge(setup.particles, setup.packing_fraction, setup.dimension, setup.g2)
     particles = (
