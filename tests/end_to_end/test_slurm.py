@@ -34,8 +34,10 @@ def cluster():
 def _command(workdir, *args):
     cmd = [sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"), "--directory", str(workdir)]
     cmd += ["--executor", "slurm", "--workflow-profile", str(ROOT / "profiles/slurm"), *args]
-    # no accounting database on the test cluster: the plugin's status query is squeue
-    return [*cmd, "--slurm-status-command", "squeue"]
+    # no accounting database on the test cluster: the plugin's status query is squeue; on this one-node cluster a
+    # query costs nothing, so the first one follows a job's submission or the last finished job after 2 s, not
+    # the profile's 10 (the plugin adds 10 s to the wait after each query that finds no job finished)
+    return [*cmd, "--slurm-status-command", "squeue", "--slurm-init-seconds-before-status-checks", "2"]
 
 
 def _queued(run_id):
@@ -146,13 +148,13 @@ def test_sigterm_to_snakemake_cancels_its_slurm_jobs(cluster, tmp_path):
 
 @pytest.mark.fault("slurm")
 def test_a_run_killed_at_its_time_limit_resumes_when_resubmitted(cluster, tmp_path):
-    # a cooling run of about 30 s of LIGGGHTS in segments of about 6 s, with a limit of 1 minute on the first
+    # a cooling run of about 25 s (measured: 7 segments of about 3.5 s each), with a limit of 1 minute on the first
     # attempt. Once its first checkpoint is written the test freezes the job's processes (SIGSTOP, as an
     # overloaded node would stall them), so SLURM's limit ends the attempt whatever this machine's speed (SLURM
     # enforces it up to about a minute late); the retry (profile: retries 1; 12 minutes) resumes from the
     # checkpoint and finishes the run
     config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
-    config["cases"] = [{**config["cases"][0], "name": "long", "t_max": 120, "seeds": [1, 2]}]
+    config["cases"] = [{**config["cases"][0], "name": "long", "t_max": 40, "seeds": [1, 2]}]
     config["checkpoint_minutes"] = 0.1
     (tmp_path / "config.yaml").write_text(yaml.safe_dump(config))
     target = "results/hcs/long/seed1/moments.txt"
