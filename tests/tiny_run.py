@@ -49,9 +49,9 @@ TINY = {
 }
 
 
-#: TINY without its transport and instability studies, for the tests of the cooling runs alone (interruptions,
-#: families)
-TINY_COOLING = {key: value for key, value in TINY.items() if key not in ("transport", "instability")}
+#: TINY without its transport and instability studies and its LAMMPS cross-check, for the tests of the cooling
+#: runs alone (interruptions, families)
+TINY_COOLING = {key: value for key, value in TINY.items() if key not in ("transport", "instability", "cross_check")}
 
 
 def snakemake_run(workdir, config, *args):
