@@ -18,6 +18,7 @@ from hcs_pipeline.engine.hcs_run import run_hcs
 from hcs_pipeline.engine.initial_state import make_initial_state
 from hcs_pipeline.rundata.moments import read_moments, steps_per_sample
 
+from cores import on_cores
 from factories import valid_config
 from paths import IN_HCS
 
@@ -36,22 +37,31 @@ def test_the_rule_follows_the_fastest_particle():
     assert steps_per_sample(fixed, 0.1, 2.0) == S
 
 
+def _fixed_and_adaptive(case, seed, work):
+    """{adaptive: (steps, timeseries)} of the runs of ``case`` from ``seed``'s state with and without the
+    adaptive step."""
+    config = valid_config()
+    work.mkdir()
+    make_initial_state(case_setup(config, case), seed, work / "i.data", work / "i.json")
+    initial = json.loads((work / "i.json").read_text())
+    runs = {}
+    for adaptive in (True, False):
+        setup = case_setup({**config, "adaptive_time_step": adaptive}, case)
+        out = work / str(adaptive)
+        run = run_hcs(IN_HCS, setup, work / "i.data", initial, out / "moments.txt", out / "log")
+        runs[adaptive] = run["steps"], timeseries(read_moments(out / "moments.txt", setup, initial), initial, setup)
+    return runs
+
+
 @pytest.mark.liggghts
 def test_the_adaptive_step_saves_steps_and_leaves_the_cooling_unchanged(tmp_path):
     # delta = 0.3 cools fastest, so the step grows most; every run is verified by read_moments, which
     # checks each sample's steps against the rule and the sample time against the common grid
+    # (the seeds' runs share the cores; each run's numbers are those of a run alone)
     config = valid_config()
     case = {**config["cases"][0], "delta": 0.3, "particles": 500, "t_max": 30}
-    runs = {True: [], False: []}
-    for seed in SEEDS:
-        make_initial_state(case_setup(config, case), seed, tmp_path / "i.data", tmp_path / "i.json")
-        initial = json.loads((tmp_path / "i.json").read_text())
-        for adaptive in (True, False):
-            setup = case_setup({**config, "adaptive_time_step": adaptive}, case)
-            out = tmp_path / f"{seed}_{adaptive}"
-            run = run_hcs(IN_HCS, setup, tmp_path / "i.data", initial, out / "moments.txt", out / "log")
-            ts = timeseries(read_moments(out / "moments.txt", setup, initial), initial, setup)
-            runs[adaptive].append((run["steps"], ts))
+    pairs = on_cores(_fixed_and_adaptive, [(case, seed, tmp_path / f"seed{seed}") for seed in SEEDS])
+    runs = {adaptive: [pair[adaptive] for pair in pairs] for adaptive in (True, False)}
     fixed_steps = case_setup(config, case).steps
     assert all(steps == fixed_steps for steps, _ in runs[False])
     saved = 1 - np.array([steps for steps, _ in runs[True]]) / fixed_steps

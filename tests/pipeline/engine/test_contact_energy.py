@@ -14,6 +14,7 @@ from hcs_pipeline.engine.initial_state import make_initial_state
 from hcs_pipeline.engine.process import run_engine
 from hcs_pipeline.rundata.moments import read_moments
 
+from cores import on_cores
 from factories import valid_config
 from paths import IN_HCS
 
@@ -65,26 +66,32 @@ def test_the_overlap_histogram_gives_the_elastic_energy_of_the_dumped_overlaps(t
     assert share.mean() == pytest.approx(exact_share.mean(), rel=1e-2)
 
 
+def _contact_share(case, youngs, seed, run):
+    """The mean share of the energy in contacts of one run of ``case`` at Young's modulus ``youngs``."""
+    setup = case_setup(valid_config(), {**case, "youngs_modulus": youngs})
+    run.mkdir()
+    make_initial_state(setup, seed, run / "initial.data", run / "initial.json")
+    initial = json.loads((run / "initial.json").read_text())
+    variables = {**run_variables(setup, initial), "first": 1, "last": setup.samples, "resume": 0}
+    run_engine(IN_HCS, variables, run)
+    ts = timeseries(read_moments(run / "moments.txt", setup, initial), initial, setup)
+    return ts["contact_energy_fraction"].iloc[1:].mean()
+
+
 @pytest.mark.liggghts
 def test_the_elastic_share_scales_with_the_time_spent_in_contacts(tmp_path):
     # a Hertz contact stores on average a fixed fraction of its impact energy (the collision is
     # self-similar), so the share of the energy in contacts is proportional to the collision/free-time
     # ratio, here Y^(-2/5): 16 GPa against 1 GPa, from the same states.  Measured per seed at this size:
     # 0.316, 0.357, 0.383 for the expected 0.330 (pooled 0.352); 15 % is 2.5 standard errors of the pool.
+    # The six runs share the cores (each run's numbers are those of a run alone).
     config = valid_config()
     case = {**config["cases"][0], "particles": 2000, "packing_fraction": 0.1, "t_max": 30}
-    shares, ratios = {}, {}
-    for youngs in (1e9, 1.6e10):
-        setup = case_setup(config, {**case, "youngs_modulus": youngs})
-        ratios[youngs], shares[youngs] = setup.collision_to_free_time, 0.0
-        for seed in (7, 8, 9):
-            run = tmp_path / f"Y{youngs:g}-{seed}"
-            run.mkdir()
-            make_initial_state(setup, seed, run / "initial.data", run / "initial.json")
-            initial = json.loads((run / "initial.json").read_text())
-            variables = {**run_variables(setup, initial), "first": 1, "last": setup.samples, "resume": 0}
-            run_engine(IN_HCS, variables, run)
-            ts = timeseries(read_moments(run / "moments.txt", setup, initial), initial, setup)
-            shares[youngs] += ts["contact_energy_fraction"].iloc[1:].mean()
+    runs = [(youngs, seed) for youngs in (1e9, 1.6e10) for seed in (7, 8, 9)]
+    means = on_cores(_contact_share, [(case, y, seed, tmp_path / f"Y{y:g}-{seed}") for y, seed in runs])
+    shares = {youngs: sum(m for (y, _), m in zip(runs, means, strict=True) if y == youngs) for youngs in (1e9, 1.6e10)}
+    ratios = {
+        youngs: case_setup(config, {**case, "youngs_modulus": youngs}).collision_to_free_time for youngs in shares
+    }
     assert ratios[1.6e10] / ratios[1e9] == pytest.approx(16**-0.4, rel=1e-9)
     assert shares[1.6e10] / shares[1e9] == pytest.approx(16**-0.4, rel=0.15)
