@@ -1,8 +1,9 @@
-"""Independent seeds of a Monte-Carlo test shared among the machine's cores.
+"""Independent runs of a test (a Monte-Carlo test's seeds, LIGGGHTS runs) shared among the machine's cores.
 
-A seed's run is the same whichever process makes it, so a test's numbers do not change.  The workers are forked
-(they share the compiled kernels' cache) and terminated when the calls end, however they end: a failure, or the
-SIGTERM that conftest.py turns into KeyboardInterrupt."""
+A run is the same whichever process makes it, so a test's numbers do not change.  The workers are forked (they
+share the compiled kernels' cache) and terminated when the calls end, however they end: a failure, or the SIGTERM
+that conftest.py turns into KeyboardInterrupt.  A LIGGGHTS a worker started dies with it (process.run_engine
+starts the engine with a parent-death signal)."""
 
 import multiprocessing
 import os
