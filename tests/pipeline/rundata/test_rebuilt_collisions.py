@@ -39,7 +39,7 @@ from hcs_pipeline.rundata.rebuilt_collisions import (
     step_lengths,
     step_times,
 )
-from theory import dsmc, epsilon_exact
+from theory import dsmc, epsilon_exact, thermal_speed
 from theory.collision_quadrature import impact_statistics
 from theory.laws import ConstantLaw, ExactLaw
 from theory.statistics import standard_error
@@ -501,7 +501,7 @@ def test_a_liggghts_collision_loses_more_than_the_law_and_its_rebuild_gives_the_
         config = valid_config()
         case = {**config["cases"][0], "delta": 0.3, "particles": 2, "packing_fraction": 0.0005}
         setup = case_setup({**config, "adaptive_time_step": True}, {**case, "steps_per_collision": n_dt})
-        g = math.sqrt(2 * setup.T0 / setup.material.mass)
+        g = float(thermal_speed(setup.T0, setup.material.mass))
         law = 0.25 * setup.material.mass * g**2 * (1 - float(epsilon_exact(g, setup.material)) ** 2)
         stride = contact_stride(setup) * setup.dt * g
         runs = []
