@@ -428,6 +428,39 @@ def test_the_contacts_with_a_third_sphere_move_only_the_three_body_part_of_the_c
     assert out["share_realised"].to_numpy() == pytest.approx(total, abs=1e-15)
 
 
+@pytest.mark.parametrize("excess", [0.0, 2e-3])
+def test_the_uncounted_share_sees_an_excess_loss_and_not_the_contacts_in_progress(excess):
+    """A Haff gas of 1000 spheres sampled so coarsely that an interval holds 25 collisions (as a late interval
+    of the delta = 0.3 case does), whose counted losses scatter as their number does, and a random part of
+    whose counted loss (up to 8 %: the contacts in progress at the interval's end, counted whole at their
+    onset) is lost only in the next interval; the gas loses ``excess`` more than its counted collisions.  The
+    uncounted share is the propagated excess (-0.262 % of T at 60 tau_c(0)) to 1e-4, and 0 without one: over
+    seeds 0-4 it is off by -0.4e-4 to -0.6e-4 (the contacts in progress correlate with the interval's energy
+    drop); the mean of the intervals' ratios of lost to counted losses puts -0.20 % to -0.29 % of T in it
+    without any excess."""
+    law, particles, dim = ConstantLaw(0.9), 1000, 3
+    rng = np.random.default_rng(7)
+    zeta0 = chaos_cooling_rate([1.0], [0.0], [0.0], dim, law, 0.0)[0][0]
+    t = np.linspace(0, 60, 2401)
+    energy, counted, lost, held = [dim * particles / 4], [], [], 0.0
+    for dt in np.diff(t):
+        expected = zeta0 * (4 * energy[-1] / (dim * particles)) ** 0.5 * energy[-1] * dt
+        counted.append(expected * rng.poisson(25) / 25)
+        in_progress = rng.uniform(0, 0.08) * counted[-1]
+        lost.append((1 + excess) * counted[-1] - in_progress + held)
+        held = in_progress
+        energy.append(energy[-1] - lost[-1])
+    T = np.array(energy) * 4 / (dim * particles)
+    counts = {**_chaos_counts(t, T, law, particles), "energy_removed": np.concatenate([[0.0], counted])}
+    ts = pd.DataFrame({"t_over_tauc0": t, "T_over_T0": T, "a2": 0.0, "a3": 0.0, "flow": 0.0, **counts})
+    out = run_diagnostics(ts.assign(contact_energy_fraction=0.0), particles, dim, law, 0.0)
+    zeta, beta = chaos_cooling_rate(T, np.zeros_like(T), np.zeros_like(T), dim, law, 0.0)
+    expected_share = propagate(t, zeta, beta, np.full(len(t) - 1, excess))
+    assert out["share_uncounted"].iloc[-1] == pytest.approx(expected_share[-1], abs=1e-4)
+    naive = propagate(t, zeta, beta, np.array(lost) / np.array(counted) - 1 - excess)
+    assert naive[-1] < -1.5e-3  # the estimator this test guards against: biased by the contacts in progress
+
+
 def _dump_text(snapshots, digits, trailing=""):
     """A text dump (LIGGGHTS's and LAMMPS's layout) of ``snapshots`` ({step: rows})."""
     parts = []

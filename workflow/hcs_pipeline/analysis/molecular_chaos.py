@@ -165,8 +165,8 @@ def run_diagnostics(ts, particles, dim, law, delta):
     slowly than its T says, an effect that accumulates (for Haff's law a constant f gives
     (1 + beta) f / beta, three times f).  Shares: ``share_rate``, ``share_impact``,
     ``share_realised`` (:func:`propagate` of each D), ``share_uncounted`` (of the energy balance's
-    loss, the drop of E (1 + u), over the counted losses - 1: what the collision count misses, e.g.
-    contacts that touched a third sphere, counted with their two-body loss), ``share_flow`` (of
+    loss, the drop of E (1 + u), beyond the counted losses, over chaos's: what the rebuilt collisions miss,
+    e.g. the integration's excess loss per contact), ``share_flow`` (of
     -(1 + beta) f) and ``share_stored`` (of -(1 + beta) u, and -u: T misses the energy in contacts);
     ``share_realised`` split into ``share_two_body`` (of the defect of the contacts without a third sphere)
     and ``share_three_body`` (the rest; columns.CONTACT_SPLIT_COLUMNS).
@@ -185,7 +185,7 @@ def run_diagnostics(ts, particles, dim, law, delta):
     out["zeta_chaos"] = zeta
     for d in DEFECTS:
         out[f"share_{d}"] = propagate(t, zeta, beta, ratios[f"{d}_ratio"].to_numpy() - 1)
-    out["share_uncounted"] = propagate(t, zeta, beta, _uncounted(ts, particles, dim))
+    out["share_uncounted"] = propagate(t, zeta, beta, _uncounted(ts, particles, dim, zeta))
     undissipated = -(1 + _interval_mean(beta))
     out["share_flow"] = propagate(t, zeta, beta, undissipated * _interval_mean(flow))
     out["share_stored"] = propagate(t, zeta, beta, undissipated * _interval_mean(stored)) - stored
@@ -203,14 +203,18 @@ def _two_body_ratio(ts):
     return np.divide(removed, binary, out=np.full_like(removed, np.nan), where=binary > 0)
 
 
-def _uncounted(ts, particles, dim):
-    """Per interval: the energy the gas lost (kinetic plus stored, dim N T / 4 in m v_T(0)^2) over the
-    losses of the collisions counted in it, - 1; 0 for an interval without collisions.  A contact in
-    progress at an interval's end is counted whole in the interval of its onset; that telescopes."""
+def _uncounted(ts, particles, dim, zeta):
+    """Per interval: the energy the gas lost (kinetic plus stored, dim N T / 4 in m v_T(0)^2) beyond the losses
+    of the collisions counted in it, over the loss molecular chaos predicts for it (the interval's mean energy
+    times ``zeta`` and its length): to first order the relative excess of the cooling rate, as the other
+    defects are.  Not over the counted losses: a contact in progress at an interval's end is counted whole in
+    the interval of its onset, so the balance of one interval scatters around the counted losses with a part
+    that grows with them, and the mean of the ratio of the two is biased (by -0.17 % of T at 60 tau_c(0) in a
+    gas of 1200 spheres at delta = 0.3, where 25 collisions make a late interval); their difference telescopes."""
     energy = dim * particles / 4 * ts["T_over_T0"].to_numpy() * (1 + ts["contact_energy_fraction"].to_numpy())
     counted = ts["energy_removed"].to_numpy()[1:]
-    lost = -np.diff(energy)
-    return np.divide(lost, counted, out=np.ones_like(lost), where=counted > 0) - 1
+    expected = _interval_mean(energy) * _interval_mean(zeta) * np.diff(ts["t_over_tauc0"].to_numpy())
+    return (-np.diff(energy) - counted) / expected
 
 
 def dsmc_diagnostics(samples, particles, dim, law, delta):
