@@ -140,6 +140,9 @@ def run_engine(script, variables, workdir, mpi=None, tasks=1, on_line=None, engi
         # a serial run in a SLURM job step must not join the step's PMIx job: Open MPI would then take it
         # for rank 0 of the step, and slurmstepd cancels the step when that rank finishes
         env = {k: v for k, v in env.items() if not k.startswith(("PMIX_", "SLURM_"))}
+        # an MPI singleton otherwise starts a support daemon it only needs to spawn processes (the engines
+        # never do): Open MPI 4.1 spends about 2.4 s of each start-up on it
+        env.setdefault("OMPI_MCA_ess_singleton_isolated", "1")
     if tasks > 1 and os.geteuid() == 0:  # Open MPI refuses root unless told (CI and containers run as root)
         env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     with tempfile.TemporaryFile(mode="w+", errors="replace") as err:  # stderr to a file: no pipe deadlock
