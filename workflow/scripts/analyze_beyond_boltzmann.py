@@ -8,7 +8,7 @@ from hcs_pipeline.analysis.attribution import attribution_times
 from hcs_pipeline.analysis.beyond import beyond_boltzmann, beyond_limits, timestep_series
 from hcs_pipeline.config.settings import case_input, setup_of
 from hcs_pipeline.engine.job import start
-from hcs_pipeline.rundata.tables import case_dsmc, case_ensemble, write_table
+from hcs_pipeline.rundata.tables import case_ensemble, case_table, write_table
 
 start(snakemake.log[0])
 inp = snakemake.input
@@ -18,10 +18,10 @@ for name, settings in snakemake.params.settings.items():
         beyond_boltzmann(
             name,
             case_ensemble(case_input(inp, "ensemble", name), settings, settings["case"]),
-            case_dsmc(case_input(inp, "dsmc", name), settings),
-            case_dsmc(case_input(inp, "dsmc_size", name), settings),
+            case_table(case_input(inp, "dsmc", name), settings),
+            case_table(case_input(inp, "dsmc_size", name), settings),
             attribution_times(settings["case"]["t_max"]),
-            case_dsmc(case_input(inp, "box", name), settings),
+            case_table(case_input(inp, "box", name), settings),
             setup=setup_of(settings),
         )
     )

@@ -5,7 +5,7 @@ import pandas as pd
 from hcs_pipeline.analysis.attribution import attribution
 from hcs_pipeline.config.settings import case_input
 from hcs_pipeline.engine.job import start
-from hcs_pipeline.rundata.tables import case_dsmc, case_ensemble, read_table, write_table
+from hcs_pipeline.rundata.tables import case_ensemble, case_table, read_table, write_table
 
 start(snakemake.log[0])
 inp, params = snakemake.input, snakemake.params
@@ -15,7 +15,7 @@ tables = [
         name,
         case_ensemble(case_input(inp, "ensemble", name), settings, settings["case"]),
         read_table(case_input(inp, "theory", name)),
-        *(case_dsmc(case_input(inp, kind, name), settings) for kind in ("dsmc_exact", "dsmc_series")),
+        *(case_table(case_input(inp, kind, name), settings) for kind in ("dsmc_exact", "dsmc_series")),
         family=read_table(case_input(inp, "family", name)) if name in params.families else None,  # base: its fit
         beyond=beyond[beyond["case"] == name],
     )

@@ -6,14 +6,14 @@ import pandas as pd
 from hcs_pipeline.analysis.claims import evaluate_claims
 from hcs_pipeline.config.settings import case_input, setup_of
 from hcs_pipeline.engine.job import start
-from hcs_pipeline.rundata.tables import case_dsmc, read_table, write_table
+from hcs_pipeline.rundata.tables import case_table, read_table, write_table
 
 start(snakemake.log[0])
 inp = snakemake.input
 cases = []
 for name, settings in snakemake.params.cases.items():  # the viscoelastic cases
     setup = setup_of(settings)
-    theory, dsmc = read_table(case_input(inp, "theory", name)), case_dsmc(case_input(inp, "dsmc", name), settings)
+    theory, dsmc = read_table(case_input(inp, "theory", name)), case_table(case_input(inp, "dsmc", name), settings)
     s = theory["t_over_tauc0"]
     on_grid = pd.DataFrame(
         {

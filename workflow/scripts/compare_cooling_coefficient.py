@@ -7,7 +7,7 @@ from hcs_pipeline.analysis.cooling_coefficient import cooling_table
 from hcs_pipeline.config.settings import case_input, setup_of
 from hcs_pipeline.engine.job import start
 from hcs_pipeline.engine.restitution_sweep import realised_epsilon
-from hcs_pipeline.rundata.tables import case_dsmc, case_runs, write_table
+from hcs_pipeline.rundata.tables import case_runs, case_table, write_table
 
 start(snakemake.log[0])
 inp = snakemake.input
@@ -17,7 +17,7 @@ for name, settings in snakemake.params.settings.items():
     setup = setup_of(settings)
     runs = case_runs({seed: case_input(inp, "runs", f"{name}/{seed}") for seed in case["seeds"]}, settings, case)
     epsilon = realised_epsilon(case_input(inp, "control_sweep", name)) if setup.restitution.constant else None
-    dsmc = case_dsmc(case_input(inp, "dsmc", name), settings)
+    dsmc = case_table(case_input(inp, "dsmc", name), settings)
     frames = [frame for frame, _ in runs.values()]
     tables.append(cooling_table(name, frames, dsmc, setup, setup.restitution.law(epsilon), snakemake.params.window))
 write_table(pd.concat(tables, ignore_index=True), snakemake.output.table, inp)

@@ -6,7 +6,7 @@ from hcs_pipeline.config.settings import setup_of
 from hcs_pipeline.engine.job import start
 from hcs_pipeline.report.plots import plot_fluctuations
 from hcs_pipeline.rundata.provenance import stamp_made
-from hcs_pipeline.rundata.tables import case_dsmc, case_runs, write_table
+from hcs_pipeline.rundata.tables import case_runs, case_table, write_table
 
 start(snakemake.log[0])
 settings = snakemake.params.settings
@@ -14,7 +14,7 @@ case = settings["case"]
 setup = setup_of(settings)
 runs = case_runs(dict(zip(case["seeds"], snakemake.input.runs, strict=True)), settings, case)
 dem = [frame for frame, _ in runs.values()]
-box = case_dsmc(snakemake.input.box, settings)
+box = case_table(snakemake.input.box, settings)
 t = dem[0]["t_over_tauc0"].to_numpy()
 coefficients = ("table_I",) if setup.restitution.constant else ("table_I", "first_sonine")
 predictions = {name: predicted_excess(setup, t, name) for name in coefficients}

@@ -6,7 +6,7 @@ from hcs_pipeline.analysis.compare import compare, compare_limit, with_dsmc
 from hcs_pipeline.config.settings import case_input
 from hcs_pipeline.engine.job import start
 from hcs_pipeline.rundata.homogeneity import homogeneous_until
-from hcs_pipeline.rundata.tables import case_dsmc, case_ensemble, read_table, write_table
+from hcs_pipeline.rundata.tables import case_ensemble, case_table, read_table, write_table
 
 start(snakemake.log[0])
 inp, params = snakemake.input, snakemake.params
@@ -14,7 +14,7 @@ windows = params.comparison
 tables = []
 for name, settings in params.cases.items():
     case = settings["case"]
-    dsmc = {law: case_dsmc(case_input(inp, f"dsmc_{law}", name), settings) for law in params.dsmc_laws[name]}
+    dsmc = {law: case_table(case_input(inp, f"dsmc_{law}", name), settings) for law in params.dsmc_laws[name]}
     reference = with_dsmc(read_table(case_input(inp, "theory", name)), dsmc)
     ens = case_ensemble(case_input(inp, "ensemble", name), settings, case)
     until = homogeneous_until(ens, case["dimension"])

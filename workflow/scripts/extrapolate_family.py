@@ -10,7 +10,7 @@ from hcs_pipeline.engine.job import start
 from hcs_pipeline.report.plots import plot_extrapolation
 from hcs_pipeline.rundata.homogeneity import homogeneous_until
 from hcs_pipeline.rundata.provenance import stamp_made
-from hcs_pipeline.rundata.tables import case_dsmc, case_timeseries, write_table
+from hcs_pipeline.rundata.tables import case_table, case_timeseries, write_table
 
 start(snakemake.log[0])
 settings = snakemake.params.settings  # {member: case_settings}, the base first
@@ -26,7 +26,7 @@ axes = {name: v for name, v in values.items() if len(set(v)) > 1}  # the axes th
 t_max = min(float(r[0]["t_over_tauc0"].iloc[-1]) for r in runs.values())
 times = attribution_times(t_max)  # the attribution splits (iv) at the same times
 until = min(homogeneous_until(ensemble(runs[m]), setups[m].dimension) for m in settings)
-boltzmann = case_dsmc(snakemake.input.dsmc, next(iter(settings.values())))  # the base's
+boltzmann = case_table(snakemake.input.dsmc, next(iter(settings.values())))  # the base's
 table = extrapolate(snakemake.wildcards.family, members, axes, runs, times, boltzmann, until, timestep)
 write_table(table, snakemake.output.table, snakemake.input)
 plot_extrapolation(table, member_table(members, values, runs, times), list(axes), snakemake.output.plot)

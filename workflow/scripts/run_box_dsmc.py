@@ -8,7 +8,7 @@ from hcs_pipeline.config.settings import setup_of
 from hcs_pipeline.engine.job import start
 from hcs_pipeline.engine.restitution_sweep import realised_epsilon
 from hcs_pipeline.rundata.provenance import stamp
-from hcs_pipeline.rundata.tables import case_dsmc, case_origin
+from hcs_pipeline.rundata.tables import case_origin, case_table
 from theory.laws import restitution_law
 
 start(snakemake.log[0])
@@ -23,7 +23,7 @@ out = run_box_dsmc(
     range(1, box["seeds"] + 1),
     settings["sampling_interval"],
     box,
-    case_dsmc(snakemake.input.reference, settings),
+    case_table(snakemake.input.reference, settings),
 )
 logging.getLogger(__name__).info(
     f"box DSMC {setup.name}: L / l0 = {out.attrs['box']:.4g}, {out.attrs['cells']}^{setup.dimension} cells, "

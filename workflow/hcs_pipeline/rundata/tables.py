@@ -151,9 +151,10 @@ def at(table, column, times):
     return np.interp(times, table["t_over_tauc0"].to_numpy(), table[column].to_numpy())
 
 
-def case_dsmc(path, settings):
-    """A DSMC reference of ``settings``'s case (dsmc_<law>.csv, dsmc_size.csv), its stamp checked: an edited
-    value or a table copied from another case is refused with the file named (run_dsmc stamps it)."""
+def case_table(path, settings):
+    """A table of ``settings``'s case that its rule stamped with the case's origin (the DSMC references
+    dsmc_<law>.csv and dsmc_size.csv, box_dsmc.csv, isolated_collisions.csv), its stamp checked: an edited value
+    or a table copied from another case is refused with the file named."""
     verify(path, case_origin(settings, settings["case"]))
     return pd.read_csv(path)
 
