@@ -54,7 +54,15 @@ from numpy.polynomial import chebyshev
 
 from ._checks import dimension, finite, non_negative
 
-__all__ = ["mu", "moment_basis", "MomentTable", "SONINE_ORDERS", "sonine_moment_matrix", "impact_statistics"]
+__all__ = [
+    "mu",
+    "moment_basis",
+    "MomentTable",
+    "SONINE_ORDERS",
+    "sonine_moment_matrix",
+    "impact_density",
+    "impact_statistics",
+]
 
 #: Sonine coefficients a_k the distribution may carry: k = 2, 3 (a_1 = 0 by the definition of T).
 SONINE_ORDERS = (2, 3)
@@ -134,6 +142,21 @@ def _pair_basis(dim):
     return g[:, 0], np.moveaxis(basis, -1, 0) * _outer_rule()[1][:, None, None]
 
 
+def impact_density(a2, a3=0.0, dim=3):
+    r"""The collision rate per particle by normal impact speed under molecular chaos, as quadrature nodes:
+    :math:`g` (in :math:`v_T`) and the rate of each node's collisions, in units of the Maxwell gas's frequency
+    (:math:`\nu(g)\,dg` of :func:`impact_statistics`).  A collision average of any function of g is
+    ``(w * f(g)).sum() / w.sum()``.
+
+    >>> g, w = impact_density(0.0)
+    >>> round(float(w.sum()), 12), round(float((w * g**2).sum() / w.sum()), 12)
+    (1.0, 2.0)
+    """
+    g, basis = _pair_basis(dimension(dim))
+    a = _sonine_vector(a2, a3)
+    return g, np.einsum("k,gkl,l->g", a, basis, a)
+
+
 def impact_statistics(a2, a3=0.0, dim=3, powers=(1, 2, 3), law=None, delta_prime=0.0):
     r"""What molecular chaos predicts for the collisions of a gas whose distribution is the Sonine-truncated
     :math:`\tilde f` (a2, a3): the collision frequency and the collision averages of the normal impact speed.
@@ -166,9 +189,7 @@ def impact_statistics(a2, a3=0.0, dim=3, powers=(1, 2, 3), law=None, delta_prime
     >>> round(s["rate"], 12), round(s["g2"], 12)  # Maxwell gas: <g^2> over collisions = 2 in 3D
     (1.0, 2.0)
     """
-    g, basis = _pair_basis(dimension(dim))
-    a = _sonine_vector(a2, a3)
-    weight = np.einsum("k,gkl,l->g", a, basis, a)
+    g, weight = impact_density(a2, a3, dim)
     rate = float(weight.sum())
     out = {"rate": rate, **{f"g{k}": float((weight * g**k).sum() / rate) for k in powers}}
     if law is not None:

@@ -288,6 +288,17 @@ def _cooling_lines(hcs, checked):
     )
     lines += _predicted_share_lines(
         beyond,
+        "uncounted_loss",
+        "The uncounted-loss share predicted",
+        "uncounted_loss_predicted: the engine's excess loss over the rebuilt one in isolated collisions (head-on and "
+        "oblique pairs, frictionless, through the case's own in.hcs at its time step at three temperatures of its "
+        "run; rule collide_isolated_pairs) averaged over molecular chaos's loss-weighted impacts at the measured T, "
+        "propagated through the cooling (analysis.molecular_chaos.predicted_uncounted_loss); its error is the pairs' "
+        "phase scatter. What the measured share has beyond it is what isolated collisions do not have: contacts "
+        "with a third sphere, the gas's correlations.",
+    )
+    lines += _predicted_share_lines(
+        beyond,
         "finite_n",
         "The finite-N share predicted",
         "finite_n_predicted: the N-particle gas's zero total momentum makes a pair's relative velocity "
@@ -340,7 +351,8 @@ def _zeta_lines(hcs):
 
 def _predicted_share_lines(beyond, share, heading, explanation, split=None):
     """A table of one share of (iv) at each case's last time against its independent prediction
-    (beyond.csv's ``<share>_predicted``), where the table has one; z in the measured share's error.
+    (beyond.csv's ``<share>_predicted``), where the table has one; z in the measured share's error, combined
+    with the prediction's where it has one (``<share>_predicted_err``).
     ``split``: (the part of the share the prediction is of, the rest), columns of beyond.csv: both are shown,
     the part against the prediction with its own z."""
     predicted = f"{share}_predicted"
@@ -351,7 +363,13 @@ def _predicted_share_lines(beyond, share, heading, explanation, split=None):
     shown = last[["case", "t_over_tauc0", share, f"{share}_err", predicted]].copy()
     shown["measured - predicted"] = last[share] - last[predicted]
     percent = [share, f"{share}_err", predicted, "measured - predicted"]
-    shown["z"] = shown["measured - predicted"] / last[f"{share}_err"]
+    error = (
+        np.hypot(last[f"{share}_err"], last[f"{predicted}_err"]) if f"{predicted}_err" in last else last[f"{share}_err"]
+    )
+    if f"{predicted}_err" in last:
+        shown[f"{predicted}_err"] = last[f"{predicted}_err"]
+        percent.append(f"{predicted}_err")
+    shown["z"] = shown["measured - predicted"] / error
     if split and all(c in last for c in split):
         part, rest = split
         shown[[part, f"{part}_err"]] = last[[part, f"{part}_err"]]
@@ -363,7 +381,8 @@ def _predicted_share_lines(beyond, share, heading, explanation, split=None):
     return [
         f"### {heading} [% of the Boltzmann T, last time]",
         "",
-        f"{explanation} z in the measured share's error.",
+        f"{explanation} z in the measured share's error"
+        + (" and the prediction's." if f"{predicted}_err" in last else "."),
         "",
         _markdown(table(shown, 3)),
         "",

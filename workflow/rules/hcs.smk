@@ -165,6 +165,25 @@ rule compare_fluctuations:
         "../scripts/compare_fluctuations.py"
 
 
+rule collide_isolated_pairs:
+    input:
+        deck=case_deck("in.hcs"),
+        reference=lambda wildcards: dsmc_files(wildcards.case)[0],
+    output:
+        table="results/hcs/{case}/isolated_collisions.csv",
+        stamp=stamp_of("results/hcs/{case}/isolated_collisions.csv"),
+    params:
+        settings=run_settings,
+    conda:
+        "../envs/pipeline.yaml"
+    log:
+        "logs/collide_isolated_pairs/{case}.log",
+    benchmark:
+        "results/benchmarks/collide_isolated_pairs/{case}.tsv"
+    script:
+        "../scripts/collide_isolated_pairs.py"
+
+
 rule analyze_beyond_boltzmann:
     input:
         unpack(
@@ -174,6 +193,7 @@ rule analyze_beyond_boltzmann:
                 dsmc=lambda case: dsmc_files(case)[0],
                 dsmc_size="results/hcs/{case}/dsmc_size.csv",
                 box="results/hcs/{case}/box_dsmc.csv",
+                pairs="results/hcs/{case}/isolated_collisions.csv",
             )
         ),
     output:

@@ -23,6 +23,7 @@ for name, settings in snakemake.params.settings.items():
             attribution_times(settings["case"]["t_max"]),
             case_table(case_input(inp, "box", name), settings),
             setup=setup_of(settings),
+            pairs=case_table(case_input(inp, "pairs", name), settings),
         )
     )
 beyond = pd.concat(tables, ignore_index=True)

@@ -9,6 +9,7 @@ from hcs_pipeline.analysis.molecular_chaos import (
     chaos_cooling_rate,
     predicted_contact_loss,
     predicted_finite_n,
+    predicted_uncounted_loss,
     propagate,
 )
 from hcs_pipeline.config.settings import case_settings, setup_of
@@ -91,6 +92,7 @@ def test_the_time_step_series_extrapolates_each_share_to_a_zero_step_and_sees_a_
         row["uncounted_loss"] = -0.002 + 0.05 / c["steps_per_collision"]
         # beyond.csv's predictions: the contact loss's, and beyond_predicted, which is no prediction of (iv)
         row["contact_loss_predicted"], row["beyond_predicted"] = 0.004, 0.5
+        row["uncounted_loss_predicted"] = -0.001 + 0.03 / c["steps_per_collision"]  # follows the step
         rows.append(row)
     table = timestep_series(pd.DataFrame(rows), settings)
     assert set(table["cases"]) == {"n25, n50, n100"}
@@ -99,7 +101,9 @@ def test_the_time_step_series_extrapolates_each_share_to_a_zero_step_and_sees_a_
     flat = table[table["quantity"] == "beyond"].iloc[0]
     assert flat["slope"] == pytest.approx(0.0, abs=1e-12) and flat["at_zero_step"] == pytest.approx(0.001)
     predicted = table.set_index("quantity")["predicted"]
-    assert predicted["contact_loss"] == pytest.approx(0.004) and predicted.drop("contact_loss").isna().all()
+    assert predicted["contact_loss"] == pytest.approx(0.004)
+    assert predicted["uncounted_loss"] == pytest.approx(-0.001)  # the prediction's own line at dt -> 0
+    assert predicted.drop(["contact_loss", "uncounted_loss"]).isna().all()
 
 
 def test_the_contact_loss_share_is_predicted_from_isolated_collisions_without_the_dem_runs():
@@ -162,3 +166,31 @@ def test_zero_total_momentum_accounts_for_most_of_the_dsmcs_finite_n_effect():
     assert (measured < -5 * error).all()
     assert (abs(measured - predicted) < 3 * error + 0.3 * abs(predicted)).all()
     assert (abs(measured - 2 * predicted) > 3 * error).all()
+
+
+def test_the_uncounted_loss_share_is_predicted_from_isolated_collisions_and_moves_only_with_them():
+    """beyond.csv's prediction of the uncounted loss is molecular_chaos.predicted_uncounted_loss of the case's
+    isolated collisions, the measured share minus it is uncounted_loss_beyond with both errors; twice the
+    pairs' excess doubles the prediction and leaves every measured share as it was."""
+    config = valid_config()
+    setup = setup_of(case_settings(config, config["cases"][0]))
+    ensemble = _dem(1.0, 0.0).assign(a2=0.0, a3=0.0, flow=0.0)  # a gas held at T0
+    dsmc = _frame(1.0, {}).assign(a2=0.0, a3=0.0)
+
+    def pairs(excess):
+        k = np.arange(8)
+        return pd.DataFrame(
+            {"T_over_T0": 1.0, "speed": 1.0, "tangential": 0.0, "phase": k, "dt": 1e-7, "rebuilt_loss": 1.0}
+        ).assign(engine_loss=1 + excess * (1 + 0.1 * (-1) ** k))
+
+    rows = [
+        beyond_boltzmann("c", ensemble, dsmc, _size(1.0), [20.0], setup=setup, pairs=pairs(x)).iloc[0]
+        for x in (1e-3, 2e-3)
+    ]
+    share, share_err = predicted_uncounted_loss(ensemble, setup, pairs(1e-3))
+    assert rows[0]["uncounted_loss_predicted"] == pytest.approx(share[-1]) and share[-1] < 0
+    assert rows[0]["uncounted_loss_predicted_err"] == pytest.approx(share_err[-1]) and share_err[-1] > 0
+    assert rows[0]["uncounted_loss_beyond"] == pytest.approx(rows[0]["uncounted_loss"] - share[-1])
+    assert rows[0]["uncounted_loss_beyond_err"] == pytest.approx(np.hypot(rows[0]["uncounted_loss_err"], share_err[-1]))
+    assert rows[1]["uncounted_loss_predicted"] == pytest.approx(2 * share[-1])
+    assert rows[1][list(SHARES)].equals(rows[0][list(SHARES)])

@@ -35,7 +35,7 @@ from ..config.settings import setup_of
 from ..rundata.columns import DSMC_SHARE_COLUMNS, err
 from ..rundata.tables import at
 from .fluctuations import box_ensemble
-from .molecular_chaos import predicted_contact_loss, predicted_finite_n
+from .molecular_chaos import predicted_contact_loss, predicted_finite_n, predicted_uncounted_loss
 
 __all__ = ["SHARES", "CONTACT_SPLIT", "beyond_boltzmann", "hard_sphere_dilute_limit", "softness", "LIMIT_AXES"]
 
@@ -64,7 +64,7 @@ CONTACT_SPLIT = {"contact_loss_two_body": "share_two_body", "contact_loss_three_
 _AGAINST_SIZE = tuple(stem for stem, column in _FROM_ENSEMBLE.items() if column in DSMC_SHARE_COLUMNS)
 
 
-def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=None):
+def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=None, pairs=None):
     """One row per time: (iv) and its shares (:data:`SHARES`) with standard errors, the remainder, and
     the diagnostics' ratios over the interval up to it (collision rate over Enskog's, impact moments
     over molecular chaos, loss per contact over a head-on collision's).
@@ -83,6 +83,10 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=Non
     ``contact_loss_beyond``, the measured share minus it; and ``finite_n_predicted``, the finite-N share that
     zero total momentum gives (molecular_chaos.predicted_finite_n, along the large-N DSMC), and
     ``finite_n_beyond``, the measured share minus it (its error is the measured share's).
+    ``pairs`` (with ``setup``: the case's isolated collisions, engine.isolated_collisions) adds
+    ``uncounted_loss_predicted``, the uncounted-loss share the engine's excess loss in isolated collisions gives
+    (molecular_chaos.predicted_uncounted_loss), and ``uncounted_loss_beyond``, the measured share minus it, both
+    with errors.
     """
     times = np.asarray(times, dtype=float)
     dem, dem_err = at(ensemble, "T_over_T0", times), at(ensemble, "T_over_T0_err", times)
@@ -113,6 +117,15 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=Non
         out["contact_loss_beyond"] = out["contact_loss"] - out["contact_loss_predicted"]
         out["finite_n_predicted"] = at(dsmc.assign(p=predicted_finite_n(dsmc, setup)), "p", times)
         out["finite_n_beyond"] = out["finite_n"] - out["finite_n_predicted"]
+    if setup is not None and pairs is not None:
+        share, share_err = predicted_uncounted_loss(ensemble, setup, pairs)
+        predicted = ensemble.assign(p=share, p_err=share_err)
+        out["uncounted_loss_predicted"], out["uncounted_loss_predicted_err"] = (
+            at(predicted, "p", times),
+            at(predicted, "p_err", times),
+        )
+        out["uncounted_loss_beyond"] = out["uncounted_loss"] - out["uncounted_loss_predicted"]
+        out["uncounted_loss_beyond_err"] = np.hypot(out["uncounted_loss_err"], out["uncounted_loss_predicted_err"])
     if box is not None:
         boxed = box_ensemble(box)
         share, share_err = at(boxed, "share_flow", times), at(boxed, err("share_flow"), times)
@@ -210,7 +223,8 @@ def beyond_limits(beyond, settings_by_case):
 
 
 #: The columns of results/hcs/beyond_timestep.csv: per group of cases that differ only in the time step, and
-#: quantity, its value extrapolated to dt -> 0 and its slope in dt (both linear in 1 / n_dt).
+#: quantity, its value extrapolated to dt -> 0 and its slope in dt (both linear in 1 / n_dt), and its independent
+#: prediction at dt -> 0 where beyond.csv has one.
 TIMESTEP_COLUMNS = (
     "cases",
     "steps_per_collision",
@@ -224,13 +238,19 @@ TIMESTEP_COLUMNS = (
 
 
 #: The shares beyond.csv predicts independently of the DEM runs, and the column of each prediction.
-PREDICTED = {"contact_loss": "contact_loss_predicted", "finite_n": "finite_n_predicted"}
+PREDICTED = {
+    "contact_loss": "contact_loss_predicted",
+    "uncounted_loss": "uncounted_loss_predicted",
+    "finite_n": "finite_n_predicted",
+}
 
 
-def _predicted(rows, quantity):
-    """The share's independent prediction (the same for every time step), where beyond.csv has one."""
-    column = PREDICTED.get(quantity)
-    return float(rows[column].mean()) if column in rows else float("nan")
+def _predicted(rows, quantity, inverse):
+    """The share's independent prediction at dt -> 0, where beyond.csv has one: the intercept of its line in
+    1 / n_dt (``inverse``) over the cases (the contact loss's and finite N's are the same at every step, the
+    uncounted loss's follows the time step)."""
+    values = rows[PREDICTED[quantity]].to_numpy(float) if PREDICTED.get(quantity) in rows else np.array([np.nan])
+    return float(np.polyfit(inverse, values, 1)[1]) if np.isfinite(values).all() else float("nan")
 
 
 def timestep_series(beyond, settings_by_case):
@@ -264,7 +284,7 @@ def timestep_series(beyond, settings_by_case):
                     "at_zero_step_err": float(np.sqrt(cov[0, 0])),
                     "slope": float(coef[1]),
                     "slope_err": float(np.sqrt(cov[1, 1])),
-                    "predicted": _predicted(last.loc[cases], quantity),
+                    "predicted": _predicted(last.loc[cases], quantity, inverse),
                 }
             )
     return pd.DataFrame(rows, columns=list(TIMESTEP_COLUMNS))

@@ -29,7 +29,7 @@ import pandas as pd
 
 from theory import delta_prime_reduced
 from theory.collision import oblique_loss_ratio
-from theory.collision_quadrature import impact_statistics
+from theory.collision_quadrature import impact_density, impact_statistics
 
 from ..rundata.columns import DEFECTS, DSMC_SHARE_COLUMNS, RATIO_COLUMNS, SHARE_COLUMNS
 
@@ -40,6 +40,7 @@ __all__ = [
     "run_diagnostics",
     "dsmc_diagnostics",
     "predicted_contact_loss",
+    "predicted_uncounted_loss",
 ]
 
 _DELTA_T = 1e-4  # relative step in T of beta's finite difference
@@ -258,3 +259,60 @@ def predicted_contact_loss(ensemble, setup):
         thermal, ensemble["a2"].to_numpy(), ensemble["a3"].to_numpy(), setup.dimension, law, setup.delta
     )
     return propagate(t, zeta, beta, defect)
+
+
+def _pair_excess(pairs):
+    """Per node temperature (rows) and speed (columns) of the isolated pairs (engine.isolated_collisions): the
+    engine's loss beyond the rebuilt one over the rebuilt one, the phases' mean of each over the mean, and its
+    standard error (the phases' scatter; they are evenly spread, so it bounds the error of their mean)."""
+    excess = pairs["engine_loss"] - pairs["rebuilt_loss"]
+    grouped = pairs.assign(excess=excess).groupby(["T_over_T0", "speed"])
+    mean = grouped["excess"].mean() / grouped["rebuilt_loss"].mean()
+    error = grouped["excess"].std() / np.sqrt(grouped.size()) / grouped["rebuilt_loss"].mean()
+    return mean.unstack(), error.unstack()
+
+
+def _hats(x, nodes):
+    """The linear interpolation from ``nodes`` (held beyond them) at each x as weights: (len(x), len(nodes))."""
+    return np.column_stack([np.interp(x, nodes, unit) for unit in np.eye(len(nodes))])
+
+
+def _loss_weights(T_nodes, speeds, thermal, a2, a3, dim, law, delta):
+    """Per state (T, a2, a3) the weights, over (node, speed), that turn the pairs' excess into the state's
+    defect: the excess interpolated to its T (linear in ln T) and averaged over molecular chaos's collisions
+    weighted by each one's loss under ``law`` (linear in ln g between the speeds, held beyond them).
+    Returns (states, nodes * speeds)."""
+    at_T = _hats(np.log(thermal), np.log(T_nodes))
+    out = np.empty((len(thermal), len(T_nodes) * len(speeds)))
+    for i, (T, a2_i, a3_i) in enumerate(zip(thermal, a2, a3, strict=True)):
+        g, rate = impact_density(a2_i, a3_i, dim)
+        eps = law.epsilon(float(delta_prime_reduced(delta, T)) * g**0.2) if law.depends_on_delta else law.epsilon(g)
+        weight = rate * (1 - eps**2) * g**2
+        by_speed = weight @ _hats(np.log(g), np.log(speeds)) / weight.sum()
+        out[i] = np.outer(at_T[i], by_speed).ravel()
+    return out
+
+
+def predicted_uncounted_loss(ensemble, setup, pairs):
+    """The uncounted-loss share predicted from isolated head-on collisions run through the case's own engine
+    input at its time step (``pairs``: engine.isolated_collisions.collide_pairs at a few temperatures): the
+    engine's loss beyond the rebuilt one, averaged over molecular chaos's loss-weighted impact speeds at the
+    ensemble's thermal T(t), a2, a3, propagated through the cooling as the measured ``share_uncounted`` is
+    (:func:`propagate`).  What the measured share has beyond it: the integration's excess in oblique contacts
+    and contacts with a third sphere, and whatever else the counted collisions miss.
+
+    Returns (share, standard error) on the ensemble's grid; the error is that of the pairs' phase means,
+    propagated (the share is linear in each of them)."""
+    t = ensemble["t_over_tauc0"].to_numpy()
+    thermal = ensemble["T_over_T0"].to_numpy() * (1 - ensemble["flow"].to_numpy())
+    a2, a3 = ensemble["a2"].to_numpy(), ensemble["a3"].to_numpy()
+    law = setup.restitution.law()
+    zeta, beta = chaos_cooling_rate(thermal, a2, a3, setup.dimension, law, setup.delta)
+    mean, error = _pair_excess(pairs)
+    states = (_interval_mean(thermal), _interval_mean(a2), _interval_mean(a3))
+    weights = _loss_weights(
+        mean.index.to_numpy(float), mean.columns.to_numpy(float), *states, setup.dimension, law, setup.delta
+    )
+    share = propagate(t, zeta, beta, weights @ mean.to_numpy().ravel())
+    parts = [propagate(t, zeta, beta, weights[:, k] * e) for k, e in enumerate(error.to_numpy().ravel())]
+    return share, np.sqrt(np.sum(np.square(parts), axis=0))

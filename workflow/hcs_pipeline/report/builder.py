@@ -320,6 +320,12 @@ def beyond_section(beyond, limits, timestep=None):
                         ("contact_three_body", "contact_loss_three_body"),
                     )
                 },
+                "uncounted_measured": _points(r["uncounted_loss"], r[err("uncounted_loss")]),
+                "uncounted_predicted": (
+                    _points(r["uncounted_loss_predicted"], r["uncounted_loss_predicted_err"])
+                    if np.isfinite(r.get("uncounted_loss_predicted", np.nan))
+                    else None
+                ),
                 "finite_measured": _points(r["finite_n"], r[err("finite_n")]),
                 "finite_predicted": _optional_points(r.get("finite_n_predicted", np.nan)),
             }
