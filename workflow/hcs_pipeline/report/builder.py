@@ -320,9 +320,9 @@ def beyond_section(beyond, limits, timestep=None):
                         ("contact_three_body", "contact_loss_three_body"),
                     )
                 },
-                "uncounted_measured": _points(r["uncounted_loss"], r[err("uncounted_loss")]),
+                "uncounted_measured": _points(r["uncounted_loss"], r[err("uncounted_loss")], digits=3),
                 "uncounted_predicted": (
-                    _points(r["uncounted_loss_predicted"], r["uncounted_loss_predicted_err"])
+                    _points(r["uncounted_loss_predicted"], r["uncounted_loss_predicted_err"], digits=3)
                     if np.isfinite(r.get("uncounted_loss_predicted", np.nan))
                     else None
                 ),
