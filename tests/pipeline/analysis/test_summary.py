@@ -79,3 +79,9 @@ def test_the_limit_is_fitted_over_the_cases_that_differ_only_in_density_and_stif
     assert by_quantity.loc["flow", "limit"] == pytest.approx(0.0, abs=1e-12)
     assert by_quantity["softness"].isna().all()  # one stiffness: its slope is not fitted
     assert set(by_quantity.index) == {"beyond", *SHARES, "remainder"}
+    # what the uncounted loss's prediction leaves (its own error): fitted too, where beyond.csv has it
+    rest = pd.DataFrame([*rows, _beyond("other", 0.5, {})])
+    rest["uncounted_loss_beyond"], rest["uncounted_loss_beyond_err"] = -0.001 * np.array([1, 2, 4, 9]), 1e-4
+    by_quantity = beyond_limits(rest, settings).set_index("quantity")
+    assert by_quantity.loc["uncounted_loss_beyond", "limit"] == pytest.approx(0.0, abs=1e-12)
+    assert by_quantity.loc["uncounted_loss_beyond", "packing_fraction"] == pytest.approx(-0.08)

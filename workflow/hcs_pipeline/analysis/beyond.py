@@ -186,8 +186,15 @@ _VARIED_BY_THE_LIMIT = ("name", "packing_fraction", "youngs_modulus")
 LIMIT_COLUMNS = ("cases", "quantity", "limit", "limit_err", *(c for a in LIMIT_AXES for c in (a, err(a))))
 
 
+def _beyond_predictions(table):
+    """The columns ``<share>_beyond`` of the shares whose prediction has an error of its own, so that the
+    measured share minus it has one (:data:`PREDICTED`): what the prediction leaves, fitted like the shares."""
+    return [f"{share}_beyond" for share in PREDICTED if err(f"{share}_beyond") in table]
+
+
 def beyond_limits(beyond, settings_by_case):
-    """The hard-sphere, dilute limit of (iv), each share and the remainder at each case's last time
+    """The hard-sphere, dilute limit of (iv), each share, the remainder and what a prediction with an error of its
+    own leaves of its share (``uncounted_loss_beyond``) at each case's last time
     (results/hcs/beyond_limits.csv, :data:`LIMIT_COLUMNS`): fitted over each group of cases that differ only
     in packing fraction and stiffness (``settings_by_case``: {case: config.settings.case_settings}), where a
     group varies at least one axis and leaves a degree of freedom for the scatter.  A slope the group does
@@ -207,7 +214,7 @@ def beyond_limits(beyond, settings_by_case):
         fitted = [a for a in LIMIT_AXES if len(set(axes[a])) > 1]
         if not fitted or len(cases) <= len(fitted) + 1 or not set(cases) <= set(last.index):
             continue  # nothing varied, or no degree of freedom left to estimate the scatter
-        for quantity in ("beyond", *SHARES, "remainder"):
+        for quantity in ("beyond", *SHARES, "remainder", *_beyond_predictions(last)):
             fit = hard_sphere_dilute_limit(last.loc[cases], axes, quantity)
             slopes = {c: fit.get(c, np.nan) for a in LIMIT_AXES for c in (a, err(a))}
             rows.append(
