@@ -360,15 +360,12 @@ def _predicted_share_lines(beyond, share, heading, explanation, split=None):
         return []
     last = beyond.groupby("case", sort=False).tail(1)
     last = last[np.isfinite(last[predicted])]
-    shown = last[["case", "t_over_tauc0", share, f"{share}_err", predicted]].copy()
+    own_error = [f"{predicted}_err"] if f"{predicted}_err" in last else []
+    percent = [share, f"{share}_err", predicted, *own_error]
+    shown = last[["case", "t_over_tauc0", *percent]].copy()
     shown["measured - predicted"] = last[share] - last[predicted]
-    percent = [share, f"{share}_err", predicted, "measured - predicted"]
-    error = (
-        np.hypot(last[f"{share}_err"], last[f"{predicted}_err"]) if f"{predicted}_err" in last else last[f"{share}_err"]
-    )
-    if f"{predicted}_err" in last:
-        shown[f"{predicted}_err"] = last[f"{predicted}_err"]
-        percent.append(f"{predicted}_err")
+    percent.append("measured - predicted")
+    error = np.hypot(last[f"{share}_err"], last[own_error[0]]) if own_error else last[f"{share}_err"]
     shown["z"] = shown["measured - predicted"] / error
     if split and all(c in last for c in split):
         part, rest = split
@@ -381,8 +378,7 @@ def _predicted_share_lines(beyond, share, heading, explanation, split=None):
     return [
         f"### {heading} [% of the Boltzmann T, last time]",
         "",
-        f"{explanation} z in the measured share's error"
-        + (" and the prediction's." if f"{predicted}_err" in last else "."),
+        f"{explanation} z in the measured share's error" + (" and the prediction's." if own_error else "."),
         "",
         _markdown(table(shown, 3)),
         "",
