@@ -14,7 +14,7 @@ from hcs_pipeline.rundata.tables import case_origin, case_table
 start(snakemake.log[0])
 settings = snakemake.params.settings
 output = Path(snakemake.output.table)
-with tempfile.TemporaryDirectory(dir=output.parent, prefix=".pairs_") as scratch:
+with tempfile.TemporaryDirectory(prefix="isolated_pairs_") as scratch:  # the engine's files: none is kept
     table = isolated_collisions(
         snakemake.input.deck[0], setup_of(settings), case_table(snakemake.input.reference, settings), scratch
     )
