@@ -29,6 +29,7 @@ __all__ = [
     "epsilon_exact",
     "hertz_contact_time",
     "collision_duration_exact",
+    "contact_energy_time",
     "oblique_restitution",
     "oblique_loss_ratio",
     "delta",
@@ -164,24 +165,25 @@ def series_epsilon(x):
 
 
 def _epsilon_reduced(b, c=0.0, s=0.0):
-    """Exact restitution and reduced duration of x'' = -(x^1.5 + 1.5 b x^0.5 x') - c / (1 - s x)^3, x(0)=0,
-    x'(0)=1 (b = (2/3) A alpha^0.4 g^0.2): a head-on collision, and with c > 0 an oblique one, whose turning
-    normal adds the centrifugal push (:func:`oblique_restitution`)."""
+    """Exact restitution, reduced duration and reduced integral of x^(5/2) over the contact of
+    x'' = -(x^1.5 + 1.5 b x^0.5 x') - c / (1 - s x)^3, x(0)=0, x'(0)=1 (b = (2/3) A alpha^0.4 g^0.2): a head-on
+    collision, and with c > 0 an oblique one, whose turning normal adds the centrifugal push
+    (:func:`oblique_restitution`)."""
 
     def rhs(_, y):
         x = max(y[0], 0.0)
-        return [y[1], -(x**1.5 + 1.5 * b * np.sqrt(x) * y[1]) - c / (1 - s * y[0]) ** 3]
+        return [y[1], -(x**1.5 + 1.5 * b * np.sqrt(x) * y[1]) - c / (1 - s * y[0]) ** 3, x**2.5]
 
     def separated(_, y):
         return y[0]
 
     separated.terminal, separated.direction = True, -1
     sol = scipy.integrate.solve_ivp(
-        rhs, (0.0, 50.0), [0.0, 1.0], method="DOP853", events=separated, rtol=1e-12, atol=1e-14
+        rhs, (0.0, 50.0), [0.0, 1.0, 0.0], method="DOP853", events=separated, rtol=1e-12, atol=1e-14
     )
     if not sol.t_events[0].size:
         raise RuntimeError(f"collision did not end (reduced damping b={b}, centrifugal c={c})")
-    return -sol.y_events[0][0][1], sol.t_events[0][0]
+    return -sol.y_events[0][0][1], sol.t_events[0][0], sol.y_events[0][0][2]
 
 
 #: The largest reduced damping whose head-on collision the model integrates: up to b = 5 (epsilon = 2e-4) the
@@ -247,8 +249,27 @@ def collision_duration_exact(g, material):
     return _head_on(g, material, 1) * scale
 
 
+def contact_energy_time(g, material):
+    r"""The elastic energy of a viscoelastic head-on collision at normal speed ``g``, integrated over its
+    contact [J s]: :math:`\int V\,dt`, :math:`V = \tfrac25\rho_H\xi^{5/2}` (Hertz; not in the paper).  A gas
+    of collision rate :math:`\nu` per particle holds :math:`\tfrac\nu2\langle\int V dt\rangle` per particle in
+    its contacts.  Elastic limit, by the virial theorem of the :math:`\xi^{5/2}` potential over the contact
+    (:math:`\xi\dot\xi` vanishes at both ends): :math:`\langle V\rangle = \tfrac49\cdot\tfrac12 m^{\rm eff}g^2`
+    over :func:`hertz_contact_time`.
+
+    >>> m = Material(1e9, 0.3, 2500.0, 0.01)
+    >>> ratio = contact_energy_time(1.0, m) / (4 / 9 * 0.5 * m.effective_mass * hertz_contact_time(1.0, m))
+    >>> round(float(ratio), 9)
+    1.0
+    """
+    g = np.asarray(positive("g", g), dtype=float)
+    scale = (material.effective_mass / material.rho_hertz) ** 0.4 * g**-0.2  # t* = xi*/g
+    return 0.4 * material.effective_mass * g**2 * scale * _head_on(g, material, 2)
+
+
 def _head_on(g, material, which):
-    """Restitution (which=0) or reduced duration (which=1) for each impact speed, one ODE per distinct speed."""
+    """Restitution (which=0), reduced duration (1) or reduced integral of x^(5/2) (2) for each impact speed, one
+    ODE per distinct speed."""
     g = positive("g", g)
     b = _checked_damping(material, g)
     unique, inverse = np.unique(b, return_inverse=True)

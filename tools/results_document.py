@@ -299,6 +299,15 @@ def _cooling_lines(hcs, checked):
     )
     lines += _predicted_share_lines(
         beyond,
+        "stored_energy",
+        "The stored-energy share predicted",
+        "stored_energy_predicted: the elastic energy of head-on viscoelastic contacts integrated over each contact "
+        "(theory.collision.contact_energy_time) at molecular chaos's collision rate and impact speeds at the measured "
+        "T, u = nu <int V dt> / (d T), made a share as the measured u is (analysis.molecular_chaos."
+        "predicted_stored_energy); no number from the DEM's contacts.",
+    )
+    lines += _predicted_share_lines(
+        beyond,
         "finite_n",
         "The finite-N share predicted",
         "finite_n_predicted: the N-particle gas's zero total momentum makes a pair's relative velocity "

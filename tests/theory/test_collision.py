@@ -19,7 +19,7 @@ from theory import (
     thermal_speed,
 )
 from theory.coefficients import C1
-from theory.collision import oblique_loss_ratio, oblique_restitution
+from theory.collision import contact_energy_time, oblique_loss_ratio, oblique_restitution
 
 GLASS = Material(63e9, 0.23, 2500.0, 1e-3, 2e-8)
 
@@ -168,3 +168,16 @@ def test_the_oblique_loss_deficit_vanishes_like_the_overlap_in_the_hard_sphere_l
 def test_the_oblique_loss_ratio_of_an_elastic_material_is_refused():
     with pytest.raises(ValueError, match="A = 0"):
         oblique_loss_ratio(1e-9, Material(1e9, 0.3, 2500.0, 1e-3))
+
+
+def test_the_energy_a_contact_stores_is_four_ninths_of_its_kinetic_energy_when_elastic_and_less_when_damped():
+    # the virial theorem of the xi^(5/2) potential over a contact (xi xi' is 0 at both ends): <V> = (4/9) E
+    elastic = Material(1e9, 0.3, 2500.0, 1e-3)
+    g = np.array([0.1, 1.0, 3.0])
+    expected = 4 / 9 * 0.5 * elastic.effective_mass * g**2 * hertz_contact_time(g, elastic)
+    assert contact_energy_time(g, elastic) == pytest.approx(expected, rel=1e-9)
+    # damping: a shallower compression and a shorter stay, the less the softer the impact (b ~ g^(1/5)); at
+    # delta = 0.3 the ratio is 0.82, 0.74, 0.69 at 0.1, 1, 3 v_T: the elastic virial is no estimate
+    damped = elastic.with_A(dissipation_for_delta(0.3, elastic, temperature_from_thermal_speed(1.0, elastic.mass)))
+    ratio = contact_energy_time(g, damped) / contact_energy_time(g, elastic)
+    assert np.all(ratio < 1) and np.all(np.diff(ratio) < 0)

@@ -3,18 +3,20 @@
 import numpy as np
 import pandas as pd
 import pytest
+from scipy.integrate import quad
 
 from hcs_pipeline.analysis.beyond import SHARES, beyond_boltzmann, timestep_series
 from hcs_pipeline.analysis.molecular_chaos import (
     chaos_cooling_rate,
     predicted_contact_loss,
     predicted_finite_n,
+    predicted_stored_energy,
     predicted_uncounted_loss,
     propagate,
 )
 from hcs_pipeline.config.settings import case_settings, setup_of
 from theory import dsmc
-from theory.collision import oblique_loss_ratio
+from theory.collision import contact_energy_time, oblique_loss_ratio, thermal_speed
 from theory.laws import ExactLaw
 
 from factories import valid_config
@@ -194,3 +196,30 @@ def test_the_uncounted_loss_share_is_predicted_from_isolated_collisions_and_move
     assert rows[0]["uncounted_loss_beyond_err"] == pytest.approx(np.hypot(rows[0]["uncounted_loss_err"], share_err[-1]))
     assert rows[1]["uncounted_loss_predicted"] == pytest.approx(2 * share[-1])
     assert rows[1][list(SHARES)].equals(rows[0][list(SHARES)])
+
+
+def test_the_stored_energy_share_is_predicted_from_head_on_contacts_at_chaos_rate():
+    """A gas held at T0 (a2 = 0): chaos's collisions, rate nu g e^(-g^2/2) dg in the normal speed, each holding
+    int V dt of elastic energy, give u = nu <int V dt> / (3 T0) (a quadrature of its own here), and the share
+    run_diagnostics makes of a constant u; the measured fraction of the DEM moves the measured share only."""
+    config = valid_config()
+    setup = setup_of(case_settings(config, config["cases"][0]))
+    ensemble = _dem(1.0, 0.0).assign(a2=0.0, a3=0.0, flow=0.0)
+    u, share = predicted_stored_energy(ensemble, setup)
+    v_T = float(thermal_speed(setup.T0, setup.material.mass))
+    held, _ = quad(lambda g: g * np.exp(-g * g / 2) * contact_energy_time(g * v_T, setup.material), 0, 12)
+    assert u == pytest.approx(np.full(len(TIMES), held / setup.tauc0 / (3 * setup.T0)), rel=1e-4)
+    flat = np.ones(len(TIMES))
+    zeta, beta = chaos_cooling_rate(flat, 0 * flat, 0 * flat, 3, setup.restitution.law(), setup.delta)
+    expected = propagate(TIMES, zeta, beta, -(1 + beta[1:]) * u[1:]) - u
+    assert share == pytest.approx(expected, rel=1e-9)
+    dsmc = _frame(1.0, {}).assign(a2=0.0, a3=0.0)
+    rows = [
+        beyond_boltzmann("c", ensemble.assign(share_stored=x), dsmc, _size(1.0), [20.0], setup=setup).iloc[0]
+        for x in (0.0005, 0.001)
+    ]
+    assert rows[0]["stored_energy_predicted"] == pytest.approx(share[-1]) == rows[1]["stored_energy_predicted"]
+    assert rows[1]["stored_energy_beyond"] - rows[0]["stored_energy_beyond"] == pytest.approx(0.0005)
+    control = {**config["cases"][0], "restitution": "constant", "epsilon": 0.9}
+    control.pop("delta")
+    assert np.isnan(predicted_stored_energy(ensemble, setup_of(case_settings(config, control)))[1]).all()

@@ -35,7 +35,12 @@ from ..config.settings import setup_of
 from ..rundata.columns import DSMC_SHARE_COLUMNS, err
 from ..rundata.tables import at
 from .fluctuations import box_ensemble
-from .molecular_chaos import predicted_contact_loss, predicted_finite_n, predicted_uncounted_loss
+from .molecular_chaos import (
+    predicted_contact_loss,
+    predicted_finite_n,
+    predicted_stored_energy,
+    predicted_uncounted_loss,
+)
 
 __all__ = ["SHARES", "CONTACT_SPLIT", "beyond_boltzmann", "hard_sphere_dilute_limit", "softness", "LIMIT_AXES"]
 
@@ -80,7 +85,9 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=Non
     ``contact_loss_three_body``, with their errors; they add up to it.
     ``setup`` (the case's CaseSetup) adds ``contact_loss_predicted``, the contact-loss share isolated
     frictionless collisions of finite duration give (molecular_chaos.predicted_contact_loss), and
-    ``contact_loss_beyond``, the measured share minus it; and ``finite_n_predicted``, the finite-N share that
+    ``contact_loss_beyond``, the measured share minus it; ``stored_energy_predicted``, the stored-energy share
+    head-on contacts at molecular chaos's rate and impacts give (molecular_chaos.predicted_stored_energy), and
+    ``stored_energy_beyond``; and ``finite_n_predicted``, the finite-N share that
     zero total momentum gives (molecular_chaos.predicted_finite_n, along the large-N DSMC), and
     ``finite_n_beyond``, the measured share minus it (its error is the measured share's).
     ``pairs`` (with ``setup``: the case's isolated collisions, engine.isolated_collisions) adds
@@ -115,6 +122,9 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=Non
     if setup is not None:
         out["contact_loss_predicted"] = at(ensemble.assign(p=predicted_contact_loss(ensemble, setup)), "p", times)
         out["contact_loss_beyond"] = out["contact_loss"] - out["contact_loss_predicted"]
+        stored = ensemble.assign(p=predicted_stored_energy(ensemble, setup)[1])
+        out["stored_energy_predicted"] = at(stored, "p", times)
+        out["stored_energy_beyond"] = out["stored_energy"] - out["stored_energy_predicted"]
         out["finite_n_predicted"] = at(dsmc.assign(p=predicted_finite_n(dsmc, setup)), "p", times)
         out["finite_n_beyond"] = out["finite_n"] - out["finite_n_predicted"]
     if setup is not None and pairs is not None:
@@ -248,6 +258,7 @@ TIMESTEP_COLUMNS = (
 PREDICTED = {
     "contact_loss": "contact_loss_predicted",
     "uncounted_loss": "uncounted_loss_predicted",
+    "stored_energy": "stored_energy_predicted",
     "finite_n": "finite_n_predicted",
 }
 

@@ -28,7 +28,7 @@ import numpy as np
 import pandas as pd
 
 from theory import delta_prime_reduced
-from theory.collision import oblique_loss_ratio
+from theory.collision import contact_energy_time, oblique_loss_ratio, thermal_speed
 from theory.collision_quadrature import impact_density, impact_statistics
 
 from ..rundata.columns import DEFECTS, DSMC_SHARE_COLUMNS, RATIO_COLUMNS, SHARE_COLUMNS
@@ -41,6 +41,7 @@ __all__ = [
     "dsmc_diagnostics",
     "predicted_contact_loss",
     "predicted_uncounted_loss",
+    "predicted_stored_energy",
 ]
 
 _DELTA_T = 1e-4  # relative step in T of beta's finite difference
@@ -316,3 +317,36 @@ def predicted_uncounted_loss(ensemble, setup, pairs):
     share = propagate(t, zeta, beta, weights @ mean.to_numpy().ravel())
     parts = [propagate(t, zeta, beta, weights[:, k] * e) for k, e in enumerate(error.to_numpy().ravel())]
     return share, np.sqrt(np.sum(np.square(parts), axis=0))
+
+
+#: Impact speeds (log-spaced, per run) at which :func:`predicted_stored_energy` integrates a contact.
+_STORED_ENERGY_NODES = 48
+
+
+def predicted_stored_energy(ensemble, setup):
+    """The energy in contacts, u = U / E_kin, and the stored-energy share, predicted without the DEM's contacts:
+    head-on viscoelastic collisions (theory.collision.contact_energy_time: the elastic energy over a contact)
+    at molecular chaos's collision rate and impact speeds (Enskog's frequency, the ensemble's thermal T(t), a2,
+    a3), u = nu <int V dt> / (d T) (a gas of collision rate nu per particle holds nu/2 <int V dt> per particle),
+    and the share as run_diagnostics makes it of the measured u.  Oblique contacts, shorter and shallower, are
+    taken at their normal speed.  NaN for a constant restitution (the prediction is the viscoelastic law's).
+    Returns (u, share) on the ensemble's grid."""
+    t = ensemble["t_over_tauc0"].to_numpy()
+    if setup.restitution.constant:
+        return np.full(t.size, np.nan), np.full(t.size, np.nan)
+    T = ensemble["T_over_T0"].to_numpy()
+    thermal = T * (1 - ensemble["flow"].to_numpy())
+    a2, a3 = ensemble["a2"].to_numpy(), ensemble["a3"].to_numpy()
+    v_T0 = float(thermal_speed(setup.T0, setup.material.mass))
+    table = np.geomspace(0.01 * v_T0 * np.sqrt(thermal.min()), 11 * v_T0 * np.sqrt(thermal.max()), _STORED_ENERGY_NODES)
+    stored = np.log(contact_energy_time(table, setup.material))
+    u = np.empty(t.size)
+    for i, (T_i, a2_i, a3_i) in enumerate(zip(thermal, a2, a3, strict=True)):
+        g, rate = impact_density(a2_i, a3_i, setup.dimension)  # g in v_T(T), rate in 1/tau_c(T)
+        speeds = np.clip(g * v_T0 * np.sqrt(T_i), table[0], table[-1])
+        per_contact = rate @ np.exp(np.interp(np.log(speeds), np.log(table), stored))  # nu <int V dt>, x tau_c(T)
+        u[i] = per_contact * np.sqrt(T_i) / setup.tauc0 / (setup.dimension * T[i] * setup.T0)
+    law = setup.restitution.law()
+    zeta, beta = chaos_cooling_rate(thermal, a2, a3, setup.dimension, law, setup.delta)
+    share = propagate(t, zeta, beta, -(1 + _interval_mean(beta)) * _interval_mean(u)) - u
+    return u, share

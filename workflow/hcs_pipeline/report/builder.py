@@ -239,9 +239,9 @@ def _points(value, err=None, digits=2):
     return text if err is None or not np.isfinite(err) else f"{text} ± {100 * err:.{digits}f}"
 
 
-def _optional_points(value):
+def _optional_points(value, digits=2):
     """:func:`_points` of a value that may be missing (NaN): None then."""
-    return _points(value) if np.isfinite(value) else None
+    return _points(value, digits=digits) if np.isfinite(value) else None
 
 
 _PART_NAMES = {
@@ -326,6 +326,8 @@ def beyond_section(beyond, limits, timestep=None):
                     if np.isfinite(r.get("uncounted_loss_predicted", np.nan))
                     else None
                 ),
+                "stored_measured": _points(r["stored_energy"], r[err("stored_energy")], digits=3),
+                "stored_predicted": _optional_points(r.get("stored_energy_predicted", np.nan), digits=3),
                 "finite_measured": _points(r["finite_n"], r[err("finite_n")]),
                 "finite_predicted": _optional_points(r.get("finite_n_predicted", np.nan)),
             }
