@@ -190,11 +190,17 @@ def run_diagnostics(ts, particles, dim, law, delta):
     out["share_uncounted"] = propagate(t, zeta, beta, _uncounted(ts, particles, dim, zeta))
     undissipated = -(1 + _interval_mean(beta))
     out["share_flow"] = propagate(t, zeta, beta, undissipated * _interval_mean(flow))
-    out["share_stored"] = propagate(t, zeta, beta, undissipated * _interval_mean(stored)) - stored
+    out["share_stored"] = _stored_share(t, zeta, beta, stored)
     out["share_two_body"] = propagate(t, zeta, beta, _two_body_ratio(ts) - 1)
     out["share_three_body"] = out["share_realised"] - out["share_two_body"]
     out["T_rebuilt_over_T0"] = ts["T_over_T0"].to_numpy() * np.exp(-sum(out[c] for c in SHARE_COLUMNS))
     return pd.DataFrame(out)
+
+
+def _stored_share(t, zeta, beta, stored):
+    """The share of ln T of the energy ``stored`` in contacts (u, over the kinetic): not dissipated, a defect
+    -(1 + beta) u, and missing from T (-u)."""
+    return propagate(t, zeta, beta, -(1 + _interval_mean(beta)) * _interval_mean(stored)) - stored
 
 
 def _two_body_ratio(ts):
@@ -295,12 +301,12 @@ def _loss_weights(T_nodes, speeds, thermal, a2, a3, dim, law, delta):
 
 
 def predicted_uncounted_loss(ensemble, setup, pairs):
-    """The uncounted-loss share predicted from isolated head-on collisions run through the case's own engine
-    input at its time step (``pairs``: engine.isolated_collisions.collide_pairs at a few temperatures): the
-    engine's loss beyond the rebuilt one, averaged over molecular chaos's loss-weighted impact speeds at the
-    ensemble's thermal T(t), a2, a3, propagated through the cooling as the measured ``share_uncounted`` is
-    (:func:`propagate`).  What the measured share has beyond it: the integration's excess in oblique contacts
-    and contacts with a third sphere, and whatever else the counted collisions miss.
+    """The uncounted-loss share predicted from isolated collisions, head-on and oblique, run through the case's
+    own engine input at its time step (``pairs``: engine.isolated_collisions.collide_pairs at a few
+    temperatures): the engine's loss beyond the rebuilt one, averaged over molecular chaos's loss-weighted
+    normal impact speeds at the ensemble's thermal T(t), a2, a3, propagated through the cooling as the measured
+    ``share_uncounted`` is (:func:`propagate`).  What the measured share has beyond it: contacts with a third
+    sphere, the gas's correlations, whatever else the counted collisions miss.
 
     Returns (share, standard error) on the ensemble's grid; the error is that of the pairs' phase means,
     propagated (the share is linear in each of them)."""
@@ -348,5 +354,4 @@ def predicted_stored_energy(ensemble, setup):
         u[i] = per_contact * np.sqrt(T_i) / setup.tauc0 / (setup.dimension * T[i] * setup.T0)
     law = setup.restitution.law()
     zeta, beta = chaos_cooling_rate(thermal, a2, a3, setup.dimension, law, setup.delta)
-    share = propagate(t, zeta, beta, -(1 + _interval_mean(beta)) * _interval_mean(u)) - u
-    return u, share
+    return u, _stored_share(t, zeta, beta, u)
