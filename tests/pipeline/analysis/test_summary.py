@@ -8,7 +8,7 @@ import pandas as pd
 import pytest
 
 from hcs_pipeline.analysis.beyond import SHARES, beyond_limits
-from hcs_pipeline.analysis.summary import SUMMARY_COLUMNS, case_summary
+from hcs_pipeline.analysis.summary import SUMMARY_COLUMNS, case_summary, failing_predictions
 from hcs_pipeline.config.settings import case_settings, setup_of
 from hcs_pipeline.config.validation import validate_config
 from hcs_pipeline.rundata.columns import column, err
@@ -55,6 +55,20 @@ def test_a_viscoelastic_case_is_summarised_from_its_attribution_and_a_control_ag
     assert control["dem"] == pytest.approx(0.1) and control["dem_err"] == pytest.approx(0.01)
     assert control["boltzmann"] == pytest.approx(1.1 / 1.01 - 1)  # DEM over (iv)
     assert control["largest_share"] == "collision_rate" and math.isnan(control["largest_part_value"])
+    assert visco["failing_predictions"] == control["failing_predictions"] == ""  # no prediction in the rows
+
+
+def test_a_prediction_fails_beyond_two_standard_errors_of_the_measured_share_and_its_own():
+    row = pd.Series(_beyond("c", 0.01, {"uncounted_loss": -0.0028, "stored_energy": 0.0007, "contact_loss": 0.004}))
+    row["uncounted_loss_predicted"], row["uncounted_loss_predicted_err"] = -0.0022, 0.0001
+    row["stored_energy_predicted"] = 0.0006  # 0.1 SE
+    row["contact_loss_predicted"] = np.nan  # no prediction (a control): not judged
+    assert failing_predictions(row) == "none"  # the uncounted loss -0.6 SE
+    row["uncounted_loss_err"] = 0.0002  # now -2.7 SE
+    z = -0.0006 / math.hypot(0.0002, 0.0001)
+    assert failing_predictions(row) == f"uncounted_loss -0.060 ({z:+.1f} SE)"
+    row["stored_energy_predicted"] = 0.0037  # 3 SE the other way
+    assert failing_predictions(row) == f"uncounted_loss -0.060 ({z:+.1f} SE); stored_energy -0.300 (-3.0 SE)"
 
 
 def test_the_limit_is_fitted_over_the_cases_that_differ_only_in_density_and_stiffness():

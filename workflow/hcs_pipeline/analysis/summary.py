@@ -1,7 +1,8 @@
 """The first screen's numbers: per case at its last attribution time, DEM and the Boltzmann solution against
 the case's theory (the paper's ODE, or Haff's law for a constant-restitution control), the largest part of
-DEM - theory, the largest measured share of (iv), and DEM against the Boltzmann gas of its N in its own box
-(beyond.csv's beyond_predicted: no number from the runs) (results/hcs/summary.csv).  Fractions of the T.
+DEM - theory, the largest measured share of (iv), DEM against the Boltzmann gas of its N in its own box
+(beyond.csv's beyond_predicted: no number from the runs), and the shares whose independent prediction fails
+(results/hcs/summary.csv).  Fractions of the T.
 """
 
 import numpy as np
@@ -10,9 +11,9 @@ import pandas as pd
 from ..rundata.columns import column, err
 from ..rundata.tables import at
 from .attribution import PARTS
-from .beyond import SHARES
+from .beyond import PREDICTED, SHARES
 
-__all__ = ["case_summary", "SUMMARY_COLUMNS"]
+__all__ = ["case_summary", "failing_predictions", "SUMMARY_COLUMNS", "FAILS_AT"]
 
 SUMMARY_COLUMNS = (
     "case",
@@ -32,7 +33,12 @@ SUMMARY_COLUMNS = (
     "largest_share_err",
     "predicted",
     "predicted_err",
+    "failing_predictions",
 )
+
+#: A share's prediction fails when the measured share is this many standard errors (its own and the
+#: prediction's, where it has one) from it.
+FAILS_AT = 2.0
 
 
 def _largest_part(row):
@@ -43,6 +49,19 @@ def _largest_part(row):
         values.values()
     )
     return largest, values[largest], bool(cancel)
+
+
+def failing_predictions(row):
+    """The shares of a beyond.csv row whose independent prediction (beyond.PREDICTED) is more than
+    :data:`FAILS_AT` standard errors from the measured share: "<share> <measured - predicted in points>
+    (<z> SE)", joined by "; ", or "none" (no prediction in the row: "")."""
+    failing, predicted = [], [s for s in PREDICTED if np.isfinite(row.get(PREDICTED[s], np.nan))]
+    for share in predicted:
+        difference = row[share] - row[PREDICTED[share]]
+        z = difference / np.hypot(row[err(share)], row.get(err(PREDICTED[share]), 0.0))
+        if abs(z) > FAILS_AT:
+            failing.append(f"{share} {100 * difference:+.3f} ({z:+.1f} SE)")
+    return "; ".join(failing) or ("none" if predicted else "")
 
 
 def _control(ensemble, theory, beyond_row):
@@ -76,7 +95,8 @@ def case_summary(names, attribution, beyond, controls):
                     (case, gas, b["t_over_tauc0"], theory, dem, dem_err, boltzmann, b["beyond"], b["beyond_err"])
                     + part
                     + (share, b[share], b[err(share)])
-                    + (b.get("beyond_predicted", np.nan), b.get("beyond_predicted_err", np.nan)),
+                    + (b.get("beyond_predicted", np.nan), b.get("beyond_predicted_err", np.nan))
+                    + (failing_predictions(b),),
                     strict=True,
                 )
             )

@@ -286,6 +286,10 @@ def summary_table(summary):
             "largest cause of DEM vs theory": _largest_part(r),
             "largest measured share of DEM vs Boltzmann": _largest_share(r),
             "DEM vs Boltzmann of its N in its box [%]": _points(r["predicted"], r["predicted_err"]),
+            # a case without a prediction has an empty cell, which pandas reads back as NaN
+            "predicted shares that fail: measured − predicted [%]": (
+                r["failing_predictions"] if isinstance(r.get("failing_predictions"), str) else ""
+            ),
         }
         for _, r in summary.iterrows()
     ]
