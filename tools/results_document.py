@@ -28,6 +28,7 @@ sys.path[:0] = [str(ROOT), str(ROOT / "workflow")]
 
 from hcs_pipeline.analysis.beyond import CONTACT_SPLIT, SHARES  # noqa: E402
 from hcs_pipeline.analysis.engine_check import PHASES  # noqa: E402
+from hcs_pipeline.analysis.summary import FAILS_AT  # noqa: E402
 from hcs_pipeline.config.validation import validate_config  # noqa: E402
 from hcs_pipeline.report.builder import (  # noqa: E402
     beyond_section,
@@ -274,6 +275,15 @@ def _cooling_lines(hcs, checked):
         _markdown(context["table"]),
         "",
     ]
+    failing = pd.read_csv(hcs / "summary.csv", keep_default_na=False)
+    if "failing_predictions" in failing:
+        lines += [
+            f"### Predictions that fail (last time; more than {FAILS_AT:g} standard errors, measured - predicted in "
+            "% of T)",
+            "",
+            _markdown(table(failing[["case", "t_over_tauc0", "failing_predictions"]], 3)),
+            "",
+        ]
     lines += _predicted_share_lines(
         beyond,
         "contact_loss",

@@ -25,6 +25,7 @@ from theory.printed import compare_with_print
 from ..analysis.attribution import FAMILY_PARTS, PARTS, attribution_times, summary_sentence
 from ..analysis.beyond import SHARES
 from ..analysis.compare import A2_Z_LIMIT, LIMIT_WINDOW, T_Z_LIMIT
+from ..analysis.summary import FAILS_AT, failing_predictions
 from ..config.settings import case_setup
 from ..engine.restitution_sweep import RESTITUTION_TOLERANCE, realised_epsilon
 from ..rundata.columns import column, err
@@ -286,10 +287,6 @@ def summary_table(summary):
             "largest cause of DEM vs theory": _largest_part(r),
             "largest measured share of DEM vs Boltzmann": _largest_share(r),
             "DEM vs Boltzmann of its N in its box [%]": _points(r["predicted"], r["predicted_err"]),
-            # a case without a prediction has an empty cell, which pandas reads back as NaN
-            "predicted shares that fail: measured − predicted [%]": (
-                r["failing_predictions"] if isinstance(r.get("failing_predictions"), str) else ""
-            ),
         }
         for _, r in summary.iterrows()
     ]
@@ -332,6 +329,7 @@ def beyond_section(beyond, limits, timestep=None):
                 ),
                 "stored_measured": _points(r["stored_energy"], r[err("stored_energy")], digits=3),
                 "stored_predicted": _optional_points(r.get("stored_energy_predicted", np.nan), digits=3),
+                "failing": failing_predictions(r),
                 "finite_measured": _points(r["finite_n"], r[err("finite_n")]),
                 "finite_predicted": _optional_points(r.get("finite_n_predicted", np.nan)),
             }
@@ -367,6 +365,7 @@ def beyond_section(beyond, limits, timestep=None):
         steps = table(pd.DataFrame(steps))
     return {
         "sentences": sentences,
+        "fails_at": f"{FAILS_AT:g}",
         "limits": table(pd.DataFrame(rows)) if rows else None,
         "timestep": steps,
         "table": table(shown, 3),
