@@ -85,7 +85,7 @@ def pair_grid(speeds, tangential):
 
 def _layout(setup, g, v_t, dt, stride):
     """Positions and velocities (N, dim) of the pairs of normal and tangential speeds ``g``, ``v_t`` [m/s] (pair
-    k the spheres 2k + 1, 2k + 2), each touching head-on along x at step LEAD + k stride / PHASES; the box's edge
+    k the spheres 2k + 1, 2k + 2), each touching head-on along x at step _LEAD_STEPS + k stride / PHASES; the box's edge
     and the run's steps."""
     sigma = setup.material.diameter
     onset = _LEAD_STEPS + np.arange(g.size) * stride / PHASES  # in steps, growing with k
