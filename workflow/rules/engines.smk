@@ -18,6 +18,7 @@ use rule run_hcs as run_twin with:
         log="results/engines/{case}/seed{seed}/engine.log",
         stats="results/engines/{case}/seed{seed}/run.json",
         collisions="results/engines/{case}/seed{seed}/collisions.csv.gz",
+        pairs="results/engines/{case}/seed{seed}/pair_distances.csv",
     params:
         settings=twin_settings,
         vtk_every=0,
@@ -33,6 +34,7 @@ use rule extract_moments as extract_twin_moments with:
         moments="results/engines/{case}/seed{seed}/moments.txt",
         initial="results/hcs/{case}/seed{seed}/initial.json",
         collisions="results/engines/{case}/seed{seed}/collisions.csv.gz",
+        pairs="results/engines/{case}/seed{seed}/pair_distances.csv",
         stats="results/engines/{case}/seed{seed}/run.json",
         restitution=lambda wildcards: control_sweep_of(wildcards.case, twin_engine(wildcards.case)),
     output:

@@ -23,6 +23,7 @@ rule run_hcs:
         log="results/hcs/{case}/seed{seed}/engine.log",
         stats="results/hcs/{case}/seed{seed}/run.json",
         collisions="results/hcs/{case}/seed{seed}/collisions.csv.gz",
+        pairs="results/hcs/{case}/seed{seed}/pair_distances.csv",
     params:
         settings=run_settings,
         vtk_every=config["vtk_every"],
@@ -48,6 +49,7 @@ rule extract_moments:
         moments="results/hcs/{case}/seed{seed}/moments.txt",
         initial="results/hcs/{case}/seed{seed}/initial.json",
         collisions="results/hcs/{case}/seed{seed}/collisions.csv.gz",
+        pairs="results/hcs/{case}/seed{seed}/pair_distances.csv",
         stats="results/hcs/{case}/seed{seed}/run.json",
         restitution=control_sweep,
     output:

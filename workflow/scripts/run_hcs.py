@@ -28,6 +28,7 @@ stats = run_hcs(
     vtk_every=snakemake.params.vtk_every,
     checkpoint_minutes=snakemake.params.checkpoint_minutes,
     collisions_path=snakemake.output.collisions,
+    pairs_path=snakemake.output.pairs,
 )
 stats.update(case=setup.name, seed=seed, dt=setup.dt, collision_to_free_time=setup.collision_to_free_time)
 stats = seal_run(stats, Path(snakemake.output.moments).parent, case_origin(settings, settings["case"], seed))

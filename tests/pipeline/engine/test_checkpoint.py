@@ -102,7 +102,7 @@ def test_changed_rows_under_a_checkpoint_make_it_fall_back(tmp_path, logged):
     logged.clear()
     with _folder(tmp_path / "ck").owned() as again:
         assert again.resume().sample == 10
-    skipped = "checkpoint at sample 20 skipped: the rows, logs or contacts written up to sample 20 do not match"
+    skipped = "checkpoint at sample 20 skipped: the rows, logs, contacts or pairs written up to sample 20 do not match"
     assert skipped in logged()
     assert again.moments.read_text().splitlines()[-1] == "10 0 0 0 1 1 1 0"
 

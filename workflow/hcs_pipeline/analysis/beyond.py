@@ -36,6 +36,7 @@ from ..rundata.columns import DSMC_SHARE_COLUMNS, err
 from ..rundata.tables import at
 from .fluctuations import box_ensemble
 from .molecular_chaos import (
+    predicted_collision_rate,
     predicted_contact_loss,
     predicted_finite_n,
     predicted_stored_energy,
@@ -87,7 +88,12 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=Non
     frictionless collisions of finite duration give (molecular_chaos.predicted_contact_loss), and
     ``contact_loss_beyond``, the measured share minus it; ``stored_energy_predicted``, the stored-energy share
     head-on contacts at molecular chaos's rate and impacts give (molecular_chaos.predicted_stored_energy), and
-    ``stored_energy_beyond``; and ``finite_n_predicted``, the finite-N share that
+    ``stored_energy_beyond``; ``collision_rate_predicted``, the collision-rate share the approaching pairs'
+    contact value gives (molecular_chaos.predicted_collision_rate: the DEM's structure, not its counted
+    collisions), with its error, and ``collision_rate_beyond``, the measured share minus it (the velocity
+    correlation of the pairs about to collide), with ``contact_value_in`` and ``contact_value_out``, the
+    approaching and the receding pairs' g(sigma+) over Enskog's g2 - 1 over the interval up to each time;
+    and ``finite_n_predicted``, the finite-N share that
     zero total momentum gives (molecular_chaos.predicted_finite_n, along the large-N DSMC), and
     ``finite_n_beyond``, the measured share minus it (its error is the measured share's).
     ``pairs`` (with ``setup``: the case's isolated collisions, engine.isolated_collisions) adds
@@ -125,6 +131,14 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=Non
         stored = ensemble.assign(p=predicted_stored_energy(ensemble, setup)[1])
         out["stored_energy_predicted"] = at(stored, "p", times)
         out["stored_energy_beyond"] = out["stored_energy"] - out["stored_energy_predicted"]
+        share, share_err = predicted_collision_rate(ensemble, setup)
+        rate = ensemble.assign(p=share, p_err=share_err)
+        out["collision_rate_predicted"] = at(rate, "p", times)
+        out["collision_rate_predicted_err"] = at(rate, "p_err", times)
+        out["collision_rate_beyond"] = out["collision_rate"] - out["collision_rate_predicted"]
+        out["collision_rate_beyond_err"] = np.hypot(out["collision_rate_err"], out["collision_rate_predicted_err"])
+        out["contact_value_in"] = _window_mean(ensemble, "contact_in", times) / setup.g2 - 1
+        out["contact_value_out"] = _window_mean(ensemble, "contact_out", times) / setup.g2 - 1
         out["finite_n_predicted"] = at(dsmc.assign(p=predicted_finite_n(dsmc, setup)), "p", times)
         out["finite_n_beyond"] = out["finite_n"] - out["finite_n_predicted"]
     if setup is not None and pairs is not None:

@@ -40,6 +40,7 @@ __all__ = [
     "run_diagnostics",
     "dsmc_diagnostics",
     "predicted_contact_loss",
+    "predicted_collision_rate",
     "predicted_uncounted_loss",
     "predicted_stored_energy",
 ]
@@ -266,6 +267,30 @@ def predicted_contact_loss(ensemble, setup):
         thermal, ensemble["a2"].to_numpy(), ensemble["a3"].to_numpy(), setup.dimension, law, setup.delta
     )
     return propagate(t, zeta, beta, defect)
+
+
+def predicted_collision_rate(ensemble, setup):
+    """The collision-rate share predicted from the gas's structure instead of its counted collisions: the
+    approaching pairs' contact value g_in(sigma+) each sample's snapshot gives (pair_distances.contact_values;
+    the ensemble's ``contact_in``) over the g2 of Enskog's frequency (Carnahan-Starling, Henderson in 2D, at the
+    case's packing fraction), the rate's relative defect if the approaching pairs at contact had molecular
+    chaos's velocities, propagated through the cooling as the measured ``share_rate`` is (:func:`propagate`).
+    What the measured share has beyond it is the velocity correlation of the pairs about to collide.
+
+    Returns (share, standard error) on the ensemble's grid; the error propagates the seeds' standard error of
+    each sample's contact value, the samples taken as independent (a snapshot's pairs near contact are
+    replaced within a fraction of a collision time)."""
+    t = ensemble["t_over_tauc0"].to_numpy()
+    thermal = ensemble["T_over_T0"].to_numpy() * (1 - ensemble["flow"].to_numpy())
+    law = setup.restitution.law()
+    zeta, beta = chaos_cooling_rate(
+        thermal, ensemble["a2"].to_numpy(), ensemble["a3"].to_numpy(), setup.dimension, law, setup.delta
+    )
+    defect = ensemble["contact_in"].to_numpy()[1:] / setup.g2 - 1
+    error = ensemble["contact_in_err"].to_numpy()[1:] / setup.g2
+    unit = np.eye(len(defect))
+    response = np.column_stack([propagate(t, zeta, beta, unit[k]) for k in range(len(defect))])
+    return response @ defect, np.sqrt(np.square(response) @ np.square(error))
 
 
 def _pair_excess(pairs):

@@ -11,16 +11,17 @@ from theory.sonine import sonine_coefficient
 from theory.statistics import standard_error
 
 from ..config.contact import elastic_energy
-from ..rundata.columns import DIAGNOSTIC_COLUMNS, err
+from ..rundata.columns import CONTACT_VALUE_COLUMNS, DIAGNOSTIC_COLUMNS, err
 from ..rundata.homogeneity import signals
 from ..rundata.moments import MOMENT_COLUMNS, SUM_COLUMNS
+from ..rundata.pair_distances import BINS, contact_values
 from ..rundata.rebuilt_collisions import SUM_COLUMNS as COLLISION_SUMS
 from ..rundata.rebuilt_collisions import sample_sums
 from ..rundata.tables import EXCESS_COLUMNS, QUANTITIES, SIGNALS
 from .molecular_chaos import run_diagnostics
 
 
-def timeseries(moments, initial, setup, collisions=None, law=None, epsilon=None):
+def timeseries(moments, initial, setup, collisions=None, law=None, epsilon=None, pairs=None):
     """Per-run table: t, t_over_tauc0, T_over_T0, a2, a3, contact_fraction, contact_energy_fraction
     (elastic energy in contacts / kinetic energy), T_total_over_T0 (T of the kinetic plus elastic
     energy), shear_signal, density_signal (homogeneity.signals), flow and flow_transverse (the share
@@ -28,7 +29,8 @@ def timeseries(moments, initial, setup, collisions=None, law=None, epsilon=None)
     shells), and from the run's ``collisions`` (collisions.csv) the per-sample sums
     (collisions.SUM_COLUMNS) and the comparison with molecular chaos under the restitution ``law``
     (collision_statistics.DIAGNOSTIC_COLUMNS); without ``collisions`` those columns are NaN.
-    ``epsilon``: the control's realised restitution.
+    ``epsilon``: the control's realised restitution.  From the run's ``pairs`` (pair_distances.csv), the
+    contact values of each sample's end (columns.CONTACT_VALUE_COLUMNS; NaN at t = 0, and without ``pairs``).
 
     ``moments``: DataFrame of :func:`read_moments` (verified); ``initial``: dict of the t = 0 sums.
     """
@@ -70,10 +72,29 @@ def timeseries(moments, initial, setup, collisions=None, law=None, epsilon=None)
     )
     if collisions is None:
         nan = np.full(len(ts), np.nan)
-        return ts.assign(**{c: nan for c in (*COLLISION_SUMS, *DIAGNOSTIC_COLUMNS)})
-    ts = pd.concat([ts, sample_sums(collisions, setup, epsilon)], axis=1)
-    diagnostics = run_diagnostics(ts, N, dim, law, setup.delta)
-    return pd.concat([ts, diagnostics], axis=1)
+        ts = ts.assign(**{c: nan for c in (*COLLISION_SUMS, *DIAGNOSTIC_COLUMNS)})
+    else:
+        ts = pd.concat([ts, sample_sums(collisions, setup, epsilon)], axis=1)
+        ts = pd.concat([ts, run_diagnostics(ts, N, dim, law, setup.delta)], axis=1)
+    return ts.assign(**_contact_values(pairs, setup, len(ts)))
+
+
+def _contact_values(pairs, setup, rows):
+    """{column: per-sample values} of CONTACT_VALUE_COLUMNS from pair_distances.csv (its samples 1 .. rows - 1
+    in order), NaN at t = 0."""
+    out = {c: np.full(rows, np.nan) for c in CONTACT_VALUE_COLUMNS}
+    if pairs is None:
+        return out
+    if pairs["sample"].tolist() != list(range(1, rows)):
+        raise ValueError(
+            f"pair_distances.csv has samples {pairs['sample'].min()} .. {pairs['sample'].max()} "
+            f"({len(pairs)} rows), expected 1 .. {rows - 1}"
+        )
+    geometry = (setup.particles, setup.box, setup.material.diameter, setup.dimension)
+    for name, kind in zip(CONTACT_VALUE_COLUMNS, ("approaching", "receding"), strict=True):
+        counts = pairs[[f"{kind}{b}" for b in range(BINS)]].to_numpy()
+        out[name][1:] = contact_values(counts, *geometry)
+    return out
 
 
 def ensemble(runs):

@@ -4,8 +4,9 @@ A run is a sequence of engine runs, segments of a fixed number of samples; each 
 The checkpoint folder (``results/hcs/<case>/seed<N>/checkpoint/``, not a declared output, so
 Snakemake's clean-up of incomplete outputs leaves it) holds:
 
-- ``moments.txt``, ``sightings.bin`` and ``engine.log``: the verified rows, the contacts seen
-  (rebuilt_collisions.py's binary records) and the logs of the finished segments;
+- ``moments.txt``, ``sightings.bin``, ``pairs.txt`` and ``engine.log``: the verified rows, the contacts seen
+  (rebuilt_collisions.py's binary records), the pairs near contact (pair_distances.py's rows) and the logs of
+  the finished segments;
 - ``restart.<sample>``: the engine's state after a segment (the last :data:`KEEP` are kept);
 - ``manifest.json``: the settings' fingerprint and, per checkpoint, its last sample, the restart file's size
   and SHA-256, how many bytes of each appended file belong to it and the SHA-256 of those bytes.
@@ -53,6 +54,7 @@ class Checkpoint:
     moments_bytes: int
     log_bytes: int
     sightings_bytes: int
+    pairs_bytes: int
     appended_sha256: str  # of the appended files' first bytes, as many as above
 
 
@@ -69,12 +71,13 @@ class CheckpointFolder:
     def __init__(self, folder, fingerprint, header):
         self.folder, self.fingerprint, self.header = Path(folder), fingerprint, header
         self.moments, self.log_file = self.folder / "moments.txt", self.folder / "engine.log"
-        self.sightings = self.folder / "sightings.bin"
+        self.sightings, self.pairs = self.folder / "sightings.bin", self.folder / "pairs.txt"
 
     def _appended(self, c=None):
         """The files segments append to, with the bytes checkpoint ``c`` holds of each."""
-        files = (self.moments, self.log_file, self.sightings)
-        return list(zip(files, (c.moments_bytes, c.log_bytes, c.sightings_bytes) if c else (0, 0, 0), strict=True))
+        files = (self.moments, self.log_file, self.sightings, self.pairs)
+        lengths = (c.moments_bytes, c.log_bytes, c.sightings_bytes, c.pairs_bytes) if c else (0,) * len(files)
+        return list(zip(files, lengths, strict=True))
 
     def _say(self, text):
         logger.info(f"checkpoint: {text}")
@@ -107,8 +110,8 @@ class CheckpointFolder:
         for file, length in self._appended(c):
             if not file.is_file() or file.stat().st_size < length:
                 return f"{file} is shorter than the {length} bytes written up to sample {c.sample}"
-        if self._appended_digest(c.moments_bytes, c.log_bytes, c.sightings_bytes) != c.appended_sha256:
-            return f"the rows, logs or contacts written up to sample {c.sample} do not match their SHA-256"
+        if self._appended_digest(*(length for _, length in self._appended(c))) != c.appended_sha256:
+            return f"the rows, logs, contacts or pairs written up to sample {c.sample} do not match their SHA-256"
         return None
 
     def _appended_digest(self, *lengths):
@@ -143,14 +146,15 @@ class CheckpointFolder:
         _fsync_write(tmp, json.dumps({"fingerprint": self.fingerprint, "checkpoints": [asdict(c) for c in entries]}))
         os.replace(tmp, self.folder / MANIFEST)
 
-    def commit(self, sample, restart, rows, log_text, sightings=b""):
-        """Record a finished segment: its restart file (moved in), its verified moment rows, its log (text)
-        and the contacts it saw (bytes).  Returns its Checkpoint."""
+    def commit(self, sample, restart, rows, log_text, sightings=b"", pairs=""):
+        """Record a finished segment: its restart file (moved in), its verified moment rows, its log (text),
+        the contacts it saw (bytes) and its pairs near contact (text rows).  Returns its Checkpoint."""
         entries = self._entries() or []
         for file, data in (
             (self.moments, rows.encode()),
             (self.log_file, log_text.encode()),
             (self.sightings, sightings),
+            (self.pairs, pairs.encode()),
         ):
             with open(file, "ab") as fh:
                 fh.write(data)

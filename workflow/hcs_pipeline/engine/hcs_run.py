@@ -13,6 +13,7 @@ from ..config.contact import head_on_overlap
 from ..config.cost_model import liggghts_seconds
 from ..config.settings import CaseSetup
 from ..rundata.moments import MOMENT_COLUMNS, read_moments, read_segment
+from ..rundata.pair_distances import PAIR_COLUMNS, snapshot_rows
 from ..rundata.provenance import fingerprint
 from ..rundata.rebuilt_collisions import (
     ContactForce,
@@ -97,20 +98,23 @@ def run_hcs(
     progress_interval=PROGRESS_INTERVAL,
     checkpoint_minutes=5.0,
     collisions_path=None,
+    pairs_path=None,
 ):
     """Run the case's engine's input ``script`` (in.hcs) in segments of :func:`segment_samples`, each ending with a
     checkpoint (:mod:`checkpoint`), continuing from the last intact checkpoint of a killed run.
 
     moments.txt and the log are moved into place only when the run finished and its moments.txt
     passes :func:`read_moments` (``initial``: the t = 0 sums), with the run's collisions
-    (collisions.py) at ``collisions_path`` (default: collisions.csv.gz beside moments.txt); then the
-    checkpoints are removed.
+    (collisions.py) at ``collisions_path`` and the pairs near contact of every sample's last step
+    (pair_distances.py) at ``pairs_path`` (defaults: collisions.csv.gz and pair_distances.csv beside
+    moments.txt); then the checkpoints are removed.
     A resumed run gives the same moments.txt, byte for byte, as an uninterrupted one on as many ranks.
     """
     moments_path, log_path = Path(moments_path), Path(log_path)
     check_initial_state(data_path, initial, setup.dimension)
     collisions_path = Path(collisions_path) if collisions_path else moments_path.parent / "collisions.csv.gz"
-    variables = run_variables(setup, initial, vtk_every)
+    pairs_path = Path(pairs_path) if pairs_path else moments_path.parent / "pair_distances.csv"
+    variables = {**run_variables(setup, initial, vtk_every), "snapshots": 1}
     engine = engine_named(setup.engine)
     per_segment = segment_samples(setup, checkpoint_minutes, tasks)
     script = Path(script)
@@ -143,13 +147,16 @@ def run_hcs(
                 steps = pd.read_csv(io.StringIO(rows), sep=" ", header=None, names=list(MOMENT_COLUMNS))
                 seen = engine.read_contacts(work, setup, force, step_lengths(steps))
                 records = sighting_records(seen)
+            with phases("pair_distances"):
+                geometry = (setup.particles, setup.box, setup.material.diameter, setup.dimension)
+                pairs = snapshot_rows(work, done + 1, done + n, *geometry)
             if vtk_every and (work / "post").exists():
                 (folder.folder / "vtk").mkdir(exist_ok=True)
                 for dump in (work / "post").iterdir():
                     os.replace(dump, folder.folder / "vtk" / dump.name)
             log_text = (work / engine.log).read_text()
             with phases("checkpoint"):
-                latest = folder.commit(done + n, work / "state.restart", rows, log_text, records)
+                latest = folder.commit(done + n, work / "state.restart", rows, log_text, records, pairs)
             done += n
         try:
             wall, steps, atoms, procs = loop_timing(folder.log_file.read_text())
@@ -169,6 +176,7 @@ def run_hcs(
         moments_path.parent.mkdir(parents=True, exist_ok=True)
         with phases("collisions"):
             write_collisions(table, collisions_path)
+        pairs_path.write_text(" ".join(PAIR_COLUMNS) + "\n" + folder.pairs.read_text())
         if vtk_every and (folder.folder / "vtk").exists():
             shutil.rmtree(moments_path.parent / "vtk", ignore_errors=True)
             shutil.move(folder.folder / "vtk", moments_path.parent / "vtk")

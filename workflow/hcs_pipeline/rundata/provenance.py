@@ -1,7 +1,7 @@
 """Run data that proves where it came from.
 
 A run's LIGGGHTS outputs are sealed in its ``run.json``: the run's origin (the fingerprint of its case's
-settings and its seed) and the SHA-256 of ``moments.txt`` and ``collisions.csv.gz``, and a hash of
+settings and its seed) and the SHA-256 of its files (:data:`RUN_FILES`), and a hash of
 ``run.json`` itself.  Every later file of a run or a case (``timeseries.csv``, ``ensemble.csv``) has a
 stamp beside it, ``<file>.origin.json``, with its origin and its SHA-256.  A rule checks both before it
 reads a file: a changed value, a file copied from another case or seed, or a seed folder linked to another
@@ -45,7 +45,7 @@ __all__ = [
 ]
 
 #: The files of a run that its run.json seals (by their names in the run's folder).
-RUN_FILES = ("moments.txt", "collisions.csv.gz")
+RUN_FILES = ("moments.txt", "collisions.csv.gz", "pair_distances.csv")
 #: The project's packages and where they live, relative to the checkout
 _PACKAGES = {"theory": Path("theory"), "hcs_pipeline": Path("workflow/hcs_pipeline")}
 

@@ -9,7 +9,7 @@ import pandas as pd
 from theory.fourier_shells import SHELLS, modes
 
 from ..config.settings import case_settings, case_setup
-from .columns import DIAGNOSTIC_COLUMNS, RATIO_COLUMNS, err
+from .columns import CONTACT_VALUE_COLUMNS, DIAGNOSTIC_COLUMNS, RATIO_COLUMNS, err
 from .moments import MomentError
 from .provenance import ProvenanceError, origin, stamp_made, verify, verify_made
 from .rebuilt_collisions import SUM_COLUMNS as COLLISION_SUMS
@@ -77,12 +77,14 @@ TIMESERIES_COLUMNS = (
     *_FLOW_COLUMNS,
     *COLLISION_SUMS,
     *DIAGNOSTIC_COLUMNS,
+    *CONTACT_VALUE_COLUMNS,
 )
 
-QUANTITIES = ("T_over_T0", "a2", "a3", *_CONTACT_COLUMNS, *_FLOW_COLUMNS, *DIAGNOSTIC_COLUMNS)
+QUANTITIES = ("T_over_T0", "a2", "a3", *_CONTACT_COLUMNS, *_FLOW_COLUMNS, *DIAGNOSTIC_COLUMNS, *CONTACT_VALUE_COLUMNS)
 
-#: Ratios to molecular chaos are undefined for a sample without collisions (the first row, t = 0, has none).
-_UNDEFINED_WITHOUT_COLLISIONS = RATIO_COLUMNS
+#: Undefined at t = 0 (the first row): the ratios to molecular chaos (no collisions yet) and the contact
+#: values (the snapshots are of the samples' ends).
+_UNDEFINED_AT_START = (*RATIO_COLUMNS, *CONTACT_VALUE_COLUMNS)
 
 _ENSEMBLE_COLUMNS = (
     "t",
@@ -125,7 +127,7 @@ def read_timeseries(path, setup):
         path,
         TIMESERIES_COLUMNS,
         setup.steps // setup.sample_every + 1,
-        allow_nan=(*_UNDEFINED_WITHOUT_COLLISIONS, *without_modes(setup.dimension)),
+        allow_nan=(*_UNDEFINED_AT_START, *without_modes(setup.dimension)),
     )
 
 
@@ -136,8 +138,8 @@ def read_ensemble(path, setup, n_seeds):
         _ENSEMBLE_COLUMNS,
         setup.steps // setup.sample_every + 1,
         allow_nan=[
-            *(err(q) for q in QUANTITIES if n_seeds == 1 or q in _UNDEFINED_WITHOUT_COLLISIONS),
-            *_UNDEFINED_WITHOUT_COLLISIONS,
+            *(err(q) for q in QUANTITIES if n_seeds == 1 or q in _UNDEFINED_AT_START),
+            *_UNDEFINED_AT_START,
             *(c for q in without_modes(setup.dimension) for c in (q, err(q))),
         ],
     )
