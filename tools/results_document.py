@@ -286,6 +286,19 @@ def _cooling_lines(hcs, checked):
         ]
     lines += _predicted_share_lines(
         beyond,
+        "collision_rate",
+        "The collision-rate share predicted from the gas's structure",
+        "collision_rate_predicted: the approaching pairs' contact value g_in(sigma+) (counted in each sample's "
+        "snapshot within 1.2 sigma, extrapolated to contact; rundata.pair_distances) over Enskog's g2 "
+        "(Carnahan-Starling, Henderson in 2D), the rate's defect had those pairs molecular chaos's velocities, "
+        "propagated through the cooling (analysis.molecular_chaos.predicted_collision_rate); no number from the "
+        "counted collisions. What the measured share has beyond it is the velocity correlation of the pairs about "
+        "to collide. contact_value_in, contact_value_out: g_in and the receding pairs' g_out over g2, - 1, over the "
+        "last interval (an inelastic pair leaves slower than it came, so receding pairs crowd the contact).",
+        also=("contact_value_in", "contact_value_out"),
+    )
+    lines += _predicted_share_lines(
+        beyond,
         "contact_loss",
         "The contact-loss share predicted",
         "contact_loss_predicted: isolated frictionless collisions of finite duration (the turning normal spares "
@@ -368,12 +381,12 @@ def _zeta_lines(hcs):
     ]
 
 
-def _predicted_share_lines(beyond, share, heading, explanation, split=None):
+def _predicted_share_lines(beyond, share, heading, explanation, split=None, also=()):
     """A table of one share of (iv) at each case's last time against its independent prediction
     (beyond.csv's ``<share>_predicted``), where the table has one; z in the measured share's error, combined
     with the prediction's where it has one (``<share>_predicted_err``).
     ``split``: (the part of the share the prediction is of, the rest), columns of beyond.csv: both are shown,
-    the part against the prediction with its own z."""
+    the part against the prediction with its own z.  ``also``: more columns of beyond.csv shown (in %)."""
     predicted = f"{share}_predicted"
     if predicted not in beyond:
         return []
@@ -393,6 +406,9 @@ def _predicted_share_lines(beyond, share, heading, explanation, split=None):
         shown[f"z ({part})"] = shown[f"{part} - predicted"] / last[f"{part}_err"]
         shown[[rest, f"{rest}_err"]] = last[[rest, f"{rest}_err"]]
         percent += [part, f"{part}_err", f"{part} - predicted", rest, f"{rest}_err"]
+    present = [c for c in also if c in last]
+    shown[present] = last[present]
+    percent += present
     shown[percent] = 100 * shown[percent]
     return [
         f"### {heading} [% of the Boltzmann T, last time]",

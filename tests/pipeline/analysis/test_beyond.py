@@ -8,6 +8,7 @@ from scipy.integrate import quad
 from hcs_pipeline.analysis.beyond import SHARES, beyond_boltzmann, timestep_series
 from hcs_pipeline.analysis.molecular_chaos import (
     chaos_cooling_rate,
+    predicted_collision_rate,
     predicted_contact_loss,
     predicted_finite_n,
     predicted_stored_energy,
@@ -44,7 +45,8 @@ def _dem(T, flow):
     shares = {**DEM_SHARES, "share_flow": flow}
     ratios = {c: 1.0 for c in ("rate_ratio", "g1_ratio", "g2_ratio", "g3_ratio", "realised_ratio")}
     rebuilt = T * np.exp(-sum(shares.values()))
-    return _frame(T, {**shares, **CONTACT_SPLIT, **ratios, "T_rebuilt_over_T0": rebuilt})
+    contacts = {"contact_in": 1.1, "contact_out": 1.2}
+    return _frame(T, {**shares, **CONTACT_SPLIT, **ratios, **contacts, "T_rebuilt_over_T0": rebuilt})
 
 
 def _size(T):
@@ -125,6 +127,32 @@ def test_the_contact_loss_share_is_predicted_from_isolated_collisions_without_th
     control = {**config["cases"][0], "restitution": "constant", "epsilon": 0.9}
     control.pop("delta")
     assert np.isnan(predicted_contact_loss(ensemble, setup_of(case_settings(config, control)))).all()
+
+
+def test_the_collision_rate_share_is_predicted_from_the_approaching_pairs_contact_value():
+    # g_in(sigma+) 0.8 % below Enskog's g2 is a rate 0.8 % low, propagated like the measured share; its error
+    # is each sample's, propagated as independent; the receding pairs' contact value plays no part
+    config = valid_config()
+    setup = setup_of(case_settings(config, config["cases"][0]))
+    ensemble = _dem(1.0, 0.0).assign(a2=0.0, a3=0.0, flow=0.0, contact_in=setup.g2 * (1 - 0.008), contact_in_err=0.01)
+    share, error = predicted_collision_rate(ensemble, setup)
+    flat = np.ones(len(TIMES))
+    zeta, beta = chaos_cooling_rate(flat, 0 * flat, 0 * flat, 3, setup.restitution.law(), setup.delta)
+    assert share == pytest.approx(propagate(TIMES, zeta, beta, np.full(3, -0.008)), rel=1e-9)
+    assert share[-1] > 0.001  # rarer collisions: a hotter gas
+    parts = [propagate(TIMES, zeta, beta, 0.01 / setup.g2 * np.eye(3)[k]) for k in range(3)]
+    assert error == pytest.approx(np.sqrt(np.sum(np.square(parts), axis=0)), rel=1e-9)
+    unchanged, _ = predicted_collision_rate(ensemble.assign(contact_out=2.0), setup)
+    assert unchanged == pytest.approx(share, rel=1e-12)
+    at_enskog, _ = predicted_collision_rate(ensemble.assign(contact_in=setup.g2), setup)
+    assert at_enskog == pytest.approx(0.0, abs=1e-15)
+    dsmc = _frame(1.0, {}).assign(a2=0.0, a3=0.0)
+    row = beyond_boltzmann("c", ensemble, dsmc, _size(1.0), [20.0], setup=setup).iloc[0]
+    assert row["collision_rate_predicted"] == pytest.approx(share[-1])
+    assert row["collision_rate_beyond"] == pytest.approx(row["collision_rate"] - share[-1])
+    assert row["collision_rate_beyond_err"] == pytest.approx(np.hypot(row["collision_rate_err"], error[-1]))
+    assert row["contact_value_in"] == pytest.approx(-0.008)
+    assert row["contact_value_out"] == pytest.approx(1.2 / setup.g2 - 1)
 
 
 def test_the_finite_n_share_is_predicted_from_zero_total_momentum_along_the_large_n_dsmc():

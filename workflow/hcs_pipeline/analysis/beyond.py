@@ -270,6 +270,7 @@ TIMESTEP_COLUMNS = (
 
 #: The shares beyond.csv predicts independently of the DEM runs, and the column of each prediction.
 PREDICTED = {
+    "collision_rate": "collision_rate_predicted",
     "contact_loss": "contact_loss_predicted",
     "uncounted_loss": "uncounted_loss_predicted",
     "stored_energy": "stored_energy_predicted",

@@ -312,6 +312,14 @@ def beyond_section(beyond, limits, timestep=None):
                 "rarer": bool(r["rate_ratio"] < 1),
                 "remainder": _points(r["remainder"], r["remainder_err"]),
                 "remainder_z": f"{z:+.1f}",
+                "rate_measured": _points(r["collision_rate"], r[err("collision_rate")]),
+                "rate_predicted": (
+                    _points(r["collision_rate_predicted"], r["collision_rate_predicted_err"])
+                    if np.isfinite(r.get("collision_rate_predicted", np.nan))
+                    else None
+                ),
+                "contact_in": f"{100 * r.get('contact_value_in', np.nan):+.1f}",
+                "contact_out": f"{100 * r.get('contact_value_out', np.nan):+.1f}",
                 "contact_measured": _points(r["contact_loss"], r[err("contact_loss")]),
                 "contact_predicted": _optional_points(r.get("contact_loss_predicted", np.nan)),
                 **{
