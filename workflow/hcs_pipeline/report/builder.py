@@ -293,6 +293,11 @@ def summary_table(summary):
     return table(pd.DataFrame(rows))
 
 
+def _off_enskog(relative):
+    """A contact value over Enskog's - 1 in words: "1.3 % below", "6.2 % above"."""
+    return f"{abs(100 * relative):.1f} % {'below' if relative < 0 else 'above'}"
+
+
 def beyond_section(beyond, limits, timestep=None):
     """Sentences per case, the shares table of beyond.csv, the hard-sphere dilute limits of
     beyond_limits.csv (analysis.beyond.beyond_limits) and the extrapolation to dt -> 0 of
@@ -318,8 +323,8 @@ def beyond_section(beyond, limits, timestep=None):
                     if np.isfinite(r.get("collision_rate_predicted", np.nan))
                     else None
                 ),
-                "contact_in": f"{100 * r.get('contact_value_in', np.nan):+.1f}",
-                "contact_out": f"{100 * r.get('contact_value_out', np.nan):+.1f}",
+                "contact_in": _off_enskog(r.get("contact_value_in", np.nan)),
+                "contact_out": _off_enskog(r.get("contact_value_out", np.nan)),
                 "contact_measured": _points(r["contact_loss"], r[err("contact_loss")]),
                 "contact_predicted": _optional_points(r.get("contact_loss_predicted", np.nan)),
                 **{
