@@ -9,6 +9,7 @@ from hcs_pipeline.rundata.pair_distances import (
     BIN_WIDTH,
     BINS,
     PAIR_COLUMNS,
+    SPEED_POWERS,
     contact_values,
     read_pair_distances,
     read_snapshot,
@@ -41,8 +42,9 @@ def test_an_ideal_gas_has_a_contact_value_of_one_for_approaching_and_receding_pa
     everyone = contact_values(sums[:, 0] + sums[:, 1], particles, box, SIGMA, dim, share=1.0)
     assert everyone == pytest.approx(0.5 * contact_values(sums[:, 0] + sums[:, 1], particles, box, SIGMA, dim))
     # the approaching pairs' mean normal speed: |g_n| of a relative velocity of variance 2 per component
-    speed = sums[:, 2].sum() / sums[:, 0].sum()
-    assert speed == pytest.approx(2 / np.sqrt(np.pi), rel=0.03)
+    # the approaching pairs' |g_n|^k: a half-normal of variance 2 (the relative velocity's component)
+    for k, expected in zip(SPEED_POWERS, (2 / np.sqrt(np.pi), 2, 8 / np.sqrt(np.pi), 12), strict=True):
+        assert sums[:, 1 + k].sum() / sums[:, 0].sum() == pytest.approx(expected, rel=0.03), k
 
 
 def test_a_pair_is_approaching_when_its_separation_shrinks_and_is_counted_across_the_box_edge():
@@ -51,9 +53,10 @@ def test_a_pair_is_approaching_when_its_separation_shrinks_and_is_counted_across
     toward = np.array([[-1.0, 0, 0], [1.0, 0, 0]])  # each moves toward the other through the edge
     sums = shell_sums(positions, toward, box, SIGMA)
     shell = int(0.055 / BIN_WIDTH)
-    assert sums[0, shell] == 1 and sums[1].sum() == 0 and sums[2, shell] == pytest.approx(2.0)
+    assert sums[0, shell] == 1 and sums[1].sum() == 0
+    assert sums[2:, shell] == pytest.approx([2.0**k for k in SPEED_POWERS])  # each of the sums of |g_n|^k
     apart = shell_sums(positions, -toward, box, SIGMA)
-    assert apart[1, shell] == 1 and apart[0].sum() == 0 and apart[2].sum() == 0
+    assert apart[1, shell] == 1 and apart[0].sum() == 0 and apart[2:].sum() == 0
     touching = shell_sums(np.array([[0.2, 5, 5], [9.25, 5, 5]]) * SIGMA, toward, box, SIGMA)
     assert touching.sum() == 0  # 0.95 sigma apart: in contact, not counted
     moved = shell_sums(positions + 3 * SIGMA, toward, box, SIGMA)  # the origin does not matter

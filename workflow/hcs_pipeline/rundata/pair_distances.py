@@ -5,8 +5,8 @@ in.hcs (-var snapshots 1) writes every sample's last positions and velocities to
 LIGGGHTS's compute rdf ends at the force cutoff, which for spheres is the contact distance itself.
 :func:`snapshot_rows` sorts, per snapshot, the pairs whose minimum-image distance r lies in each of
 :data:`BINS` shells of width :data:`BIN_WIDTH` sigma from sigma outwards (pairs in contact, r < sigma, are
-not counted) into approaching and receding ones, and sums the approaching pairs' normal speeds; those are a
-run's ``pair_distances.csv``.
+not counted) into approaching and receding ones, and sums the approaching pairs' normal speeds to the powers
+1 .. 4; those are a run's ``pair_distances.csv``.
 
 Only the approaching pairs make the collisions: the rate is their density at contact times their flux per
 pair.  In an inelastic gas the receding pairs near contact are denser than the approaching ones (a pair
@@ -27,6 +27,7 @@ __all__ = [
     "BINS",
     "BIN_WIDTH",
     "KINDS",
+    "SPEED_POWERS",
     "PAIR_COLUMNS",
     "read_snapshot",
     "shell_sums",
@@ -38,8 +39,11 @@ __all__ = [
 #: Shells of r/sigma in [1, 1 + BINS * BIN_WIDTH): a range over which g(r) of a dilute gas is a straight line
 #: to well within the counts' noise (tests/pipeline/rundata/test_pair_distances.py).
 BINS, BIN_WIDTH = 20, 0.01
-#: Per shell: the approaching pairs, the receding ones, and the approaching pairs' summed normal speed [m/s].
-KINDS = ("approaching", "receding", "approach_speed")
+#: The powers k of the approaching pairs' normal speeds |g_n|^k summed per shell: with the count (k = 0) they
+#: give the collisions' rate and impact moments at contact, <g^k>_collisions = sum |g_n|^(k+1) / sum |g_n|.
+SPEED_POWERS = (1, 2, 3, 4)
+#: Per shell: the approaching pairs, the receding ones, and the approaching pairs' sums of |g_n|^k [(m/s)^k].
+KINDS = ("approaching", "receding", *(f"speed{k}_" for k in SPEED_POWERS))
 #: Columns of pair_distances.csv: the sample whose end the snapshot is, then each kind's shells.
 PAIR_COLUMNS = ("sample", *(f"{kind}{b}" for kind in KINDS for b in range(BINS)))
 _HEADER_LINES = 9  # of a LIGGGHTS or LAMMPS dump
@@ -63,7 +67,8 @@ def read_snapshot(path, particles, dim):
 def shell_sums(positions, velocities, box, diameter):
     """Per shell of r/sigma (:data:`BINS` of :data:`BIN_WIDTH` from 1), in the periodic cube (square in 2D)
     of edge ``box`` (minimum image; the box's origin does not matter): the approaching pairs, the receding
-    ones and the approaching pairs' summed normal speed, stacked as (3, BINS) in the order of :data:`KINDS`."""
+    ones and the approaching pairs' sums of |g_n|^k (:data:`SPEED_POWERS`), stacked as (len(KINDS), BINS) in
+    the order of :data:`KINDS`."""
     box = np.full(positions.shape[1], float(box))
     tree = cKDTree(np.mod(positions, box), boxsize=box)
     pairs = tree.query_pairs(diameter * (1 + BINS * BIN_WIDTH), output_type="ndarray")
@@ -75,11 +80,12 @@ def shell_sums(positions, velocities, box, diameter):
     inside = (shell >= 0) & (shell < BINS)
     shell, normal_speed = shell[inside], normal_speed[inside]
     approaching = normal_speed < 0
+    closing, speed = shell[approaching], -normal_speed[approaching]
     return np.stack(
         [
-            np.bincount(shell[approaching], minlength=BINS),
+            np.bincount(closing, minlength=BINS),
             np.bincount(shell[~approaching], minlength=BINS),
-            np.bincount(shell[approaching], weights=-normal_speed[approaching], minlength=BINS),
+            *(np.bincount(closing, weights=speed**k, minlength=BINS) for k in SPEED_POWERS),
         ]
     )
 
