@@ -14,6 +14,7 @@ from hcs_pipeline.analysis.molecular_chaos import (
     predicted_stored_energy,
     predicted_uncounted_loss,
     propagate,
+    snapshot_ratios,
 )
 from hcs_pipeline.config.settings import case_settings, setup_of
 from theory import dsmc
@@ -45,7 +46,7 @@ def _dem(T, flow):
     shares = {**DEM_SHARES, "share_flow": flow}
     ratios = {c: 1.0 for c in ("rate_ratio", "g1_ratio", "g2_ratio", "g3_ratio", "realised_ratio")}
     rebuilt = T * np.exp(-sum(shares.values()))
-    contacts = {"contact_in": 1.1, "contact_out": 1.2}
+    contacts = {"contact_in": 1.1, "contact_out": 1.2, **{f"contact_in_g{k}": 1.1 for k in (1, 2, 3, 4)}}
     return _frame(T, {**shares, **CONTACT_SPLIT, **ratios, **contacts, "T_rebuilt_over_T0": rebuilt})
 
 
@@ -153,6 +154,30 @@ def test_the_collision_rate_share_is_predicted_from_the_approaching_pairs_contac
     assert row["collision_rate_beyond_err"] == pytest.approx(np.hypot(row["collision_rate_err"], error[-1]))
     assert row["contact_value_in"] == pytest.approx(-0.008)
     assert row["contact_value_out"] == pytest.approx(1.2 / setup.g2 - 1)
+
+
+def test_approaching_pairs_with_molecular_chaos_velocities_imply_chaos_collisions():
+    # at contact, the approaching pairs' |g_n| is half-normal with variance v_T^2 in a Maxwell gas: weighted by
+    # their contact value g2, they imply Enskog's rate and chaos's impact moments; 3 % faster pairs, 3 % more
+    # often and harder impacts (g^k by 1.03^k)
+    from math import gamma
+
+    config = valid_config()
+    setup = setup_of(case_settings(config, config["cases"][0]))
+    T = 0.6
+
+    def gas(scale):
+        moments = {f"contact_in_g{j}": setup.g2 * (scale**2 * 2 * T) ** (j / 2) * gamma((j + 1) / 2) / np.sqrt(np.pi)
+                   for j in (1, 2, 3, 4)}  # fmt: skip
+        return _dem(T, 0.0).assign(a2=0.0, a3=0.0, flow=0.0, **moments)
+
+    ratios = snapshot_ratios(gas(1.0), setup, [10.0, 20.0])
+    for name, values in ratios.items():
+        assert values == pytest.approx(1.0, abs=2e-3), name
+    faster = snapshot_ratios(gas(1.03), setup, [20.0])
+    assert faster["rate_ratio_snapshot"] == pytest.approx(1.03, abs=2e-3)
+    for k in (1, 2, 3):
+        assert faster[f"g{k}_ratio_snapshot"] == pytest.approx(1.03**k, abs=2e-3)
 
 
 def test_the_finite_n_share_is_predicted_from_zero_total_momentum_along_the_large_n_dsmc():

@@ -41,6 +41,7 @@ from .molecular_chaos import (
     predicted_finite_n,
     predicted_stored_energy,
     predicted_uncounted_loss,
+    snapshot_ratios,
 )
 
 __all__ = ["SHARES", "CONTACT_SPLIT", "beyond_boltzmann", "hard_sphere_dilute_limit", "softness", "LIMIT_AXES"]
@@ -92,7 +93,9 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=Non
     contact value gives (molecular_chaos.predicted_collision_rate: the DEM's structure, not its counted
     collisions), with its error, and ``collision_rate_beyond``, the measured share minus it (the velocity
     correlation of the pairs about to collide), with ``contact_value_in`` and ``contact_value_out``, the
-    approaching and the receding pairs' g(sigma+) over Enskog's g2 - 1 over the interval up to each time;
+    approaching and the receding pairs' g(sigma+) over Enskog's g2 - 1 over the interval up to each time, and
+    the rate and impact ratios the approaching pairs at contact imply (molecular_chaos.snapshot_ratios:
+    ``rate_ratio_snapshot``, ``g{k}_ratio_snapshot``, beside the counted ``rate_ratio``, ``g{k}_ratio``);
     and ``finite_n_predicted``, the finite-N share that
     zero total momentum gives (molecular_chaos.predicted_finite_n, along the large-N DSMC), and
     ``finite_n_beyond``, the measured share minus it (its error is the measured share's).
@@ -139,6 +142,7 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=Non
         out["collision_rate_beyond_err"] = np.hypot(out["collision_rate_err"], out["collision_rate_predicted_err"])
         out["contact_value_in"] = _window_mean(ensemble, "contact_in", times) / setup.g2 - 1
         out["contact_value_out"] = _window_mean(ensemble, "contact_out", times) / setup.g2 - 1
+        out.update(snapshot_ratios(ensemble, setup, times))
         out["finite_n_predicted"] = at(dsmc.assign(p=predicted_finite_n(dsmc, setup)), "p", times)
         out["finite_n_beyond"] = out["finite_n"] - out["finite_n_predicted"]
     if setup is not None and pairs is not None:

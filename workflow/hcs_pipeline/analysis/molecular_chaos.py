@@ -41,6 +41,7 @@ __all__ = [
     "dsmc_diagnostics",
     "predicted_contact_loss",
     "predicted_collision_rate",
+    "snapshot_ratios",
     "predicted_uncounted_loss",
     "predicted_stored_energy",
 ]
@@ -291,6 +292,36 @@ def predicted_collision_rate(ensemble, setup):
     unit = np.eye(len(defect))
     response = np.column_stack([propagate(t, zeta, beta, unit[k]) for k in range(len(defect))])
     return response @ defect, np.sqrt(np.square(response) @ np.square(error))
+
+
+def snapshot_ratios(ensemble, setup, times):
+    """The collisions the approaching pairs at contact imply, over molecular chaos's, over the interval from the
+    time before (0 for the first) to each of ``times``: ``rate_ratio_snapshot``, the mean of contact_in_g1 (the
+    approaching pairs' contact value weighted by their normal speed, the rate's) over g2 times chaos's mean
+    approach speed at contact (sqrt(2/pi) v_T for a Maxwell gas, times the Sonine factor of the rate), and
+    ``g{k}_ratio_snapshot``, the collisions' <g^k> = mean contact_in_g(k+1) / mean contact_in_g1 over chaos's
+    (theory.collision_quadrature.impact_statistics), at each sample's thermal T, a2, a3.  Counted from the
+    pairs before they touch, not from the collisions: beside the counted rate_ratio and g{k}_ratio, what the
+    velocity correlation of the pairs about to collide does."""
+    t = ensemble["t_over_tauc0"].to_numpy()
+    thermal = ensemble["T_over_T0"].to_numpy() * (1 - ensemble["flow"].to_numpy())
+    chaos = pd.DataFrame(
+        [impact_statistics(a2, a3, setup.dimension) for a2, a3 in zip(ensemble["a2"], ensemble["a3"], strict=True)]
+    )
+    expected = {
+        "rate": setup.g2 * np.sqrt(2 / np.pi) * np.sqrt(thermal) * chaos["rate"].to_numpy(),
+        **{k: chaos[f"g{k}"].to_numpy() * thermal ** (k / 2) for k in (1, 2, 3)},
+    }
+    edges = np.concatenate([[0.0], times])
+    out = {c: [] for c in ("rate_ratio_snapshot", "g1_ratio_snapshot", "g2_ratio_snapshot", "g3_ratio_snapshot")}
+    for lo, hi in zip(edges[:-1], edges[1:], strict=True):
+        inside = (t > lo) & (t <= hi)
+        flux = ensemble["contact_in_g1"].to_numpy()[inside].mean()
+        out["rate_ratio_snapshot"].append(flux / expected["rate"][inside].mean())
+        for k in (1, 2, 3):
+            moment = ensemble[f"contact_in_g{k + 1}"].to_numpy()[inside].mean() / flux
+            out[f"g{k}_ratio_snapshot"].append(moment / expected[k][inside].mean())
+    return {c: np.array(v) for c, v in out.items()}
 
 
 def _pair_excess(pairs):

@@ -14,7 +14,7 @@ from ..config.contact import elastic_energy
 from ..rundata.columns import CONTACT_VALUE_COLUMNS, DIAGNOSTIC_COLUMNS, err
 from ..rundata.homogeneity import signals
 from ..rundata.moments import MOMENT_COLUMNS, SUM_COLUMNS
-from ..rundata.pair_distances import BINS, contact_values
+from ..rundata.pair_distances import BINS, KINDS, SPEED_POWERS, contact_values
 from ..rundata.rebuilt_collisions import SUM_COLUMNS as COLLISION_SUMS
 from ..rundata.rebuilt_collisions import sample_sums
 from ..rundata.tables import EXCESS_COLUMNS, QUANTITIES, SIGNALS
@@ -91,9 +91,11 @@ def _contact_values(pairs, setup, rows):
             f"({len(pairs)} rows), expected 1 .. {rows - 1}"
         )
     geometry = (setup.particles, setup.box, setup.material.diameter, setup.dimension)
-    for name, kind in zip(CONTACT_VALUE_COLUMNS, ("approaching", "receding"), strict=True):
-        counts = pairs[[f"{kind}{b}" for b in range(BINS)]].to_numpy()
-        out[name][1:] = contact_values(counts, *geometry)
+    v_T0 = np.sqrt(2 * setup.T0 / setup.material.mass)
+    units = {"approaching": 1.0, "receding": 1.0, **{f"speed{k}_": v_T0**k for k in SPEED_POWERS}}
+    for name, kind in zip(CONTACT_VALUE_COLUMNS, KINDS, strict=True):
+        sums = pairs[[f"{kind}{b}" for b in range(BINS)]].to_numpy()
+        out[name][1:] = contact_values(sums / units[kind], *geometry)
     return out
 
 

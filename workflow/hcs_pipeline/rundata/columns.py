@@ -69,8 +69,10 @@ CONTACT_SPLIT_COLUMNS = ("share_two_body", "share_three_body")
 DIAGNOSTIC_COLUMNS = RATIO_COLUMNS + ("zeta_chaos",) + SHARE_COLUMNS + CONTACT_SPLIT_COLUMNS + ("T_rebuilt_over_T0",)
 
 #: The contact values of the pair correlation a run's snapshots give at each sample's end
-#: (pair_distances.contact_values): of the approaching pairs (the collisions' g) and of the receding ones.
-CONTACT_VALUE_COLUMNS = ("contact_in", "contact_out")
+#: (pair_distances.contact_values): of the approaching pairs (the collisions' g) and of the receding ones, and
+#: the approaching pairs' contact values weighted by |g_n|^k (k = 1 .. 4, g_n in v_T(0)): contact_in_g1 is the
+#: collision rate's, contact_in_g(k+1) / contact_in_g1 the collisions' <g^k>.
+CONTACT_VALUE_COLUMNS = ("contact_in", "contact_out", *(f"contact_in_g{k}" for k in (1, 2, 3, 4)))
 
 #: The shares a DSMC run can have: its collisions are binary and its gas has neither flow nor contacts.
 DSMC_SHARE_COLUMNS = ("share_rate", "share_impact")
