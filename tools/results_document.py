@@ -297,6 +297,7 @@ def _cooling_lines(hcs, checked):
         "last interval (an inelastic pair leaves slower than it came, so receding pairs crowd the contact).",
         also=("contact_value_in", "contact_value_out"),
     )
+    lines += _snapshot_lines(beyond)
     lines += _predicted_share_lines(
         beyond,
         "contact_loss",
@@ -377,6 +378,28 @@ def _zeta_lines(hcs):
         *(f"- {sentence}" for sentence in cooling_sentences(zeta)),
         "",
         _markdown(table(zeta.drop(columns=["dimension", "seeds"]), 4)),
+        "",
+    ]
+
+
+def _snapshot_lines(beyond):
+    """The counted collisions' rate and impact moments over molecular chaos's beside those the approaching pairs at
+    contact imply (beyond.csv's ``*_ratio_snapshot``), in % beyond 1, at every time of every case."""
+    if "rate_ratio_snapshot" not in beyond:
+        return []
+    ratios = [f"{q}_ratio{source}" for q in ("rate", "g1", "g2", "g3") for source in ("", "_snapshot")]
+    shown = beyond[["case", "t_over_tauc0", *ratios]].copy()
+    shown[ratios] = 100 * (shown[ratios] - 1)
+    return [
+        "### The collisions counted and the collisions the pairs at contact imply [% beyond molecular chaos]",
+        "",
+        "Per interval up to each time: rate_ratio and g{k}_ratio are the counted collisions' frequency and "
+        "<g^k> of the normal impact speed over molecular chaos's at the measured T, a2, a3; *_snapshot are the same "
+        "from the approaching pairs within 1.2 sigma of contact in each sample's snapshot, extrapolated to contact "
+        "(analysis.molecular_chaos.snapshot_ratios), counted before they touch: where both differ from chaos alike, "
+        "the difference is the velocity correlation of the pairs about to collide.",
+        "",
+        _markdown(table(shown, 3)),
         "",
     ]
 
