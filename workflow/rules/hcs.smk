@@ -188,6 +188,7 @@ rule collide_isolated_pairs:
 
 rule analyze_beyond_boltzmann:
     input:
+        unpack(by_run(runs="results/hcs/{case}/seed{seed}/timeseries.csv")),
         unpack(
             by_case(
                 CASES,

@@ -8,12 +8,14 @@ from hcs_pipeline.analysis.attribution import attribution_times
 from hcs_pipeline.analysis.beyond import beyond_boltzmann, beyond_limits, timestep_series
 from hcs_pipeline.config.settings import case_input, setup_of
 from hcs_pipeline.engine.job import start
-from hcs_pipeline.rundata.tables import case_ensemble, case_table, write_table
+from hcs_pipeline.rundata.tables import case_ensemble, case_runs, case_table, write_table
 
 start(snakemake.log[0])
 inp = snakemake.input
 tables = []
 for name, settings in snakemake.params.settings.items():
+    seeds = settings["case"]["seeds"]
+    runs = case_runs({seed: case_input(inp, "runs", f"{name}/{seed}") for seed in seeds}, settings, settings["case"])
     tables.append(
         beyond_boltzmann(
             name,
@@ -24,6 +26,7 @@ for name, settings in snakemake.params.settings.items():
             case_table(case_input(inp, "box", name), settings),
             setup=setup_of(settings),
             pairs=case_table(case_input(inp, "pairs", name), settings),
+            runs=[frame for frame, _ in runs.values()],
         )
     )
 beyond = pd.concat(tables, ignore_index=True)

@@ -1,5 +1,7 @@
 """Part (iv) split into shares (hcs_pipeline.beyond): the bookkeeping of the split."""
 
+import math
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -7,10 +9,12 @@ from scipy.integrate import quad
 
 from hcs_pipeline.analysis.beyond import SHARES, beyond_boltzmann, timestep_series
 from hcs_pipeline.analysis.molecular_chaos import (
+    _tilted_loss,
     chaos_cooling_rate,
     predicted_collision_rate,
     predicted_contact_loss,
     predicted_finite_n,
+    predicted_impact_speeds,
     predicted_stored_energy,
     predicted_uncounted_loss,
     propagate,
@@ -19,7 +23,7 @@ from hcs_pipeline.analysis.molecular_chaos import (
 from hcs_pipeline.config.settings import case_settings, setup_of
 from theory import dsmc
 from theory.collision import contact_energy_time, oblique_loss_ratio, thermal_speed
-from theory.laws import ExactLaw
+from theory.laws import ConstantLaw, ExactLaw
 
 from factories import valid_config
 
@@ -132,28 +136,43 @@ def test_the_contact_loss_share_is_predicted_from_isolated_collisions_without_th
 
 def test_the_collision_rate_share_is_predicted_from_the_approaching_pairs_contact_value():
     # g_in(sigma+) 0.8 % below Enskog's g2 is a rate 0.8 % low, propagated like the measured share; its error
-    # is each sample's, propagated as independent; the receding pairs' contact value plays no part
+    # is the seeds' jackknife; the receding pairs' contact value plays no part
     config = valid_config()
     setup = setup_of(case_settings(config, config["cases"][0]))
-    ensemble = _dem(1.0, 0.0).assign(a2=0.0, a3=0.0, flow=0.0, contact_in=setup.g2 * (1 - 0.008), contact_in_err=0.01)
-    share, error = predicted_collision_rate(ensemble, setup)
+    ensemble = _dem(1.0, 0.0).assign(a2=0.0, a3=0.0, flow=0.0, contact_in=setup.g2 * (1 - 0.008))
+    share = predicted_collision_rate(ensemble, setup)
     flat = np.ones(len(TIMES))
     zeta, beta = chaos_cooling_rate(flat, 0 * flat, 0 * flat, 3, setup.restitution.law(), setup.delta)
     assert share == pytest.approx(propagate(TIMES, zeta, beta, np.full(3, -0.008)), rel=1e-9)
     assert share[-1] > 0.001  # rarer collisions: a hotter gas
-    parts = [propagate(TIMES, zeta, beta, 0.01 / setup.g2 * np.eye(3)[k]) for k in range(3)]
-    assert error == pytest.approx(np.sqrt(np.sum(np.square(parts), axis=0)), rel=1e-9)
-    unchanged, _ = predicted_collision_rate(ensemble.assign(contact_out=2.0), setup)
-    assert unchanged == pytest.approx(share, rel=1e-12)
-    at_enskog, _ = predicted_collision_rate(ensemble.assign(contact_in=setup.g2), setup)
-    assert at_enskog == pytest.approx(0.0, abs=1e-15)
+    assert predicted_collision_rate(ensemble.assign(contact_out=2.0), setup) == pytest.approx(share, rel=1e-12)
+    assert predicted_collision_rate(ensemble.assign(contact_in=setup.g2), setup) == pytest.approx(0.0, abs=1e-15)
+    seeds = [ensemble.assign(contact_in=setup.g2 * (1 - 0.008 + x)) for x in (-0.01, 0.0, 0.004, 0.006)]
     dsmc = _frame(1.0, {}).assign(a2=0.0, a3=0.0)
-    row = beyond_boltzmann("c", ensemble, dsmc, _size(1.0), [20.0], setup=setup).iloc[0]
+    row = beyond_boltzmann("c", ensemble, dsmc, _size(1.0), [20.0], setup=setup, runs=seeds).iloc[0]
     assert row["collision_rate_predicted"] == pytest.approx(share[-1])
+    slope = share[-1] / -0.008  # the share is linear in the defect: its jackknife error is the seeds' SE times it
+    error = row["collision_rate_predicted_err"]
+    assert error == pytest.approx(abs(slope) * np.std([-0.01, 0, 0.004, 0.006], ddof=1) / 2)
     assert row["collision_rate_beyond"] == pytest.approx(row["collision_rate"] - share[-1])
-    assert row["collision_rate_beyond_err"] == pytest.approx(np.hypot(row["collision_rate_err"], error[-1]))
+    assert row["collision_rate_beyond_err"] == pytest.approx(np.hypot(row["collision_rate_err"], error))
     assert row["contact_value_in"] == pytest.approx(-0.008)
     assert row["contact_value_out"] == pytest.approx(1.2 / setup.g2 - 1)
+
+
+def test_the_impact_share_follows_the_impact_moments_of_the_pairs_about_to_collide():
+    # speeds 2 % higher than chaos's (<g^k> by 1.02^k) raise a loss that goes as g^2 by 1.02^2 (the control's), the
+    # viscoelastic loss, ~ g^(11/5) for small delta', by about 1.02^2.2; chaos's moments predict no share
+    config = valid_config()
+    setup = setup_of(case_settings(config, config["cases"][0]))
+    law = setup.restitution.law()
+    faster = np.array([1.02**k - 1 for k in (1, 2, 3)])
+    viscoelastic = _tilted_loss(faster, 0.5, 0.0, 0.0, setup, law)
+    assert 2.1 * 0.02 < viscoelastic < 2.3 * 0.02
+    assert _tilted_loss(faster, 0.5, 0.0, 0.0, setup, ConstantLaw(0.9)) == pytest.approx(faster[1], rel=1e-6)
+    ensemble = _dem(0.5, 0.0).assign(a2=0.0, a3=0.0, flow=0.0)
+    chaos = {f"contact_in_g{j}": (2 * 0.5) ** (j / 2) * math.gamma((j + 1) / 2) / np.sqrt(np.pi) for j in (1, 2, 3, 4)}
+    assert predicted_impact_speeds(ensemble.assign(**chaos), setup, TIMES[1:]) == pytest.approx(0.0, abs=3e-4)
 
 
 def test_approaching_pairs_with_molecular_chaos_velocities_imply_chaos_collisions():

@@ -39,6 +39,7 @@ from .molecular_chaos import (
     predicted_collision_rate,
     predicted_contact_loss,
     predicted_finite_n,
+    predicted_impact_speeds,
     predicted_stored_energy,
     predicted_uncounted_loss,
     snapshot_ratios,
@@ -71,7 +72,7 @@ CONTACT_SPLIT = {"contact_loss_two_body": "share_two_body", "contact_loss_three_
 _AGAINST_SIZE = tuple(stem for stem, column in _FROM_ENSEMBLE.items() if column in DSMC_SHARE_COLUMNS)
 
 
-def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=None, pairs=None):
+def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=None, pairs=None, runs=None):
     """One row per time: (iv) and its shares (:data:`SHARES`) with standard errors, the remainder, and
     the diagnostics' ratios over the interval up to it (collision rate over Enskog's, impact moments
     over molecular chaos, loss per contact over a head-on collision's).
@@ -95,7 +96,10 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=Non
     correlation of the pairs about to collide), with ``contact_value_in`` and ``contact_value_out``, the
     approaching and the receding pairs' g(sigma+) over Enskog's g2 - 1 over the interval up to each time, and
     the rate and impact ratios the approaching pairs at contact imply (molecular_chaos.snapshot_ratios:
-    ``rate_ratio_snapshot``, ``g{k}_ratio_snapshot``, beside the counted ``rate_ratio``, ``g{k}_ratio``);
+    ``rate_ratio_snapshot``, ``g{k}_ratio_snapshot``, beside the counted ``rate_ratio``, ``g{k}_ratio``); with
+    ``runs`` (each seed's timeseries), ``impact_speeds_predicted``, the impact-speed share those moments imply
+    (molecular_chaos.predicted_impact_speeds), and ``impact_speeds_beyond``, and the errors of both snapshot
+    predictions, the seeds' jackknife (without ``runs`` neither is made);
     and ``finite_n_predicted``, the finite-N share that
     zero total momentum gives (molecular_chaos.predicted_finite_n, along the large-N DSMC), and
     ``finite_n_beyond``, the measured share minus it (its error is the measured share's).
@@ -134,17 +138,21 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=Non
         stored = ensemble.assign(p=predicted_stored_energy(ensemble, setup)[1])
         out["stored_energy_predicted"] = at(stored, "p", times)
         out["stored_energy_beyond"] = out["stored_energy"] - out["stored_energy_predicted"]
-        share, share_err = predicted_collision_rate(ensemble, setup)
-        rate = ensemble.assign(p=share, p_err=share_err)
-        out["collision_rate_predicted"] = at(rate, "p", times)
-        out["collision_rate_predicted_err"] = at(rate, "p_err", times)
-        out["collision_rate_beyond"] = out["collision_rate"] - out["collision_rate_predicted"]
-        out["collision_rate_beyond_err"] = np.hypot(out["collision_rate_err"], out["collision_rate_predicted_err"])
         out["contact_value_in"] = _window_mean(ensemble, "contact_in", times) / setup.g2 - 1
         out["contact_value_out"] = _window_mean(ensemble, "contact_out", times) / setup.g2 - 1
         out.update(snapshot_ratios(ensemble, setup, times))
         out["finite_n_predicted"] = at(dsmc.assign(p=predicted_finite_n(dsmc, setup)), "p", times)
         out["finite_n_beyond"] = out["finite_n"] - out["finite_n_predicted"]
+    if setup is not None and runs is not None:
+        # the predictions from the snapshots: their errors from the seeds' scatter, as the measured shares'
+        for share, predict in (
+            ("collision_rate", lambda frame: predicted_collision_rate(frame, setup)),
+            ("impact_speeds", lambda frame: predicted_impact_speeds(frame, setup, times)),
+        ):
+            value, error = _jackknife(runs, lambda frame, f=predict: at(frame.assign(p=f(frame)), "p", times))
+            out[f"{share}_predicted"], out[f"{share}_predicted_err"] = value, error
+            out[f"{share}_beyond"] = out[share] - value
+            out[f"{share}_beyond_err"] = np.hypot(out[err(share)], error)
     if setup is not None and pairs is not None:
         share, share_err = predicted_uncounted_loss(ensemble, setup, pairs)
         predicted = ensemble.assign(p=share, p_err=share_err)
@@ -168,6 +176,16 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=Non
             (dem_err / dem) ** 2 + (sized_err / sized) ** 2 + share_err**2
         )
     return pd.DataFrame(out)
+
+
+def _jackknife(runs, statistic):
+    """``statistic`` of the seeds' mean timeseries (``runs``: one frame per seed, on one grid), and its
+    jackknife standard error over the seeds (each left out in turn)."""
+    n = len(runs)
+    total = sum(run.reset_index(drop=True) for run in runs)
+    value = statistic(total / n)
+    left_out = np.array([statistic((total - run.reset_index(drop=True)) / (n - 1)) for run in runs])
+    return value, np.sqrt((n - 1) / n * np.sum((left_out - left_out.mean(axis=0)) ** 2, axis=0))
 
 
 def _window_mean(ensemble, column, times):
@@ -275,6 +293,7 @@ TIMESTEP_COLUMNS = (
 #: The shares beyond.csv predicts independently of the DEM runs, and the column of each prediction.
 PREDICTED = {
     "collision_rate": "collision_rate_predicted",
+    "impact_speeds": "impact_speeds_predicted",
     "contact_loss": "contact_loss_predicted",
     "uncounted_loss": "uncounted_loss_predicted",
     "stored_energy": "stored_energy_predicted",
