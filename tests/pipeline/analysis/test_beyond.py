@@ -181,16 +181,17 @@ def test_approaching_pairs_with_molecular_chaos_velocities_imply_chaos_collision
     # often and harder impacts (g^k by 1.03^k)
     from math import gamma
 
+    # the gas cools fourfold over the window: each sample is measured in its own thermal speed
     config = valid_config()
     setup = setup_of(case_settings(config, config["cases"][0]))
-    T = 0.6
+    T = np.array([1.0, 0.7, 0.45, 0.25])
 
     def gas(scale):
         moments = {f"contact_in_g{j}": setup.g2 * (scale**2 * 2 * T) ** (j / 2) * gamma((j + 1) / 2) / np.sqrt(np.pi)
                    for j in (1, 2, 3, 4)}  # fmt: skip
-        return _dem(T, 0.0).assign(a2=0.0, a3=0.0, flow=0.0, **moments)
+        return _dem(1.0, 0.0).assign(T_over_T0=T, a2=0.0, a3=0.0, flow=0.0, **moments)
 
-    ratios = snapshot_ratios(gas(1.0), setup, [10.0, 20.0])
+    ratios = snapshot_ratios(gas(1.0), setup, [20.0])
     for name, values in ratios.items():
         assert values == pytest.approx(1.0, abs=2e-3), name
     faster = snapshot_ratios(gas(1.03), setup, [20.0])

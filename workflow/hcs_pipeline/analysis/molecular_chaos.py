@@ -295,27 +295,26 @@ def snapshot_ratios(ensemble, setup, times):
     approaching pairs' contact value weighted by their normal speed, the rate's) over g2 times chaos's mean
     approach speed at contact (sqrt(2/pi) v_T for a Maxwell gas, times the Sonine factor of the rate), and
     ``g{k}_ratio_snapshot``, the collisions' <g^k> = mean contact_in_g(k+1) / mean contact_in_g1 over chaos's
-    (theory.collision_quadrature.impact_statistics), at each sample's thermal T, a2, a3.  Counted from the
-    pairs before they touch, not from the collisions: beside the counted rate_ratio and g{k}_ratio, what the
-    velocity correlation of the pairs about to collide does."""
+    (theory.collision_quadrature.impact_statistics), each sample's speeds in its own thermal v_T (so that the
+    samples of a window weigh alike as T falls) and chaos at its a2, a3.  Counted from the pairs before they
+    touch, not from the collisions: beside the counted rate_ratio and g{k}_ratio, what the velocity correlation
+    of the pairs about to collide does."""
     t = ensemble["t_over_tauc0"].to_numpy()
-    thermal = ensemble["T_over_T0"].to_numpy() * (1 - ensemble["flow"].to_numpy())
+    v_T = np.sqrt(ensemble["T_over_T0"].to_numpy() * (1 - ensemble["flow"].to_numpy()))  # in v_T(0)
     chaos = pd.DataFrame(
         [impact_statistics(a2, a3, setup.dimension) for a2, a3 in zip(ensemble["a2"], ensemble["a3"], strict=True)]
     )
-    expected = {
-        "rate": setup.g2 * np.sqrt(2 / np.pi) * np.sqrt(thermal) * chaos["rate"].to_numpy(),
-        **{k: chaos[f"g{k}"].to_numpy() * thermal ** (k / 2) for k in (1, 2, 3)},
-    }
+    weighted = {j: ensemble[f"contact_in_g{j}"].to_numpy() / v_T**j for j in (1, 2, 3, 4)}
     edges = np.concatenate([[0.0], times])
     out = {c: [] for c in ("rate_ratio_snapshot", "g1_ratio_snapshot", "g2_ratio_snapshot", "g3_ratio_snapshot")}
     for lo, hi in zip(edges[:-1], edges[1:], strict=True):
         inside = (t > lo) & (t <= hi)
-        flux = ensemble["contact_in_g1"].to_numpy()[inside].mean()
-        out["rate_ratio_snapshot"].append(flux / expected["rate"][inside].mean())
+        flux = weighted[1][inside].mean()
+        expected = setup.g2 * np.sqrt(2 / np.pi) * chaos["rate"].to_numpy()[inside].mean()
+        out["rate_ratio_snapshot"].append(flux / expected)
         for k in (1, 2, 3):
-            moment = ensemble[f"contact_in_g{k + 1}"].to_numpy()[inside].mean() / flux
-            out[f"g{k}_ratio_snapshot"].append(moment / expected[k][inside].mean())
+            moment = weighted[k + 1][inside].mean() / flux
+            out[f"g{k}_ratio_snapshot"].append(moment / chaos[f"g{k}"].to_numpy()[inside].mean())
     return {c: np.array(v) for c, v in out.items()}
 
 
