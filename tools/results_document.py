@@ -297,16 +297,6 @@ def _cooling_lines(hcs, checked):
         "last interval (an inelastic pair leaves slower than it came, so receding pairs crowd the contact).",
         also=("contact_value_in", "contact_value_out"),
     )
-    lines += _predicted_share_lines(
-        beyond,
-        "impact_speeds",
-        "The impact-speed share predicted from the pairs before they touch",
-        "impact_speeds_predicted: the collisions' <g^k> (k = 1, 2, 3) the approaching pairs at contact imply over "
-        "molecular chaos's (the table below) tilt chaos's impact speeds to first order, which moves the loss per "
-        "collision; propagated through the cooling (analysis.molecular_chaos.predicted_impact_speeds); its error, "
-        "like collision_rate_predicted's, is the seeds' jackknife. Both are measured against the DSMC of the DEM's "
-        "N, the predictions against molecular chaos.",
-    )
     lines += _snapshot_lines(beyond)
     lines += _predicted_share_lines(
         beyond,

@@ -1,6 +1,5 @@
 """Part (iv) split into shares (hcs_pipeline.beyond): the bookkeeping of the split."""
 
-import math
 
 import numpy as np
 import pandas as pd
@@ -9,12 +8,10 @@ from scipy.integrate import quad
 
 from hcs_pipeline.analysis.beyond import SHARES, beyond_boltzmann, timestep_series
 from hcs_pipeline.analysis.molecular_chaos import (
-    _tilted_loss,
     chaos_cooling_rate,
     predicted_collision_rate,
     predicted_contact_loss,
     predicted_finite_n,
-    predicted_impact_speeds,
     predicted_stored_energy,
     predicted_uncounted_loss,
     propagate,
@@ -23,7 +20,7 @@ from hcs_pipeline.analysis.molecular_chaos import (
 from hcs_pipeline.config.settings import case_settings, setup_of
 from theory import dsmc
 from theory.collision import contact_energy_time, oblique_loss_ratio, thermal_speed
-from theory.laws import ConstantLaw, ExactLaw
+from theory.laws import ExactLaw
 
 from factories import valid_config
 
@@ -158,21 +155,6 @@ def test_the_collision_rate_share_is_predicted_from_the_approaching_pairs_contac
     assert row["collision_rate_beyond_err"] == pytest.approx(np.hypot(row["collision_rate_err"], error))
     assert row["contact_value_in"] == pytest.approx(-0.008)
     assert row["contact_value_out"] == pytest.approx(1.2 / setup.g2 - 1)
-
-
-def test_the_impact_share_follows_the_impact_moments_of_the_pairs_about_to_collide():
-    # speeds 2 % higher than chaos's (<g^k> by 1.02^k) raise a loss that goes as g^2 by 1.02^2 (the control's), the
-    # viscoelastic loss, ~ g^(11/5) for small delta', by about 1.02^2.2; chaos's moments predict no share
-    config = valid_config()
-    setup = setup_of(case_settings(config, config["cases"][0]))
-    law = setup.restitution.law()
-    faster = np.array([1.02**k - 1 for k in (1, 2, 3)])
-    viscoelastic = _tilted_loss(faster, 0.5, 0.0, 0.0, setup, law)
-    assert 2.1 * 0.02 < viscoelastic < 2.3 * 0.02
-    assert _tilted_loss(faster, 0.5, 0.0, 0.0, setup, ConstantLaw(0.9)) == pytest.approx(faster[1], rel=1e-6)
-    ensemble = _dem(0.5, 0.0).assign(a2=0.0, a3=0.0, flow=0.0)
-    chaos = {f"contact_in_g{j}": (2 * 0.5) ** (j / 2) * math.gamma((j + 1) / 2) / np.sqrt(np.pi) for j in (1, 2, 3, 4)}
-    assert predicted_impact_speeds(ensemble.assign(**chaos), setup, TIMES[1:]) == pytest.approx(0.0, abs=3e-4)
 
 
 def test_approaching_pairs_with_molecular_chaos_velocities_imply_chaos_collisions():

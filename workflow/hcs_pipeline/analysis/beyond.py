@@ -39,7 +39,6 @@ from .molecular_chaos import (
     predicted_collision_rate,
     predicted_contact_loss,
     predicted_finite_n,
-    predicted_impact_speeds,
     predicted_stored_energy,
     predicted_uncounted_loss,
     snapshot_ratios,
@@ -96,10 +95,8 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=Non
     correlation of the pairs about to collide), with ``contact_value_in`` and ``contact_value_out``, the
     approaching and the receding pairs' g(sigma+) over Enskog's g2 - 1 over the interval up to each time, and
     the rate and impact ratios the approaching pairs at contact imply (molecular_chaos.snapshot_ratios:
-    ``rate_ratio_snapshot``, ``g{k}_ratio_snapshot``, beside the counted ``rate_ratio``, ``g{k}_ratio``); with
-    ``runs`` (each seed's timeseries), ``impact_speeds_predicted``, the impact-speed share those moments imply
-    (molecular_chaos.predicted_impact_speeds), and ``impact_speeds_beyond``, and the errors of both snapshot
-    predictions, the seeds' jackknife (without ``runs`` neither is made);
+    ``rate_ratio_snapshot``, ``g{k}_ratio_snapshot``, beside the counted ``rate_ratio``, ``g{k}_ratio``); the
+    collision-rate prediction needs ``runs`` too (each seed's timeseries: its error is the seeds' jackknife);
     and ``finite_n_predicted``, the finite-N share that
     zero total momentum gives (molecular_chaos.predicted_finite_n, along the large-N DSMC), and
     ``finite_n_beyond``, the measured share minus it (its error is the measured share's).
@@ -144,15 +141,14 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=Non
         out["finite_n_predicted"] = at(dsmc.assign(p=predicted_finite_n(dsmc, setup)), "p", times)
         out["finite_n_beyond"] = out["finite_n"] - out["finite_n_predicted"]
     if setup is not None and runs is not None:
-        # the predictions from the snapshots: their errors from the seeds' scatter, as the measured shares'
-        for share, predict in (
-            ("collision_rate", lambda frame: predicted_collision_rate(frame, setup)),
-            ("impact_speeds", lambda frame: predicted_impact_speeds(frame, setup, times)),
-        ):
-            value, error = _jackknife(runs, lambda frame, f=predict: at(frame.assign(p=f(frame)), "p", times))
-            out[f"{share}_predicted"], out[f"{share}_predicted_err"] = value, error
-            out[f"{share}_beyond"] = out[share] - value
-            out[f"{share}_beyond_err"] = np.hypot(out[err(share)], error)
+        # predicted from the snapshots: its error from the seeds' scatter, as the measured share's
+        def rate(frame):
+            return at(frame.assign(p=predicted_collision_rate(frame, setup)), "p", times)
+
+        value, error = _jackknife(runs, rate)
+        out["collision_rate_predicted"], out["collision_rate_predicted_err"] = value, error
+        out["collision_rate_beyond"] = out["collision_rate"] - value
+        out["collision_rate_beyond_err"] = np.hypot(out["collision_rate_err"], error)
     if setup is not None and pairs is not None:
         share, share_err = predicted_uncounted_loss(ensemble, setup, pairs)
         predicted = ensemble.assign(p=share, p_err=share_err)
@@ -293,7 +289,6 @@ TIMESTEP_COLUMNS = (
 #: The shares beyond.csv predicts independently of the DEM runs, and the column of each prediction.
 PREDICTED = {
     "collision_rate": "collision_rate_predicted",
-    "impact_speeds": "impact_speeds_predicted",
     "contact_loss": "contact_loss_predicted",
     "uncounted_loss": "uncounted_loss_predicted",
     "stored_energy": "stored_energy_predicted",

@@ -42,7 +42,6 @@ __all__ = [
     "predicted_contact_loss",
     "predicted_collision_rate",
     "snapshot_ratios",
-    "predicted_impact_speeds",
     "predicted_uncounted_loss",
     "predicted_stored_energy",
 ]
@@ -316,44 +315,6 @@ def snapshot_ratios(ensemble, setup, times):
             moment = weighted[k + 1][inside].mean() / flux
             out[f"g{k}_ratio_snapshot"].append(moment / chaos[f"g{k}"].to_numpy()[inside].mean())
     return {c: np.array(v) for c, v in out.items()}
-
-
-def _tilted_loss(d, T, a2, a3, setup, law):
-    """The relative change of the loss per collision when molecular chaos's impact speeds (at T, a2, a3) are
-    tilted, to first order, just enough to change their <g^k> by d[k - 1] (k = 1, 2, 3): the tilt
-    sum_j c_j (g^j - <g^j>) moves <g^k> by sum_j c_j Cov(g^k, g^j), and the loss by sum_j c_j Cov(L, g^j)."""
-    g, w = impact_density(a2, a3, setup.dimension)
-    w = w / w.sum()
-    eps = law.epsilon(float(delta_prime_reduced(setup.delta, T)) * g**0.2) if law.depends_on_delta else law.epsilon(g)
-    loss = (1 - eps**2) * g**2
-    powers = np.stack([g**j for j in (1, 2, 3)])
-    centred = powers - powers @ w[:, None]
-    moments = (powers * w) @ centred.T / (powers @ w)[:, None]  # Cov(g^k, g^j) / <g^k>
-    coefficients = np.linalg.solve(moments, d)
-    return float(coefficients @ (centred @ (w * loss)) / (w @ loss))
-
-
-def predicted_impact_speeds(ensemble, setup, times):
-    """The impact-speed share predicted from the pairs before they touch: over each interval up to ``times``
-    (the first from 0), the change of the collisions' <g^k> (k = 1, 2, 3) over molecular chaos's that the
-    approaching pairs at contact imply (:func:`snapshot_ratios`) moves the loss per collision as a first-order
-    tilt of chaos's impact speeds does (:func:`_tilted_loss`, at the interval's mean thermal T, a2, a3), the
-    relative defect of the interval's samples, propagated through the cooling as the measured ``share_impact``
-    is (:func:`propagate`).  Returns the share on the ensemble's grid."""
-    t = ensemble["t_over_tauc0"].to_numpy()
-    thermal = ensemble["T_over_T0"].to_numpy() * (1 - ensemble["flow"].to_numpy())
-    a2, a3 = ensemble["a2"].to_numpy(), ensemble["a3"].to_numpy()
-    law = setup.restitution.law()
-    zeta, beta = chaos_cooling_rate(thermal, a2, a3, setup.dimension, law, setup.delta)
-    ratios = snapshot_ratios(ensemble, setup, times)
-    ends = t[1:]
-    defect = np.zeros(len(ends))
-    for i, (lo, hi) in enumerate(zip(np.concatenate([[0.0], times[:-1]]), times, strict=True)):
-        inside = (t > lo) & (t <= hi)
-        d = np.array([ratios[f"g{k}_ratio_snapshot"][i] - 1 for k in (1, 2, 3)])
-        state = (thermal[inside].mean(), a2[inside].mean(), a3[inside].mean())
-        defect[(ends > lo) & (ends <= hi)] = _tilted_loss(d, *state, setup, law)
-    return propagate(t, zeta, beta, defect)
 
 
 def _pair_excess(pairs):

@@ -323,12 +323,6 @@ def beyond_section(beyond, limits, timestep=None):
                     if np.isfinite(r.get("collision_rate_predicted", np.nan))
                     else None
                 ),
-                "impact_measured": _points(r["impact_speeds"], r[err("impact_speeds")]),
-                "impact_predicted": (
-                    _points(r["impact_speeds_predicted"], r["impact_speeds_predicted_err"])
-                    if np.isfinite(r.get("impact_speeds_predicted", np.nan))
-                    else None
-                ),
                 "contact_in": _off_enskog(r.get("contact_value_in", np.nan)),
                 "contact_out": _off_enskog(r.get("contact_value_out", np.nan)),
                 "contact_measured": _points(r["contact_loss"], r[err("contact_loss")]),
