@@ -388,16 +388,19 @@ def _snapshot_lines(beyond):
     if "rate_ratio_snapshot" not in beyond:
         return []
     ratios = [f"{q}_ratio{source}" for q in ("rate", "g1", "g2", "g3") for source in ("", "_snapshot")]
+    errors = [f"{q}_ratio_snapshot_err" for q in ("rate", "g1", "g2", "g3")]
     shown = beyond[["case", "t_over_tauc0", *ratios]].copy()
     shown[ratios] = 100 * (shown[ratios] - 1)
+    for ratio, error in zip(ratios[1::2], errors, strict=True):
+        shown.insert(shown.columns.get_loc(ratio) + 1, error, 100 * beyond[error])
     return [
         "### The collisions counted and the collisions the pairs at contact imply [% beyond molecular chaos]",
         "",
         "Per interval up to each time: rate_ratio and g{k}_ratio are the counted collisions' frequency and "
         "<g^k> of the normal impact speed over molecular chaos's at the measured T, a2, a3; *_snapshot are the same "
         "from the approaching pairs within 1.2 sigma of contact in each sample's snapshot, extrapolated to contact "
-        "(analysis.molecular_chaos.snapshot_ratios), counted before they touch: where both differ from chaos alike, "
-        "the difference is the velocity correlation of the pairs about to collide.",
+        "(analysis.molecular_chaos.snapshot_ratios), counted before they touch, with the seeds' jackknife errors: "
+        "where both differ from chaos alike, the difference is the velocity correlation of the pairs about to collide.",
         "",
         _markdown(table(shown, 3)),
         "",

@@ -96,7 +96,8 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=Non
     approaching and the receding pairs' g(sigma+) over Enskog's g2 - 1 over the interval up to each time, and
     the rate and impact ratios the approaching pairs at contact imply (molecular_chaos.snapshot_ratios:
     ``rate_ratio_snapshot``, ``g{k}_ratio_snapshot``, beside the counted ``rate_ratio``, ``g{k}_ratio``); the
-    collision-rate prediction needs ``runs`` too (each seed's timeseries: its error is the seeds' jackknife);
+    collision-rate prediction and the snapshot ratios need ``runs`` too (each seed's timeseries: their errors
+    are the seeds' jackknife);
     and ``finite_n_predicted``, the finite-N share that
     zero total momentum gives (molecular_chaos.predicted_finite_n, along the large-N DSMC), and
     ``finite_n_beyond``, the measured share minus it (its error is the measured share's).
@@ -137,7 +138,6 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=Non
         out["stored_energy_beyond"] = out["stored_energy"] - out["stored_energy_predicted"]
         out["contact_value_in"] = _window_mean(ensemble, "contact_in", times) / setup.g2 - 1
         out["contact_value_out"] = _window_mean(ensemble, "contact_out", times) / setup.g2 - 1
-        out.update(snapshot_ratios(ensemble, setup, times))
         out["finite_n_predicted"] = at(dsmc.assign(p=predicted_finite_n(dsmc, setup)), "p", times)
         out["finite_n_beyond"] = out["finite_n"] - out["finite_n_predicted"]
     if setup is not None and runs is not None:
@@ -149,6 +149,10 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=Non
         out["collision_rate_predicted"], out["collision_rate_predicted_err"] = value, error
         out["collision_rate_beyond"] = out["collision_rate"] - value
         out["collision_rate_beyond_err"] = np.hypot(out["collision_rate_err"], error)
+        names = list(snapshot_ratios(ensemble, setup, times))
+        values, errors = _jackknife(runs, lambda frame: np.stack(list(snapshot_ratios(frame, setup, times).values())))
+        out.update({name: v for name, v in zip(names, values, strict=True)})
+        out.update({err(name): e for name, e in zip(names, errors, strict=True)})
     if setup is not None and pairs is not None:
         share, share_err = predicted_uncounted_loss(ensemble, setup, pairs)
         predicted = ensemble.assign(p=share, p_err=share_err)
