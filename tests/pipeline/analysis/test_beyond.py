@@ -1,6 +1,5 @@
 """Part (iv) split into shares (hcs_pipeline.beyond): the bookkeeping of the split."""
 
-
 import numpy as np
 import pandas as pd
 import pytest
