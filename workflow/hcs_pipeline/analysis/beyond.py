@@ -36,6 +36,7 @@ from ..rundata.columns import DSMC_SHARE_COLUMNS, err
 from ..rundata.tables import at
 from .fluctuations import box_ensemble
 from .molecular_chaos import (
+    SNAPSHOT_RATIOS,
     predicted_collision_rate,
     predicted_contact_loss,
     predicted_finite_n,
@@ -149,10 +150,9 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=Non
         out["collision_rate_predicted"], out["collision_rate_predicted_err"] = value, error
         out["collision_rate_beyond"] = out["collision_rate"] - value
         out["collision_rate_beyond_err"] = np.hypot(out["collision_rate_err"], error)
-        names = list(snapshot_ratios(ensemble, setup, times))
         values, errors = _jackknife(runs, lambda frame: np.stack(list(snapshot_ratios(frame, setup, times).values())))
-        out.update({name: v for name, v in zip(names, values, strict=True)})
-        out.update({err(name): e for name, e in zip(names, errors, strict=True)})
+        out.update({name: v for name, v in zip(SNAPSHOT_RATIOS, values, strict=True)})
+        out.update({err(name): e for name, e in zip(SNAPSHOT_RATIOS, errors, strict=True)})
     if setup is not None and pairs is not None:
         share, share_err = predicted_uncounted_loss(ensemble, setup, pairs)
         predicted = ensemble.assign(p=share, p_err=share_err)

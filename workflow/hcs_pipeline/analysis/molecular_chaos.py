@@ -42,6 +42,7 @@ __all__ = [
     "predicted_contact_loss",
     "predicted_collision_rate",
     "snapshot_ratios",
+    "SNAPSHOT_RATIOS",
     "predicted_uncounted_loss",
     "predicted_stored_energy",
 ]
@@ -288,6 +289,10 @@ def predicted_collision_rate(ensemble, setup):
     return propagate(t, zeta, beta, ensemble["contact_in"].to_numpy()[1:] / setup.g2 - 1)
 
 
+#: The columns of :func:`snapshot_ratios`.
+SNAPSHOT_RATIOS = ("rate_ratio_snapshot", "g1_ratio_snapshot", "g2_ratio_snapshot", "g3_ratio_snapshot")
+
+
 def snapshot_ratios(ensemble, setup, times):
     """The collisions the approaching pairs at contact imply, over molecular chaos's, over the interval from the
     time before (0 for the first) to each of ``times``: ``rate_ratio_snapshot``, the mean of contact_in_g1 (the
@@ -305,7 +310,7 @@ def snapshot_ratios(ensemble, setup, times):
     )
     weighted = {j: ensemble[f"contact_in_g{j}"].to_numpy() / v_T**j for j in (1, 2, 3, 4)}
     edges = np.concatenate([[0.0], times])
-    out = {c: [] for c in ("rate_ratio_snapshot", "g1_ratio_snapshot", "g2_ratio_snapshot", "g3_ratio_snapshot")}
+    out = {c: [] for c in SNAPSHOT_RATIOS}
     for lo, hi in zip(edges[:-1], edges[1:], strict=True):
         inside = (t > lo) & (t <= hi)
         flux = weighted[1][inside].mean()
