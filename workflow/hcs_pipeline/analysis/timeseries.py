@@ -80,16 +80,11 @@ def timeseries(moments, initial, setup, collisions=None, law=None, epsilon=None,
 
 
 def _contact_values(pairs, setup, rows):
-    """{column: per-sample values} of CONTACT_VALUE_COLUMNS from pair_distances.csv (its samples 1 .. rows - 1
-    in order), NaN at t = 0."""
+    """{column: per-sample values} of CONTACT_VALUE_COLUMNS from pair_distances.csv (verified by
+    pair_distances.read_pair_distances: its samples 1 .. rows - 1 in order), NaN at t = 0."""
     out = {c: np.full(rows, np.nan) for c in CONTACT_VALUE_COLUMNS}
     if pairs is None:
         return out
-    if pairs["sample"].tolist() != list(range(1, rows)):
-        raise ValueError(
-            f"pair_distances.csv has samples {pairs['sample'].min()} .. {pairs['sample'].max()} "
-            f"({len(pairs)} rows), expected 1 .. {rows - 1}"
-        )
     geometry = (setup.particles, setup.box, setup.material.diameter, setup.dimension)
     v_T0 = np.sqrt(2 * setup.T0 / setup.material.mass)
     units = {"approaching": 1.0, "receding": 1.0, **{f"speed{k}_": v_T0**k for k in SPEED_POWERS}}
