@@ -284,6 +284,19 @@ def _cooling_lines(hcs, checked):
             _markdown(table(failing[["case", "t_over_tauc0", "failing_predictions"]], 3)),
             "",
         ]
+    if context["variant"]:
+        lines += [
+            '### The theory variant "Boltzmann in the box + predicted shares" [% of its T]',
+            "",
+            "DEM against the box DSMC's Boltzmann gas of the DEM's N (its flow share) times the contact-loss, "
+            "stored-energy and uncounted-loss shares isolated collisions predict (analysis.beyond.VARIANT_SHARES; a "
+            "missing prediction counts as 0), per time: no number from the DEM runs but the T(t) along which each "
+            "share is integrated. Beside it, the same with the collision-rate share the DEM's own contact value "
+            "predicts. The criterion of the issue: within 2 standard errors and 0.3 points at every time.",
+            "",
+            _markdown(context["variant"]),
+            "",
+        ]
     lines += _predicted_share_lines(
         beyond,
         "collision_rate",

@@ -277,3 +277,42 @@ def test_the_stored_energy_share_is_predicted_from_head_on_contacts_at_chaos_rat
     control = {**config["cases"][0], "restitution": "constant", "epsilon": 0.9}
     control.pop("delta")
     assert np.isnan(predicted_stored_energy(ensemble, setup_of(case_settings(config, control)))[1]).all()
+
+
+def test_the_theory_variant_predicts_the_dem_t_from_the_box_gas_and_the_predicted_shares_alone():
+    """unexplained = T_DEM / (the box's Boltzmann gas of the DEM's N times the predicted contact-loss, stored-energy
+    and uncounted-loss shares) - 1: the DEM's measured shares do not enter it (its defects moved by a point each
+    leave it as it was), its T does (one point more is one point more), and so do the predictions; with the
+    collision rate the DEM's contact value predicts, unexplained_structure; a missing prediction counts as 0."""
+    config = valid_config()
+    setup = setup_of(case_settings(config, config["cases"][0]))
+    ensemble = _dem(1.0, 0.0).assign(a2=0.0, a3=0.0, flow=0.0, contact_in=setup.g2 * (1 - 0.008))
+    dsmc = _frame(1.0, {}).assign(a2=0.0, a3=0.0)
+    box = pd.concat([pd.DataFrame({"seed": s, "t_over_tauc0": TIMES, "share_flow": 0.003}) for s in (1, 2)])
+    k = np.arange(8)
+    pairs = pd.DataFrame(
+        {"T_over_T0": 1.0, "speed": 1.0, "tangential": 0.0, "phase": k, "dt": 1e-7, "rebuilt_loss": 1.0}
+    ).assign(engine_loss=1 + 1e-3 * (1 + 0.1 * (-1) ** k))
+
+    def row(ensemble, setup=setup):
+        arguments = dict(box=box, setup=setup, pairs=pairs, runs=[ensemble] * 3)
+        return beyond_boltzmann("c", ensemble, dsmc, _size(0.99), [20.0], **arguments).iloc[0]
+
+    base = row(ensemble)
+    predicted = 0.003 + sum(base[f"{s}_predicted"] for s in ("contact_loss", "stored_energy", "uncounted_loss"))
+    assert base["unexplained"] == pytest.approx(1.0 / (0.99 * np.exp(predicted)) - 1, rel=1e-12)
+    assert base["unexplained"] != pytest.approx(base["beyond_predicted"], abs=1e-4)  # the predictions are in it
+    variance = (1e-3 / 1.0) ** 2 + (1e-3 / 0.99) ** 2 + base["uncounted_loss_predicted_err"] ** 2  # box seeds alike
+    assert base["unexplained_err"] == pytest.approx((1 + base["unexplained"]) * np.sqrt(variance), rel=1e-9)
+    defects = {c: ensemble[c] + 0.01 for c in ("share_rate", "share_impact", "share_realised", "share_uncounted")}
+    assert row(ensemble.assign(**defects))["unexplained"] == pytest.approx(base["unexplained"], rel=1e-12)
+    hotter = row(ensemble.assign(T_over_T0=1.01))["unexplained"]  # the predictions move a little with the T path
+    assert hotter == pytest.approx((1 + base["unexplained"]) * 1.01 - 1, abs=1e-4)
+    assert base["unexplained_structure"] == pytest.approx(
+        (1 + base["unexplained"]) * np.exp(-base["collision_rate_predicted"]) - 1, rel=1e-12
+    )
+    assert base["collision_rate_predicted"] > 1e-3  # rarer collisions: the structure explains a hotter DEM
+    control = {**config["cases"][0], "restitution": "constant", "epsilon": 0.9}
+    control.pop("delta")
+    constant = row(ensemble, setup=setup_of(case_settings(config, control)))
+    assert np.isnan(constant["contact_loss_predicted"]) and np.isfinite(constant["unexplained"])

@@ -58,6 +58,18 @@ def test_a_viscoelastic_case_is_summarised_from_its_attribution_and_a_control_ag
     assert visco["failing_predictions"] == control["failing_predictions"] == ""  # no prediction in the rows
 
 
+def test_the_theory_variant_is_summarised_at_the_last_time_with_its_largest_z_over_every_time():
+    times = ((5, 0.005), (20, -0.001))
+    rows = [_beyond("c", 0.01, {}, t=t) | {"unexplained": u, "unexplained_err": 0.002} for t, u in times]
+    parts = {p: 0.0 for p in ("eps_series", "delta_expansion", "sonine_truncation", "beyond_boltzmann")}
+    attribution = pd.DataFrame(
+        [{"case": "c", "t_over_tauc0": 20.0, "T_over_T0_total": 0.0, "T_over_T0_total_err": 0.001}]
+    ).assign(T_over_T0_dsmc_exact=0.5, T_over_T0_paper=0.5, **{column("T_over_T0", p): v for p, v in parts.items()})
+    r = case_summary(["c"], attribution, pd.DataFrame(rows), {}).iloc[0]
+    assert (r["unexplained"], r["unexplained_err"]) == (-0.001, 0.002)
+    assert r["unexplained_max_z"] == pytest.approx(2.5)  # at t = 5, not the last time's 0.5
+
+
 def test_a_prediction_fails_beyond_two_standard_errors_of_the_measured_share_and_its_own():
     row = pd.Series(_beyond("c", 0.01, {"uncounted_loss": -0.0028, "stored_energy": 0.0007, "contact_loss": 0.004}))
     row["uncounted_loss_predicted"], row["uncounted_loss_predicted_err"] = -0.0022, 0.0001

@@ -45,7 +45,15 @@ from .molecular_chaos import (
     snapshot_ratios,
 )
 
-__all__ = ["SHARES", "CONTACT_SPLIT", "beyond_boltzmann", "hard_sphere_dilute_limit", "softness", "LIMIT_AXES"]
+__all__ = [
+    "SHARES",
+    "CONTACT_SPLIT",
+    "VARIANT_SHARES",
+    "beyond_boltzmann",
+    "hard_sphere_dilute_limit",
+    "softness",
+    "LIMIT_AXES",
+]
 
 #: Column stem and meaning of each share of (iv).
 SHARES = {
@@ -175,7 +183,37 @@ def beyond_boltzmann(case, ensemble, dsmc, dsmc_size, times, box=None, setup=Non
         out["beyond_predicted_err"] = (1 + out["beyond_predicted"]) * np.sqrt(
             (dem_err / dem) ** 2 + (sized_err / sized) ** 2 + share_err**2
         )
+        if setup is not None:
+            out.update(_unexplained(out, dem, dem_err, sized, sized_err))
     return pd.DataFrame(out)
+
+
+#: The collision-side shares whose prediction takes no number from the DEM runs (beyond the T(t) along which
+#: it is integrated): the theory variant "Boltzmann in the box + predicted shares" adds them to the box's gas.
+#: The collision rate's prediction is left out, because it reads the DEM's contact value, and so are the
+#: impact speeds', which have none (molecular chaos's, as the Boltzmann gas's).
+VARIANT_SHARES = ("contact_loss", "stored_energy", "uncounted_loss")
+
+
+def _unexplained(out, dem, dem_err, sized, sized_err):
+    """The theory variant "Boltzmann in the box + predicted shares": T_P = T of the Boltzmann gas of the DEM's N
+    in the DEM's box (its flow share) times exp of the :data:`VARIANT_SHARES`' predictions (one missing, as the
+    constant law's contact loss, counts as 0); ``unexplained`` = T_DEM / T_P - 1 with its standard error (the
+    DEM's, the two DSMC's and the predictions'), and ``unexplained_structure``, the same with the collision-rate
+    share the DEM's contact value predicts added (molecular_chaos.predicted_collision_rate)."""
+    share = out["flow_boltzmann"] + sum(np.nan_to_num(out[PREDICTED[s]]) for s in VARIANT_SHARES)
+    variance = (dem_err / dem) ** 2 + (sized_err / sized) ** 2 + out["flow_boltzmann_err"] ** 2
+    variance = variance + sum(np.nan_to_num(out.get(err(PREDICTED[s]), 0.0)) ** 2 for s in VARIANT_SHARES)
+    unexplained = dem / (sized * np.exp(share)) - 1
+    result = {"unexplained": unexplained, "unexplained_err": (1 + unexplained) * np.sqrt(variance)}
+    rate = out.get("collision_rate_predicted")
+    if rate is not None:
+        structure = (1 + unexplained) * np.exp(-rate) - 1
+        result["unexplained_structure"] = structure
+        result["unexplained_structure_err"] = (1 + structure) * np.sqrt(
+            variance + out["collision_rate_predicted_err"] ** 2
+        )
+    return result
 
 
 def _jackknife(runs, statistic):

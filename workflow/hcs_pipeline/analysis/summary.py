@@ -1,8 +1,9 @@
 """The first screen's numbers: per case at its last attribution time, DEM and the Boltzmann solution against
 the case's theory (the paper's ODE, or Haff's law for a constant-restitution control), the largest part of
 DEM - theory, the largest measured share of (iv), DEM against the Boltzmann gas of its N in its own box
-(beyond.csv's beyond_predicted: no number from the runs), and the shares whose independent prediction fails
-(results/hcs/summary.csv).  Fractions of the T.
+(beyond.csv's beyond_predicted: no number from the runs), DEM against the theory variant "Boltzmann in the box +
+predicted shares" (beyond.csv's unexplained) with its largest |z| over the case's times, and the shares whose
+independent prediction fails (results/hcs/summary.csv).  Fractions of the T.
 """
 
 import numpy as np
@@ -33,6 +34,9 @@ SUMMARY_COLUMNS = (
     "largest_share_err",
     "predicted",
     "predicted_err",
+    "unexplained",
+    "unexplained_err",
+    "unexplained_max_z",
     "failing_predictions",
 )
 
@@ -72,12 +76,21 @@ def _control(ensemble, theory, beyond_row):
     return dem, float(at(ensemble, "T_over_T0_err", t)) / haff, (1 + dem) / (1 + beyond_row["beyond"]) - 1
 
 
+def _unexplained(rows):
+    """beyond.csv's ``unexplained`` at the case's last time with its error, and its largest |z| over the times."""
+    if "unexplained" not in rows:
+        return np.nan, np.nan, np.nan
+    z = rows["unexplained"] / rows["unexplained_err"]
+    return rows["unexplained"].iloc[-1], rows["unexplained_err"].iloc[-1], float(np.max(np.abs(z)))
+
+
 def case_summary(names, attribution, beyond, controls):
     """One row per case (:data:`SUMMARY_COLUMNS`): viscoelastic cases from attribution.csv, the controls
     from ``controls`` = {case: (ensemble, theory)}; every case's (iv) and largest share from beyond.csv."""
     rows = []
     for case in names:
-        b = beyond[beyond["case"] == case].iloc[-1]
+        rows_of_case = beyond[beyond["case"] == case]
+        b = rows_of_case.iloc[-1]
         a = attribution[attribution["case"] == case]
         if len(a):
             r = a.iloc[-1]
@@ -96,6 +109,7 @@ def case_summary(names, attribution, beyond, controls):
                     + part
                     + (share, b[share], b[err(share)])
                     + (b.get("beyond_predicted", np.nan), b.get("beyond_predicted_err", np.nan))
+                    + _unexplained(rows_of_case)
                     + (failing_predictions(b),),
                     strict=True,
                 )

@@ -286,7 +286,7 @@ def summary_table(summary):
             "DEM vs Boltzmann [%]": _points(r["beyond"], r["beyond_err"]),
             "largest cause of DEM vs theory": _largest_part(r),
             "largest measured share of DEM vs Boltzmann": _largest_share(r),
-            "DEM vs Boltzmann of its N in its box [%]": _points(r["predicted"], r["predicted_err"]),
+            "DEM vs Boltzmann in its box + predicted shares [%]": _points(r["unexplained"], r["unexplained_err"]),
         }
         for _, r in summary.iterrows()
     ]
@@ -378,11 +378,44 @@ def beyond_section(beyond, limits, timestep=None):
         steps = table(pd.DataFrame(steps))
     return {
         "sentences": sentences,
+        "variant": _variant_table(beyond),
         "fails_at": f"{FAILS_AT:g}",
         "limits": table(pd.DataFrame(rows)) if rows else None,
         "timestep": steps,
         "table": table(shown, 3),
     }
+
+
+def _variant_table(beyond):
+    """The theory variant "Boltzmann in the box + predicted shares" (beyond.csv's ``unexplained``), per case and
+    time: DEM against it in points and standard errors, and with the collision rate the DEM's contact value
+    predicts (``unexplained_structure``); None when beyond.csv has no variant."""
+    if "unexplained" not in beyond:
+        return None
+
+    def z(value, error):
+        return f"{value / error:+.1f}" if error > 0 else "–"
+
+    def structure(row):
+        return np.isfinite(row.get("unexplained_structure", np.nan))
+
+    rows = [
+        {
+            "case": r["case"],
+            "t [τc(0)]": _cell(r["t_over_tauc0"], 3),
+            "DEM vs Boltzmann in its box + predicted shares [%]": _points(r["unexplained"], r["unexplained_err"]),
+            "z": z(r["unexplained"], r["unexplained_err"]),
+            "within 2 SE and 0.3 points": _cell(
+                bool(abs(r["unexplained"]) <= 2 * r["unexplained_err"] and abs(r["unexplained"]) <= 0.003), 0
+            ),
+            "with the contact value's collision rate [%]": (
+                _points(r["unexplained_structure"], r["unexplained_structure_err"]) if structure(r) else "–"
+            ),
+            "z, with it": z(r["unexplained_structure"], r["unexplained_structure_err"]) if structure(r) else "–",
+        }
+        for _, r in beyond.iterrows()
+    ]
+    return table(pd.DataFrame(rows))
 
 
 def _value(value, error, digits=2):
