@@ -292,7 +292,8 @@ def _cooling_lines(hcs, checked):
             "stored-energy and uncounted-loss shares isolated collisions predict (analysis.beyond.VARIANT_SHARES; a "
             "missing prediction counts as 0), per time: no number from the DEM runs but the T(t) along which each "
             "share is integrated. Beside it, the same with the collision-rate share the DEM's own contact value "
-            "predicts. The criterion of the issue: within 2 standard errors and 0.3 points at every time.",
+            "predicts. The criterion of the issue: within 2 standard errors and 0.3 points at every time; where 2 "
+            "standard errors are wider than 0.3 points, the data cannot tell, and the table says so.",
             "",
             _markdown(context["variant"]),
             "",

@@ -85,3 +85,20 @@ def test_the_cooling_sentence_gives_each_cases_first_and_last_window_and_its_z_r
     assert "Table I -20.0 % … -15.0 % of it (z -22.0 to -15.0)" in visco
     assert "first Sonine at the measured a2 z -0.2 to +0.4; the homogeneous DSMC z -1.0 to +0.3" in visco
     assert "Table I" not in control and "δ′" not in control and "DSMC z +1.2" in control
+
+
+def test_the_theory_variants_verdict_needs_errors_that_can_show_0_3_points():
+    import pandas as pd
+
+    from hcs_pipeline.report.builder import _variant_table
+
+    rows = [
+        {"case": "a", "t_over_tauc0": t, "unexplained": gap, "unexplained_err": error}
+        for t, gap, error in ((5, 0.001, 0.001), (10, 0.005, 0.001), (20, 0.001, 0.01), (60, -0.0025, 0.0015))
+    ]
+    table = _variant_table(pd.DataFrame(rows))
+    verdicts = [row[table["columns"].index("within 2 SE and 0.3 points")] for row in table["rows"]]
+    # within both; 5 SE off; within 2 SE of errors too wide to tell; within 2 SE but 2 SE = 0.3 points
+    assert verdicts == ["yes", "no", "2 SE > 0.3 points", "yes"]
+    assert _variant_table(pd.DataFrame([{"case": "a", "t_over_tauc0": 5.0}])) is None
+    assert table["rows"][0][table["columns"].index("z, with it")] == "–"  # no contact-value variant in the rows

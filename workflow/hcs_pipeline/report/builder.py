@@ -386,6 +386,18 @@ def beyond_section(beyond, limits, timestep=None):
     }
 
 
+#: The issue's criterion for the theory variant: within 2 standard errors and this many points of T.
+VARIANT_POINTS = 0.003
+
+
+def _verdict(gap, error):
+    """ "no" beyond 2 standard errors; "yes" within them and :data:`VARIANT_POINTS` when 2 standard errors are
+    no wider than that; otherwise the data cannot tell 0.3 points from more."""
+    if abs(gap) > 2 * error:
+        return "no"
+    return "yes" if 2 * error <= VARIANT_POINTS else "2 SE > 0.3 points"
+
+
 def _variant_table(beyond):
     """The theory variant "Boltzmann in the box + predicted shares" (beyond.csv's ``unexplained``), per case and
     time: DEM against it in points and standard errors, and with the collision rate the DEM's contact value
@@ -405,9 +417,7 @@ def _variant_table(beyond):
             "t [τc(0)]": _cell(r["t_over_tauc0"], 3),
             "DEM vs Boltzmann in its box + predicted shares [%]": _points(r["unexplained"], r["unexplained_err"]),
             "z": z(r["unexplained"], r["unexplained_err"]),
-            "within 2 SE and 0.3 points": _cell(
-                bool(abs(r["unexplained"]) <= 2 * r["unexplained_err"] and abs(r["unexplained"]) <= 0.003), 0
-            ),
+            "within 2 SE and 0.3 points": _verdict(r["unexplained"], r["unexplained_err"]),
             "with the contact value's collision rate [%]": (
                 _points(r["unexplained_structure"], r["unexplained_structure_err"]) if structure(r) else "–"
             ),
