@@ -30,6 +30,7 @@ sonine        Sonine coefficients from moments, velocity samples with a given a2
 dsmc          DSMC of the homogeneous Boltzmann-Enskog equation
 dsmc_kernels  the numba kernels both DSMCs share (random stream, candidates, collisions)
 dsmc_space    DSMC resolved in one space dimension: transport coefficients from decaying modes
+stress_relaxation  the homogeneous DSMC's viscosity from the regression of an imposed stress (no space)
 dsmc_box      DSMC in a periodic box: the hydrodynamic fluctuations of a cooling Boltzmann gas
 fourier_shells  the Fourier shells of a periodic box's momentum, and their excess over equipartition
 hydrodynamics linear fluctuating hydrodynamics of the cooling gas: stability, critical sizes, fluctuations

@@ -278,6 +278,44 @@ def _local_fields(after, before, particles, dim, k, length):
         "temperature": 2 * float(np.mean(T * cos)),
         "conduction": 2 * float(np.mean(2 / 3 * T**1.5 * cos)),
         "heat_flux": 2 * float(np.mean(q * sin)),
+        **_local_shear(after, before, particles, dim, k, length, T),
+    }
+
+
+#: The cells' fields enter the shear wave's viscous drive through their harmonics up to this many times the
+#: mode's: the wave (1), the heating's temperature and density (2), their products (3); cell noise beyond.
+_DRIVE_HARMONICS = 4
+
+
+def _local_shear(after, before, particles, dim, k, length, T):
+    r"""The shear wave's fields from the cells, not to first order in U: the Fourier amplitude (sine) of the
+    flow :math:`u_y` (each cell's mean velocity, not the momentum density :math:`n u_y/\bar n` of the Fourier
+    sums), the cosine amplitude of the kinetic stress about each cell's own flow (step average, per particle as
+    the other fluxes), and of the viscous drive :math:`\sqrt{T/\bar T}\,\partial_x u_y`, whose product with
+    :math:`\eta(\bar T)` is the Navier-Stokes stress of a viscosity :math:`\propto\sqrt T` exactly.  The
+    wave's viscous heating makes T and n vary as cos 2kx (and sound at 2k): read from the Fourier sums, the
+    ratio of stress to flow carries them at O(U^2) (``T`` : the cells' T over the mean, from :func:`_local_fields`).
+    The drive takes the cells' u_y and T through their harmonics up to :data:`_DRIVE_HARMONICS` times the mode's."""
+    cells = after.shape[0]
+    centres = (np.arange(cells) + 0.5) * length / cells
+    n = np.maximum(after[:, 0], 1.0)
+    u = after[:, 2] / n
+
+    def stress(sums):
+        return sums[:, 4 + dim] - sums[:, 1] * sums[:, 2] / np.maximum(sums[:, 0], 1.0)
+
+    fundamental = 2 * pi / length
+    q = fundamental * np.arange(1, int(round(_DRIVE_HARMONICS * k / fundamental)) + 1)
+    cos_q, sin_q = np.cos(np.outer(q, centres)), np.sin(np.outer(q, centres))
+    a, b = 2 * cos_q @ u / cells, 2 * sin_q @ u / cells
+    gradient = (q * b) @ cos_q - (q * a) @ sin_q
+    root = np.sqrt(np.maximum(T, 0.0))
+    root = root.mean() + (2 * cos_q @ root / cells) @ cos_q + (2 * sin_q @ root / cells) @ sin_q
+    cos, sin = np.cos(k * centres), np.sin(k * centres)
+    return {
+        "flow_y": 2 * float(np.mean(u * sin)),
+        "cell_stress": 2 * float(np.mean(0.5 * (stress(after) + stress(before)) * cos)) * cells / particles,
+        "viscous_drive": 2 * float(np.mean(root * gradient * cos)),
     }
 
 
@@ -560,8 +598,13 @@ def constitutive_ratio(samples, mode, dim=3):
     r"""The coefficient from the constitutive law, sample by sample, over its elastic first-Sonine value at
     the sample's T (:func:`elastic_units`, :math:`\propto\sqrt T`); ``samples`` as :func:`run` makes them.
 
-    Shear: :math:`\eta = -P_{xy,k}/(k u_{y,k})`; for a circular wave (columns ``shear_z``, ``stress_z``) the
-    least-squares combination of both polarizations, :math:`\eta = (-P_{xy,k}u_{y,k} + P_{xz,k}u_{z,k})/
+    Shear: :math:`\eta = -P_{xy,k}/D_k` from the cells (``cell_stress``, ``viscous_drive``: the stress about each
+    cell's own flow over the mode of :math:`\sqrt{T/\bar T}\,\partial_x u_y`, :func:`_local_shear`); read from the
+    Fourier sums instead, :math:`-P_{xy,k}/(k u_{y,k})` with the momentum density for :math:`u_{y,k}`, it carries the
+    wave's heating (T and n at 2k, and its sound) at O(U^2): -1.3 % at U = 0.5, -0.16 % at U = 0.25 over
+    5-30 :math:`\tau_c(0)` (2D elastic, k lambda = 0.1, 32 and 64 seeds, paired).  For a circular wave (columns
+    ``shear_z``, ``stress_z``), whose heating is uniform, the Fourier sums' least-squares combination of both
+    polarizations, :math:`\eta = (-P_{xy,k}u_{y,k} + P_{xz,k}u_{z,k})/
     (k(u_{y,k}^2 + u_{z,k}^2))` (:math:`u_z = A\cos kx` decays by :math:`P_{xz} = \eta kA\sin kx`).
     Heat: :math:`q_{x,k}/(k G_k)`, G the mode of
     :math:`\frac23\bar T(T/\bar T)^{3/2}` (``conduction``; to first order :math:`T_k`); with
@@ -578,7 +621,7 @@ def constitutive_ratio(samples, mode, dim=3):
         flux = -samples["stress"] * samples["shear"] + samples["stress_z"] * samples["shear_z"]
         ratio = flux / (samples["k"] * (samples["shear"] ** 2 + samples["shear_z"] ** 2)) / eta_unit
     elif mode == "shear":
-        ratio = -samples["stress"] / (samples["k"] * samples["shear"]) / eta_unit
+        ratio = -samples["cell_stress"] / samples["viscous_drive"] / eta_unit
     else:
         T = samples["T_over_T0"] / 2  # m v_T(0)^2 = 1: T0 = 1/2
         ratio = samples["heat_flux"] / (samples["k"] * samples["conduction"] * T) / kappa_unit

@@ -291,6 +291,32 @@ def test_the_cells_heat_flux_is_each_cells_sum_about_its_mean_velocity(dim):
     assert sums[:, 0].sum() == 3000
 
 
+@pytest.mark.parametrize("dim", [3, 2])
+def test_the_shear_waves_viscous_drive_from_the_cells_sees_through_the_waves_heating(dim):
+    # A wave u_y = U sin kx whose heating made T = T(1 + a cos 2kx) at uniform pressure (n as 1/T), each cell's
+    # stress exactly Navier-Stokes's with eta ~ sqrt(T): the cells' estimator gives eta back to 1e-5, while the
+    # Fourier sums' ratio -P_k / (k J_k), J the momentum density, is off by about -a/4
+    cells, particles, U, a, eta = 512, 10**7, 0.3, 0.04, 0.7
+    length = 50.0
+    k = 2 * np.pi / length
+    x = (np.arange(cells) + 0.5) * length / cells
+    T = 0.5 * (1 + a * np.cos(2 * k * x))
+    n = particles / cells * (1 / T) / np.mean(1 / T)
+    u, gradient = U * np.sin(k * x), U * k * np.cos(k * x)
+    T_mean = np.sum(n * T) / np.sum(n)  # the gas's T, over its particles
+    stress = -particles / cells * eta * np.sqrt(T / T_mean) * gradient  # per cell volume: n0 = particles / cells
+    sums = np.zeros((cells, 3 + 2 * dim))
+    sums[:, 0], sums[:, 2] = n, n * u
+    sums[:, 1 + dim] = n * (u**2 + dim * T)
+    sums[:, 3 + dim], sums[:, 4 + dim] = n * T, stress
+    fields = dsmc_space._local_fields(sums, sums, particles, dim, k, length)
+    assert fields["flow_y"] == pytest.approx(U, rel=1e-9)
+    assert -fields["cell_stress"] / fields["viscous_drive"] == pytest.approx(eta, rel=1e-5)
+    momentum = 2 * np.mean(n * u * np.sin(k * x)) * cells / particles
+    fourier = -2 * np.mean(stress * np.cos(k * x)) * cells / particles / (k * momentum)
+    assert fourier / eta - 1 == pytest.approx(-a / 4, rel=0.1)
+
+
 def test_the_conduction_fit_tells_kappa_from_mu_where_the_gradients_move_apart():
     # q_k / (k kappa0 T) = kappa* G_k + mu* n_k/n0 on samples whose gradients move apart, as in a sound wave
     t = np.linspace(3.0, 30.0, 55)

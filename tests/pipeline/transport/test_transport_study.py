@@ -44,9 +44,11 @@ def _samples(mode, k_lambda, delta, value, rng, seeds=3, dim=3):
             frame |= {"shear": 0.2 * np.exp(-0.03 * t), "density": 0.0, "temperature": 0.0, "conduction": 0.0}
             frame["heat_flux"] = 0.0
             frame["stress"] = -true * eta_unit * np.sqrt(T) * k * frame["shear"]
+            frame["cell_stress"], frame["viscous_drive"] = frame["stress"], k * frame["shear"]  # no heating wave
         else:
             theta = 0.2 * np.exp(-0.05 * t)
             frame |= {"shear": 0.0, "stress": 0.0, "temperature": theta, "density": theta}  # n_k/n = -T_k/T
+            frame |= {"cell_stress": 0.0, "viscous_drive": 0.0}
             frame["conduction"] = theta  # to first order
             frame["heat_flux"] = true * kappa_unit * np.sqrt(T) * k * theta * T / 2
         frames.append(pd.DataFrame(frame))
