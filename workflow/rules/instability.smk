@@ -18,6 +18,8 @@ rule run_instability_wave:
     output:
         table="results/instability/{box}/seed{seed}.csv",
         stamp=stamp_of("results/instability/{box}/seed{seed}.csv"),
+        field="results/instability/{box}/field{seed}.csv",
+        field_stamp=stamp_of("results/instability/{box}/field{seed}.csv"),
     wildcard_constraints:
         box="|".join(INSTABILITY_BOXES) or "no_instability_study",
         seed=r"\d+",

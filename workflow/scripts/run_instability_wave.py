@@ -7,7 +7,7 @@ from hcs_pipeline.rundata.provenance import stamp_made
 
 start(snakemake.log[0])
 wc = snakemake.wildcards
-run_wave(
-    snakemake.input.deck[0], instability_wave(snakemake.params.settings, wc.box), int(wc.seed), snakemake.output.table
-)
+wave = instability_wave(snakemake.params.settings, wc.box)
+run_wave(snakemake.input.deck[0], wave, int(wc.seed), snakemake.output.table, field=snakemake.output.field)
 stamp_made(snakemake.output.table, snakemake.input)
+stamp_made(snakemake.output.field, snakemake.input)

@@ -8,7 +8,7 @@ import pandas as pd
 import pytest
 
 from hcs_pipeline.config.wave_box import shear_wave
-from hcs_pipeline.engine.shear_wave_run import _initial_state, read_runs, read_wave, run_wave
+from hcs_pipeline.engine.shear_wave_run import FIELD, _initial_state, read_field, read_runs, read_wave, run_wave
 from hcs_pipeline.rundata.tables import write_table
 from hcs_pipeline.transport.shear_wave_fit import decay_fit
 from hcs_pipeline.transport.study import dem_rows
@@ -181,6 +181,53 @@ def test_liggghts_reduces_the_wave_as_the_initial_state_holds_it(tmp_path):
     assert table["amplitude_cos"][0] == pytest.approx(2 * np.sum(vy * np.cos(wave.k * x)) / 500 / v_T, abs=1e-12)
     assert 0.25 < table["amplitude"][0] < 0.35  # U = 0.3 and the thermal noise of 500 particles
     assert table["T_over_T0"].iloc[-1] < table["T_over_T0"][0]  # the gas cools
+
+
+def _field_text(wave, snapshots, counts=None):
+    """field.txt as fix ave/spatial writes it: a header, then per snapshot its step and bins^2 rows."""
+    setup, bins = wave.case, FIELD["bins"]
+    counts = np.full(bins * bins, setup.particles / bins**2) if counts is None else counts
+    lines = ["# Spatial-averaged data", "# Timestep Number-of-bins", "# Bin Coord1 Coord2 Ncount vx vy vz"]
+    for i in range(1, snapshots + 1):
+        lines.append(f"{i * FIELD['every'] * setup.sample_every} {bins * bins}")
+        lines += [f"  {b + 1} 0.1 0.1 {c:g} 0.01 {0.02 * wave.thermal_speed:g} -0.01" for b, c in enumerate(counts)]
+    return "\n".join(lines) + "\n"
+
+
+@pytest.mark.fault("run data")
+def test_the_field_snapshots_are_read_on_the_runs_grid_and_a_damaged_file_is_refused():
+    wave = shear_wave({**SETTINGS, "dem": {**SETTINGS["dem"], "t_max": 10.0}}, "g", 0.1, 0.5, 0.3)
+    bins = FIELD["bins"]
+    field = read_field(_field_text(wave, 2), wave)
+    assert len(field) == 2 * bins**2 and field["uy"].to_numpy() == pytest.approx(0.02, rel=1e-5)
+    assert sorted(set(field["t_over_tauc0"].round(9))) == pytest.approx([5.0, 10.0], rel=2e-3)
+    assert set(zip(field["ix"], field["iy"])) == {(i, j) for i in range(bins) for j in range(bins)}
+    with pytest.raises(ValueError, match="expected 2 snapshots"):
+        read_field(_field_text(wave, 1), wave)
+    with pytest.raises(ValueError, match="expected step"):
+        read_field(_field_text(wave, 2).replace(f"\n{FIELD['every'] * wave.case.sample_every} ", "\n7 "), wave)
+    one_short = np.full(bins * bins, wave.case.particles / bins**2)
+    one_short[0] -= 1
+    with pytest.raises(ValueError, match="not N"):
+        read_field(_field_text(wave, 2, one_short), wave)
+
+
+@pytest.mark.liggghts
+def test_liggghts_coarse_grains_the_flow_that_holds_the_wave(tmp_path):
+    wave = shear_wave({**SETTINGS, "dem": {**SETTINGS["dem"], "t_max": 5.0}}, "g", 0.1, 0.5, 0.3)
+    run_wave(ROOT / "liggghts_inputs" / "in.shear_wave", wave, 3, tmp_path / "seed3.csv", field=tmp_path / "f.csv")
+    table, field = pd.read_csv(tmp_path / "seed3.csv"), pd.read_csv(tmp_path / "f.csv")
+    assert len(field) == FIELD["bins"] ** 2 and (field["seed"] == 3).all()
+    weight = field["count"] / wave.case.particles
+    # momentum is zero: the pencils' means weighted by their counts add up to it
+    assert [float((weight * field[u]).sum()) for u in ("ux", "uy", "uz")] == pytest.approx([0, 0, 0], abs=1e-5)
+    # and they hold the wave the run reduced over the same samples, the pencils' width aside (seed 3: 0.142
+    # against 0.139)
+    bins, x = FIELD["bins"], (field["ix"] + 0.5) / FIELD["bins"]
+    sinc = np.sin(np.pi / bins) / (np.pi / bins)
+    mode = 2 * float((weight * field["uy"] * np.sin(2 * np.pi * x)).sum()) / sinc
+    reduced = table["amplitude"].iloc[-FIELD["repeat"] :].mean()
+    assert mode == pytest.approx(reduced, abs=0.03), (mode, reduced)
 
 
 @pytest.mark.fault("run data")

@@ -36,10 +36,14 @@ from .initial_state import insert_spheres, write_data_file
 from .liggghts_contact import contact_variables, liggghts_density
 from .process import run_engine
 
-__all__ = ["WAVE_COLUMNS", "ShearWave", "run_wave", "read_wave", "read_runs"]
+__all__ = ["WAVE_COLUMNS", "FIELD", "ShearWave", "run_wave", "read_wave", "read_field", "read_runs"]
 
 #: The columns of in.shear_wave's wave.txt.
 WAVE_COLUMNS = ("step", "sum_vx", "sum_vy", "sum_vz", "sum_v2", "sum_wave_sin", "sum_wave_cos")
+#: The flow-field snapshots of a run that asks for them (in.shear_wave's field.txt): one every ``every``
+#: samples (5 tau_c(0) at the 0.25-tau_c(0) sample), bins x bins pencils along z, each averaged over the last
+#: ``repeat`` samples (a tau_c(0): the pencils' thermal noise falls, a mode of the box barely moves).
+FIELD = {"every": 20, "bins": 8, "repeat": 4}
 
 
 def _initial_state(wave: ShearWave, seed, path):
@@ -87,9 +91,46 @@ def read_wave(text, wave: ShearWave):
     )
 
 
-def run_wave(script, wave: ShearWave, seed, output):
+def read_field(text, wave: ShearWave):
+    """field.txt (fix ave/spatial's file) as a table: t [tau_c(0)], the pencil's indices ix, iy (0 at the
+    box's lower edges), its mean count and its mean velocity ux, uy, uz / v_T(0).  Raises ValueError for a
+    cut or damaged file, snapshots at other steps than :data:`FIELD`'s, or pencils that do not hold N."""
+    setup, bins = wave.case, FIELD["bins"]
+    lines = [line.split() for line in text.splitlines() if line.strip() and not line.startswith("#")]
+    every = FIELD["every"] * setup.sample_every
+    steps = np.arange(every, setup.samples * setup.sample_every + 1, every)
+    block = bins * bins + 1
+    if len(lines) != len(steps) * block:
+        raise ValueError(f"field.txt has {len(lines)} lines: expected {len(steps)} snapshots of {bins}^2 pencils")
+    blocks = []
+    for i, step in enumerate(steps):
+        head, rows = lines[i * block], lines[i * block + 1 : (i + 1) * block]
+        if head != [str(step), str(bins * bins)] or any(len(row) != 7 for row in rows):
+            raise ValueError(f"field.txt: snapshot {i} is {' '.join(head)}, expected step {step} of {bins}^2 pencils")
+        values = np.array(rows, dtype=float)
+        if not np.array_equal(values[:, 0], np.arange(1, bins * bins + 1)):
+            raise ValueError(f"field.txt: snapshot {i} has its pencils out of order")
+        if abs(values[:, 3].sum() - setup.particles) > 0.5:  # the counts' six digits add up to well within that
+            raise ValueError(f"field.txt: the pencils of snapshot {i} hold {values[:, 3].sum():g} spheres, not N")
+        index = np.arange(bins * bins)
+        blocks.append(
+            pd.DataFrame(
+                {
+                    "t_over_tauc0": step * setup.dt / setup.tauc0,
+                    "ix": index // bins,
+                    "iy": index % bins,
+                    "count": values[:, 3],
+                    **{f"u{a}": values[:, 4 + j] / wave.thermal_speed for j, a in enumerate("xyz")},
+                }
+            )
+        )
+    return pd.concat(blocks, ignore_index=True)
+
+
+def run_wave(script, wave: ShearWave, seed, output, field=None):
     """One seed: the initial state, the LIGGGHTS run (in a scratch folder beside ``output``), and its
-    :func:`read_wave` table written to ``output`` only when the run finished and passed the checks."""
+    :func:`read_wave` table written to ``output`` (and, given ``field``, its :func:`read_field` snapshots
+    there) only when the run finished and passed the checks."""
     setup, output = wave.case, Path(output)
     variables = {
         **contact_variables(setup.material, 3, setup.restitution),
@@ -98,6 +139,10 @@ def run_wave(script, wave: ShearWave, seed, output):
         "samples": setup.samples,
         "skin": 0.1 * setup.material.diameter,
     }
+    if field is not None:
+        variables.update(
+            field_every=FIELD["every"] * setup.sample_every, field_bins=FIELD["bins"], field_repeat=FIELD["repeat"]
+        )
     output.parent.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix=f".{output.name}.", dir=output.parent))
     try:
@@ -105,6 +150,10 @@ def run_wave(script, wave: ShearWave, seed, output):
         run_engine(script, variables, work)
         table = read_wave((work / "wave.txt").read_text(), wave)
         table.assign(seed=int(seed)).to_csv(work / "wave.csv", index=False)
+        if field is not None:
+            snapshots = read_field((work / "field.txt").read_text(), wave)
+            snapshots.assign(seed=int(seed)).to_csv(work / "field.csv", index=False)
+            os.replace(work / "field.csv", field)
         os.replace(work / "wave.csv", output)
     finally:
         shutil.rmtree(work, ignore_errors=True)
