@@ -201,7 +201,7 @@ def test_the_field_snapshots_are_read_on_the_runs_grid_and_a_damaged_file_is_ref
     field = read_field(_field_text(wave, 2), wave)
     assert len(field) == 2 * bins**2 and field["uy"].to_numpy() == pytest.approx(0.02, rel=1e-5)
     assert sorted(set(field["t_over_tauc0"].round(9))) == pytest.approx([5.0, 10.0], rel=2e-3)
-    assert set(zip(field["ix"], field["iy"])) == {(i, j) for i in range(bins) for j in range(bins)}
+    assert set(zip(field["ix"], field["iy"], strict=True)) == {(i, j) for i in range(bins) for j in range(bins)}
     with pytest.raises(ValueError, match="expected 2 snapshots"):
         read_field(_field_text(wave, 1), wave)
     with pytest.raises(ValueError, match="expected step"):
