@@ -151,13 +151,17 @@ def _instability_lines(summary):
     shown += ["final_growth_err", "t_star_table_I", "t_star_first_sonine", "final_z_table_I", "final_z_table_I_along"]
     shown += ["final_z_first_sonine", "final_z_first_sonine_along", "viscosity_factor_table_I"]
     shown += ["viscosity_factor_table_I_err", "viscosity_factor_first_sonine", "viscosity_factor_first_sonine_err"]
-    shown += ["unseeded_peak_t_table_I"]
+    shown += ["unseeded_peak_t_table_I", "flow_t_peak", "flow_mode_peak", "flow_mode_peak_err", "flow_rest_peak"]
+    shown += ["flow_rest_peak_err", "flow_t_end", "flow_mode_end", "flow_mode_end_err", "flow_rest_end"]
+    shown += ["flow_rest_end_err", "flow_noise_low", "flow_noise_high"]
     return [
         "### Hydrodynamic instability: the seeded shear mode of boxes above the critical size",
         "",
         "![G against scaled time, the DEM's band and each theory, t* marked](instability.png)",
         "",
         *[f"- {sentence}" for sentence in instability_sentences(summary)],
+        "",
+        "![Each box's coarse-grained flow at the mode's peak and at the end (first seed)](instability_flow.png)",
         "",
         _markdown(table(summary[[c for c in shown if c in summary]], 4)),
         "",
@@ -644,6 +648,7 @@ def main(argv=None):
             shutil.copy(Path(results) / "report" / "summary.png", Path(args.output).parent / "summary.png")
         if (Path(results) / "instability" / "growth.png").exists():
             shutil.copy(Path(results) / "instability" / "growth.png", Path(args.output).parent / "instability.png")
+            shutil.copy(Path(results) / "instability" / "flow.png", Path(args.output).parent / "instability_flow.png")
         if (Path(results) / "transport" / "transport.png").exists():
             shutil.copy(Path(results) / "transport" / "transport.png", Path(args.output).parent / _figure_name(config))
     kept = study_sections(Path(args.keep).read_text()) if args.keep else {}

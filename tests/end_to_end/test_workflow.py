@@ -103,6 +103,10 @@ def test_tiny_workflow_outputs(tiny_run):
     growth = pd.read_csv(results / "instability/growth.csv")
     assert (growth.groupby("box")["growth"].first() == 1).all() and (growth["growth_err"].iloc[1:] > 0).any()
     assert "Hydrodynamic instability" in html and "control_box (2 seeds, N = " in html
+    # the runs' flow fields: the last snapshot at 15 tau_c(0) (every 5), and the report's sentence and figure
+    assert instability["flow_t_end"].to_numpy() == pytest.approx(15.0, rel=1e-2)
+    assert (instability["flow_rest_end"] > 0).all()
+    assert "The coarse-grained flow: at t = " in html and (results / "instability/flow.png").stat().st_size > 0
     engines = pd.read_csv(results / "engines/summary.csv")
     assert set(engines["case"]) == {"tiny"} and (engines["seeds"] == 2).all()
     assert set(engines["quantity"]) >= {"T_over_T0", "a2", "share_rate"} and (engines["lammps_job_s"] > 0).all()

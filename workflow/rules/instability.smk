@@ -6,7 +6,12 @@ INSTABILITY = config.get("instability")
 INSTABILITY_BOXES = [b["name"] for b in INSTABILITY["boxes"]] if INSTABILITY else []
 INSTABILITY_SEEDS = list(range(1, INSTABILITY["seeds"] + 1)) if INSTABILITY else []
 INSTABILITY_OUTPUTS = (
-    ["results/instability/growth.csv", "results/instability/summary.csv", "results/instability/growth.png"]
+    [
+        "results/instability/growth.csv",
+        "results/instability/summary.csv",
+        "results/instability/growth.png",
+        "results/instability/flow.png",
+    ]
     if INSTABILITY
     else []
 )
@@ -47,6 +52,10 @@ rule analyze_instability:
             box: [f"results/instability/{box}/seed{seed}.csv" for seed in INSTABILITY_SEEDS]
             for box in INSTABILITY_BOXES
         },
+        **{
+            f"field_{box}": [f"results/instability/{box}/field{seed}.csv" for seed in INSTABILITY_SEEDS]
+            for box in INSTABILITY_BOXES
+        },
     output:
         growth="results/instability/growth.csv",
         summary="results/instability/summary.csv",
@@ -68,9 +77,13 @@ rule plot_instability:
     input:
         growth="results/instability/growth.csv",
         summary="results/instability/summary.csv",
+        **{f"run_{box}": f"results/instability/{box}/seed1.csv" for box in INSTABILITY_BOXES},
+        **{f"field_{box}": f"results/instability/{box}/field1.csv" for box in INSTABILITY_BOXES},
     output:
         figure=report("results/instability/growth.png", caption="../report/instability.rst", category="Instability"),
         stamp=stamp_of("results/instability/growth.png"),
+        flow=report("results/instability/flow.png", caption="../report/instability_flow.rst", category="Instability"),
+        flow_stamp=stamp_of("results/instability/flow.png"),
     log:
         "logs/plot_instability/growth.log",
     conda:

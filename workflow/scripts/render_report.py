@@ -65,7 +65,7 @@ sections = {
     "cooling": b.cooling_section(read_table(inp.zeta)),
     "transport": b.transport_section(read_table(inp.transport[0]), inp.transport[1]) if inp.transport else None,
     "instability": (
-        b.instability_section(read_table(inp.instability[1]), inp.instability[2]) if inp.instability else None
+        b.instability_section(read_table(inp.instability[1]), *inp.instability[2:4]) if inp.instability else None
     ),
     "engines": (b.engines_section(read_table(inp.engines[1]), read_table(inp.engines[2])) if inp.engines else None),
     "verdict": b.verdict_section(config["comparison"], comparison),

@@ -12,10 +12,11 @@ from scipy.integrate import solve_ivp
 from hcs_pipeline.config.validation import SCHEMA, validate_config
 from hcs_pipeline.config.wave_box import instability_settings, instability_wave
 from hcs_pipeline.instability import growth as g
-from hcs_pipeline.instability.plot import plot_growth
+from hcs_pipeline.instability.flow_field import with_flow
+from hcs_pipeline.instability.plot import plot_flow, plot_growth
 from hcs_pipeline.report.builder import instability_section
 
-from factories import valid_config
+from factories import flow_snapshots, valid_config
 
 BOXES = [
     {"name": "visco", "delta": 0.3, "size": 1.1, "t_max": 400},
@@ -87,6 +88,12 @@ def test_the_control_grows_on_and_has_no_restabilisation(study):
     assert row["peak_t"] > 0.9 * box["t_max"] and abs(row["final_z_first_sonine"]) < 3
 
 
+def snapshots(run, rng):
+    """A run's flow field every 5 tau_c(0): its seeded mode the run's amplitude, and a thermal noise."""
+    amplitude = run.set_index("t_over_tauc0")["amplitude"]
+    return flow_snapshots(np.arange(5.0, run["t_over_tauc0"].max() + 1e-9, 5.0), amplitude.get, 0.01, rng)
+
+
 def test_twin_boxes_are_paired_and_a_nonlinear_twin_is_found_and_the_report_says_so(study, tmp_path):
     runs = {
         name: synthetic_runs(box, wave, "table_I", rng=np.random.default_rng(i))
@@ -97,13 +104,23 @@ def test_twin_boxes_are_paired_and_a_nonlinear_twin_is_found_and_the_report_says
     assert half["paired_with"] == "visco" and abs(half["paired_difference"]) < 3 * half["paired_difference_err"]
     assert summary.set_index("box")["paired_with"].isna().sum() == 2
     plot_growth(growth, summary, tmp_path / "growth.png")
-    section = instability_section(summary, tmp_path / "growth.png")
+    fields = {name: [snapshots(run, np.random.default_rng(run["seed"][0])) for run in runs[name]] for name in runs}
+    summary = with_flow(summary, fields, runs)
+    plot_flow(fields, runs, summary, tmp_path / "flow.png")
+    section = instability_section(summary, tmp_path / "growth.png", tmp_path / "flow.png")
     assert section["figure"]["name"] == "growth.png" and section["figure"]["data"]
+    assert section["flow_figure"]["name"] == "flow.png" and section["flow_figure"]["data"]
     visco, twin, control = section["sentences"]
     assert f"t* = {summary['t_star_table_I'][0]:.0f} τc(0)" in visco and "Against" not in visco
     assert "Against visco (the same seeds at the larger U)" in twin
     assert "L_c does not move" in control and f"G = {summary['final_growth'][2]:.3f}" in control
-    assert instability_section(None, None) is None
+    # the flow's seeded mode is the runs' amplitude over the thermal speed at the snapshot nearest the peak
+    visco_row = summary.iloc[0]
+    at = [run.set_index("t_over_tauc0").loc[visco_row["flow_t_peak"]] for run in runs["visco"]]
+    expected = np.mean([a["amplitude"] / math.sqrt(a["T_over_T0"]) for a in at])
+    assert visco_row["flow_mode_peak"] == pytest.approx(expected, abs=3 * visco_row["flow_mode_peak_err"])
+    assert f"the seeded mode {visco_row['flow_mode_peak']:.3f} ± " in visco and "thermal noise" in control
+    assert instability_section(None, None, None) is None
     # the same seeds with the large amplitude's mode damped 5 % more by t_max: the pairing sees it
     damped = [run.assign(amplitude=run["amplitude"] * np.linspace(1, 0.95, len(run))) for run in runs["visco"]]
     _, summary = g.study_tables(study, {**runs, "visco": damped})

@@ -127,10 +127,10 @@ def read_field(text, wave: ShearWave):
     return pd.concat(blocks, ignore_index=True)
 
 
-def run_wave(script, wave: ShearWave, seed, output, field=None):
-    """One seed: the initial state, the LIGGGHTS run (in a scratch folder beside ``output``), and its
-    :func:`read_wave` table written to ``output`` (and, given ``field``, its :func:`read_field` snapshots
-    there) only when the run finished and passed the checks."""
+def run_wave(script, wave: ShearWave, seed, output, field=None, tasks=1):
+    """One seed: the initial state, the LIGGGHTS run on ``tasks`` MPI ranks (in a scratch folder beside
+    ``output``), and its :func:`read_wave` table written to ``output`` (and, given ``field``, its
+    :func:`read_field` snapshots there) only when the run finished and passed the checks."""
     setup, output = wave.case, Path(output)
     variables = {
         **contact_variables(setup.material, 3, setup.restitution),
@@ -147,7 +147,7 @@ def run_wave(script, wave: ShearWave, seed, output, field=None):
     work = Path(tempfile.mkdtemp(prefix=f".{output.name}.", dir=output.parent))
     try:
         _initial_state(wave, seed, work / "initial.data")
-        run_engine(script, variables, work)
+        run_engine(script, variables, work, mpi="mpirun", tasks=tasks)
         table = read_wave((work / "wave.txt").read_text(), wave)
         table.assign(seed=int(seed)).to_csv(work / "wave.csv", index=False)
         if field is not None:

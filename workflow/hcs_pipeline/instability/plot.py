@@ -1,4 +1,5 @@
-"""The instability study's figure: one panel per box, the measured growth against the theories'."""
+"""The instability study's figures: one panel per box, the measured growth against the theories'; and each box's
+coarse-grained flow at the mode's peak and at the end."""
 
 import matplotlib
 
@@ -7,7 +8,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from scipy.interpolate import interp1d  # noqa: E402
 
-__all__ = ["plot_growth"]
+from .flow_field import mode_and_rest, snapshot  # noqa: E402
+
+__all__ = ["plot_growth", "plot_flow"]
 
 _THEORY = {"table_I": ("Table I", "C1"), "first_sonine": ("first Sonine", "C2")}
 
@@ -44,4 +47,43 @@ def plot_growth(growth, summary, path):
     fig.suptitle("The seeded shear mode of boxes above the critical size", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _flow_panel(ax, snap, T_over_T0, title):
+    """One snapshot: u_y / v_T(t) in colour, the in-plane flow (u_x, u_y) as arrows, x along the mode."""
+    bins = int(snap["ix"].max()) + 1
+    scale = np.sqrt(T_over_T0)
+    grid = {c: np.full((bins, bins), np.nan) for c in ("ux", "uy")}
+    for c in grid:
+        grid[c][snap["iy"].to_numpy(), snap["ix"].to_numpy()] = snap[c].to_numpy() / scale  # rows: y
+    centres = (np.arange(bins) + 0.5) / bins
+    image = ax.imshow(grid["uy"], origin="lower", extent=(0, 1, 0, 1), cmap="RdBu_r", vmin=-0.6, vmax=0.6)
+    ax.quiver(centres, centres, grid["ux"], grid["uy"], angles="xy", scale_units="xy", scale=2.5, width=0.006)
+    ax.set_title(title, fontsize=7)
+    ax.set_xlabel("x / L", fontsize=7)
+    ax.set_ylabel("y / L", fontsize=7)
+    ax.tick_params(labelsize=6)
+    return image
+
+
+def plot_flow(fields, runs, summary, path):
+    """Each box's first seed: its coarse-grained flow (pencils along z) at the snapshot nearest the measured
+    peak and at the last one, over the thermal speed then."""
+    boxes = list(summary.itertuples())
+    fig, axes = plt.subplots(len(boxes), 2, figsize=(7.2, 3.1 * len(boxes)), squeeze=False)
+    for row, pair in zip(boxes, axes, strict=True):
+        field, run = fields[row.box][0], runs[row.box][0]
+        for ax, (when, t) in zip(pair, (("peak", row.peak_t), ("end", np.inf)), strict=True):
+            snap, at = snapshot(field, t)
+            T = float(np.interp(at, run["t_over_tauc0"], run["T_over_T0"]))
+            mode, rest = mode_and_rest(snap, T)
+            title = (
+                f"{row.box}, seed {int(run['seed'].iloc[0])}, {when}: t = {at:.0f} τc(0), T/T0 = {T:.3g}\n"
+                f"seeded mode {mode:.2f}, rest {rest:.2f} (rms) v_T(t)"
+            )
+            image = _flow_panel(ax, snap, T, title)
+        fig.colorbar(image, ax=pair.tolist(), shrink=0.8, label=r"$u_y / v_T(t)$")
+    fig.suptitle("The coarse-grained flow (8 × 8 pencils along z) at the mode's peak and at the end", fontsize=9)
+    fig.savefig(path, dpi=100)
     plt.close(fig)

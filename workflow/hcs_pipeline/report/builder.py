@@ -679,7 +679,7 @@ def _instability_sentence(row):
         return (
             f"{head}, constant ε = {row['epsilon']:g}, L = {row['size_first_sonine']:.3f} L_c): L_c does not move, "
             f"and the mode grew to {measured} at t = {row['t_max']:.0f} τc(0); first Sonine with Haff's cooling "
-            f"{_against(row, 'first_sonine')}"
+            f"{_against(row, 'first_sonine')}. {_flow_clause(row)}"
         )
     fell = row["peak_growth"] - row["final_growth"]
     fell_err = math.hypot(row["peak_growth_err"], row["final_growth_err"])
@@ -701,7 +701,21 @@ def _instability_sentence(row):
             f". Against {row['paired_with']} (the same seeds at the larger U), G at t_max differs by "
             f"{row['paired_difference']:+.3f} ± {row['paired_difference_err']:.3f} (paired jackknife)"
         )
-    return text
+    return f"{text}. {_flow_clause(row)}"
+
+
+def _flow_clause(row):
+    """The coarse-grained flow at the peak and at the end (instability.flow_field), against the pencils'
+    thermal noise."""
+    at = lambda when: (  # noqa: E731
+        f"at t = {row[f'flow_t_{when}']:.0f} τc(0) the seeded mode {row[f'flow_mode_{when}']:.3f} ± "
+        f"{row[f'flow_mode_{when}_err']:.3f} and the rest {row[f'flow_rest_{when}']:.3f} ± "
+        f"{row[f'flow_rest_{when}_err']:.3f} v_T(t)"
+    )
+    return (
+        f"The coarse-grained flow: {at('peak')}; {at('end')}; a pencil's thermal noise "
+        f"{row['flow_noise_low']:.3f}–{row['flow_noise_high']:.3f}"
+    )
 
 
 def instability_sentences(summary):
@@ -709,12 +723,17 @@ def instability_sentences(summary):
     return [_instability_sentence(row) for _, row in summary.iterrows()]
 
 
-def instability_section(summary, figure):
-    """The instability section: one sentence per box (results/instability/summary.csv), the figure and the
-    table; None without an instability study."""
+def instability_section(summary, figure, flow_figure):
+    """The instability section: one sentence per box (results/instability/summary.csv), the growth and flow
+    figures and the table; None without an instability study."""
     if summary is None:
         return None
-    return {"sentences": instability_sentences(summary), "figure": embedded_figure(figure), "table": table(summary, 4)}
+    return {
+        "sentences": instability_sentences(summary),
+        "figure": embedded_figure(figure),
+        "flow_figure": embedded_figure(flow_figure),
+        "table": table(summary, 4),
+    }
 
 
 def engine_sentences(summary, collisions):
