@@ -68,13 +68,13 @@ def _flow_panel(ax, snap, T_over_T0, title):
 
 
 def plot_flow(fields, runs, summary, path):
-    """Each box's first seed: its coarse-grained flow (pencils along z) at the snapshot nearest the measured
-    peak and at the last one, over the thermal speed then."""
+    """Each box's first seed: its coarse-grained flow (pencils along z) at the snapshots the summary's flow
+    columns take (nearest the measured peak, and the last), over the thermal speed then."""
     boxes = list(summary.itertuples())
-    fig, axes = plt.subplots(len(boxes), 2, figsize=(7.2, 3.1 * len(boxes)), squeeze=False)
+    fig, axes = plt.subplots(len(boxes), 2, figsize=(8.6, 3.5 * len(boxes)), squeeze=False, layout="constrained")
     for row, pair in zip(boxes, axes, strict=True):
         field, run = fields[row.box][0], runs[row.box][0]
-        for ax, (when, t) in zip(pair, (("peak", row.peak_t), ("end", np.inf)), strict=True):
+        for ax, (when, t) in zip(pair, (("peak", row.flow_t_peak), ("end", row.flow_t_end)), strict=True):
             snap, at = snapshot(field, t)
             T = float(np.interp(at, run["t_over_tauc0"], run["T_over_T0"]))
             mode, rest = mode_and_rest(snap, T)
