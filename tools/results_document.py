@@ -153,7 +153,8 @@ def _instability_lines(summary):
     shown += ["viscosity_factor_table_I_err", "viscosity_factor_first_sonine", "viscosity_factor_first_sonine_err"]
     shown += ["unseeded_peak_t_table_I", "flow_t_peak", "flow_mode_peak", "flow_mode_peak_err", "flow_rest_peak"]
     shown += ["flow_rest_peak_err", "flow_t_end", "flow_mode_end", "flow_mode_end_err", "flow_rest_end"]
-    shown += ["flow_rest_end_err", "flow_noise_low", "flow_noise_high"]
+    shown += ["flow_rest_end_err", "flow_noise_low", "flow_noise_high", "flow_rest_predicted_peak_low"]
+    shown += ["flow_rest_predicted_peak_high", "flow_rest_predicted_end_low", "flow_rest_predicted_end_high"]
     return [
         "### Hydrodynamic instability: the seeded shear mode of boxes above the critical size",
         "",

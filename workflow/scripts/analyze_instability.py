@@ -14,6 +14,6 @@ boxes = {name: (s["instability"]["boxes"][0], instability_wave(s, name)) for nam
 runs = {name: read_runs(snakemake.input[name], snakemake.params.seeds) for name in settings}
 fields = {name: read_runs(snakemake.input[f"field_{name}"], snakemake.params.seeds) for name in settings}
 growth, summary = study_tables(boxes, runs)
-summary = with_flow(summary, fields, runs)
+summary = with_flow(summary, fields, runs, boxes)
 write_table(growth, snakemake.output.growth, snakemake.input)
 write_table(summary, snakemake.output.summary, snakemake.input)

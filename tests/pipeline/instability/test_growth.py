@@ -42,7 +42,7 @@ def synthetic_runs(box, wave, coefficients, seeds=8, noise=0.01, rng=None):
     theta = np.exp(
         solve_ivp(lambda _, y: [-gas.cooling_rate(np.exp(y[0]))], (0, t[-1]), [0.0], t_eval=t, rtol=1e-11).y[0]
     )
-    growth = np.exp(g.shear_amplitude(gas, g._wavenumber(wave), t))
+    growth = np.exp(g.shear_amplitude(gas, g.mode_wavenumber(wave), t))
     runs = []
     for seed in range(1, seeds + 1):
         wobble = 1 + noise * rng.standard_normal() + noise * np.cumsum(rng.standard_normal(t.size)) / math.sqrt(t.size)
@@ -105,7 +105,7 @@ def test_twin_boxes_are_paired_and_a_nonlinear_twin_is_found_and_the_report_says
     assert summary.set_index("box")["paired_with"].isna().sum() == 2
     plot_growth(growth, summary, tmp_path / "growth.png")
     fields = {name: [snapshots(run, np.random.default_rng(run["seed"][0])) for run in runs[name]] for name in runs}
-    summary = with_flow(summary, fields, runs)
+    summary = with_flow(summary, fields, runs, study)
     plot_flow(fields, runs, summary, tmp_path / "flow.png")
     section = instability_section(summary, tmp_path / "growth.png", tmp_path / "flow.png")
     assert section["figure"]["name"] == "growth.png" and section["figure"]["data"]
@@ -120,6 +120,7 @@ def test_twin_boxes_are_paired_and_a_nonlinear_twin_is_found_and_the_report_says
     expected = np.mean([a["amplitude"] / math.sqrt(a["T_over_T0"]) for a in at])
     assert visco_row["flow_mode_peak"] == pytest.approx(expected, abs=3 * visco_row["flow_mode_peak_err"])
     assert f"the seeded mode {visco_row['flow_mode_peak']:.3f} ± " in visco and "thermal noise" in control
+    assert f"(predicted {visco_row['flow_rest_predicted_peak_low']:.3f}–" in visco
     assert instability_section(None, None, None) is None
     # the same seeds with the large amplitude's mode damped 5 % more by t_max: the pairing sees it
     damped = [run.assign(amplitude=run["amplitude"] * np.linspace(1, 0.95, len(run))) for run in runs["visco"]]
@@ -146,7 +147,7 @@ def test_a_mode_damped_more_than_the_theorys_viscosity_gives_a_factor_above_one(
     box, wave = study["visco"]
     runs = synthetic_runs(box, wave, "table_I")
     t, theta = runs[0]["t_over_tauc0"].to_numpy(), runs[0]["T_over_T0"].to_numpy()
-    along = g.shear_amplitude(g._gas(box, wave, "table_I"), g._wavenumber(wave), t, theta)
+    along = g.shear_amplitude(g._gas(box, wave, "table_I"), g.mode_wavenumber(wave), t, theta)
     viscous = -0.5 * np.log(theta / theta[0]) - along  # k^2 int nu dt
     damped = [run.assign(amplitude=run["amplitude"] * np.exp(-0.1 * viscous)) for run in runs]
     row = g.box_summary(damped, wave, box, g.box_growth(damped, wave, box))

@@ -32,7 +32,16 @@ from theory.hydrodynamics import (
 
 from ..config.wave_box import box_gas, box_law
 
-__all__ = ["START", "SMOOTH", "theories", "box_growth", "box_summary", "paired_amplitudes", "study_tables"]
+__all__ = [
+    "START",
+    "SMOOTH",
+    "theories",
+    "mode_wavenumber",
+    "box_growth",
+    "box_summary",
+    "paired_amplitudes",
+    "study_tables",
+]
 
 #: First time of the growth [tau_c(0)]: the shear stress has built up from the start's local equilibrium.
 START = 5.0
@@ -54,7 +63,7 @@ def _gas(box, wave, coefficients):
     return box_gas(box, wave.case.packing_fraction, coefficients, g2=wave.case.g2)
 
 
-def _wavenumber(wave):
+def mode_wavenumber(wave):
     """k l0 of the seeded mode, l0 = v_T(0) tau_c(0) (theory.hydrodynamics's length unit)."""
     return wave.k * wave.thermal_speed * wave.case.tauc0
 
@@ -96,7 +105,7 @@ def box_growth(runs, wave, box):
     theta = T.mean(axis=1)
     out = {"t_over_tauc0": t, "tau": scaled_time(t, theta), "T_over_T0": theta}
     out["growth"], out["growth_err"] = _growth(r, 0), _jackknife(lambda r_: _growth(r_, 0), r)
-    k = _wavenumber(wave)
+    k = mode_wavenumber(wave)
     for name in theories(box):
         gas = _gas(box, wave, name)
         out[f"growth_{name}"] = np.exp(shear_amplitude(gas, k, t))
@@ -155,7 +164,7 @@ def box_summary(runs, wave, box, growth):
     """One row per box: its N, L/L_c(0) of each theory, the predicted T* and t*, the measured peak (time,
     16-84 % band, T/T0 there, G there), at the last sample G against each theory (z: in G's error), and the
     factor on each theory's viscosity that fits the DEM's growth along its measured cooling."""
-    L = 2 * math.pi / _wavenumber(wave)  # the box edge in l0
+    L = 2 * math.pi / mode_wavenumber(wave)  # the box edge in l0
     row = {
         "box": box["name"],
         "law": "constant" if "epsilon" in box_law(box) else "viscoelastic",

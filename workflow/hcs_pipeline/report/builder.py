@@ -705,16 +705,18 @@ def _instability_sentence(row):
 
 
 def _flow_clause(row):
-    """The coarse-grained flow at the peak and at the end (instability.flow_field), against the pencils'
-    thermal noise."""
+    """The coarse-grained flow at the peak and at the end (instability.flow_field), the rest against what
+    fluctuating hydrodynamics predicts for it."""
     at = lambda when: (  # noqa: E731
         f"at t = {row[f'flow_t_{when}']:.0f} τc(0) the seeded mode {row[f'flow_mode_{when}']:.3f} ± "
         f"{row[f'flow_mode_{when}_err']:.3f} and the rest {row[f'flow_rest_{when}']:.3f} ± "
-        f"{row[f'flow_rest_{when}_err']:.3f} v_T(t)"
+        f"{row[f'flow_rest_{when}_err']:.3f} v_T(t) (predicted {row[f'flow_rest_predicted_{when}_low']:.3f}–"
+        f"{row[f'flow_rest_predicted_{when}_high']:.3f})"
     )
     return (
-        f"The coarse-grained flow: {at('peak')}; {at('end')}; a pencil's thermal noise "
-        f"{row['flow_noise_low']:.3f}–{row['flow_noise_high']:.3f}"
+        f"The coarse-grained flow: {at('peak')}; {at('end')}; the predictions are a pencil's thermal noise "
+        f"({row['flow_noise_low']:.3f}–{row['flow_noise_high']:.3f}) with the box's modes beyond equipartition "
+        "(fluctuating hydrodynamics, Table I along the measured T)"
     )
 
 
