@@ -40,6 +40,8 @@ from hcs_pipeline.report.builder import (  # noqa: E402
 )
 from hcs_pipeline.rundata.columns import column  # noqa: E402
 
+#: The study whose report's summary figure the document carries (docs/summary.png), whatever order it is given in.
+DEFAULT_CONFIG = "config/config.yaml"
 _ELAPSED = re.compile(r"Elapsed time: (\d+):(\d\d):(\d\d)")
 _DONE = re.compile(r"(\d+) of (\d+) steps \(100%\) done")
 
@@ -642,10 +644,10 @@ def main(argv=None):
     )
     args = parser.parse_args(argv)
     fresh = {}
-    for i, study in enumerate(args.studies):
+    for study in args.studies:
         results, config, *runs_commit = study.split(":")
         fresh[config] = study_section(Path(results).resolve(), config, *runs_commit)
-        if i == 0 and (Path(results) / "report" / "summary.png").exists():
+        if config == DEFAULT_CONFIG and (Path(results) / "report" / "summary.png").exists():
             shutil.copy(Path(results) / "report" / "summary.png", Path(args.output).parent / "summary.png")
         if (Path(results) / "instability" / "growth.png").exists():
             shutil.copy(Path(results) / "instability" / "growth.png", Path(args.output).parent / "instability.png")
