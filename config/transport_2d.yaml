@@ -8,7 +8,7 @@ transport:
   particles: 1000000
   seeds: 8
   amplitude: 0.25
-  k_lambda: [0.1, 0.15, 0.2]
+  k_lambda: [0.05, 0.1, 0.15, 0.2]
   t_max: 30
   start: 5
   window: 5
