@@ -32,6 +32,8 @@ __all__ = [
     "contact_energy_time",
     "oblique_restitution",
     "oblique_loss_ratio",
+    "hertz_model_damping",
+    "hertz_model_restitution",
     "delta",
     "delta_prime",
     "delta_prime_reduced",
@@ -164,15 +166,17 @@ def series_epsilon(x):
     return 1 - C1 * x + 0.6 * (C1 * x) ** 2
 
 
-def _epsilon_reduced(b, c=0.0, s=0.0):
+def _epsilon_reduced(b, c=0.0, s=0.0, hertz_model=False):
     """Exact restitution, reduced duration and reduced integral of x^(5/2) over the contact of
     x'' = -(x^1.5 + 1.5 b x^0.5 x') - c / (1 - s x)^3, x(0)=0, x'(0)=1 (b = (2/3) A alpha^0.4 g^0.2): a head-on
     collision, and with c > 0 an oblique one, whose turning normal adds the centrifugal push
-    (:func:`oblique_restitution`)."""
+    (:func:`oblique_restitution`).  ``hertz_model``: LIGGGHTS's constant-restitution damping b x^0.25 x'
+    instead (:func:`hertz_model_damping`)."""
 
     def rhs(_, y):
         x = max(y[0], 0.0)
-        return [y[1], -(x**1.5 + 1.5 * b * np.sqrt(x) * y[1]) - c / (1 - s * y[0]) ** 3, x**2.5]
+        damping = b * np.sqrt(np.sqrt(x)) if hertz_model else 1.5 * b * np.sqrt(x)
+        return [y[1], -(x**1.5 + damping * y[1]) - c / (1 - s * y[0]) ** 3, x**2.5]
 
     def separated(_, y):
         return y[0]
@@ -184,6 +188,31 @@ def _epsilon_reduced(b, c=0.0, s=0.0):
     if not sol.t_events[0].size:
         raise RuntimeError(f"collision did not end (reduced damping b={b}, centrifugal c={c})")
     return -sol.y_events[0][0][1], sol.t_events[0][0], sol.y_events[0][0][2]
+
+
+def hertz_model_damping(epsilon):
+    r"""The reduced damping :math:`b` of LIGGGHTS's ``model hertz`` asked for the restitution ``epsilon``
+    (``coefficientRestitution``; Tsuji et al., Powder Technol. 71, 239 (1992)).  It damps with
+    :math:`2\sqrt{5/6}\,|\beta|\sqrt{2Y^*\sqrt{R^*\xi}\,m^*}\,\dot\xi`,
+    :math:`\beta = \ln\varepsilon/\sqrt{\ln^2\varepsilon + \pi^2}`, :math:`Y^* = Y/(2(1-\nu^2))`
+    (normal_model_hertz.h), so that in the units of :func:`_epsilon_reduced` the overlap obeys
+    :math:`x'' = -x^{3/2} - \sqrt5\,|\beta|\,x^{1/4}x'`, the same equation at every material and impact
+    speed."""
+    epsilon = open_interval("epsilon", epsilon, 0.0, 1.0)
+    log = np.log(epsilon)
+    return sqrt(5) * abs(log) / np.hypot(log, pi)
+
+
+def hertz_model_restitution(epsilon):
+    """The head-on restitution of LIGGGHTS's ``model hertz`` asked for ``epsilon``, integrated as
+    :func:`epsilon_exact` is (the force may turn attractive at the end of the contact, as with ``limitForce
+    off``): ``epsilon`` itself, to the integration's 1e-10.  (The 0.90054 LIGGGHTS gives for 0.9 at 50 steps
+    per collision is its time step's: 3e-5 above 0.9 at 800 steps.)
+
+    >>> round(float(hertz_model_restitution(0.9)), 9)
+    0.9
+    """
+    return _epsilon_reduced(hertz_model_damping(epsilon), hertz_model=True)[0]
 
 
 #: The largest reduced damping whose head-on collision the model integrates: up to b = 5 (epsilon = 2e-4) the
@@ -249,13 +278,14 @@ def collision_duration_exact(g, material):
     return _head_on(g, material, 1) * scale
 
 
-def contact_energy_time(g, material):
-    r"""The elastic energy of a viscoelastic head-on collision at normal speed ``g``, integrated over its
-    contact [J s]: :math:`\int V\,dt`, :math:`V = \tfrac25\rho_H\xi^{5/2}` (Hertz; not in the paper).  A gas
-    of collision rate :math:`\nu` per particle holds :math:`\tfrac\nu2\langle\int V dt\rangle` per particle in
-    its contacts.  Elastic limit, by the virial theorem of the :math:`\xi^{5/2}` potential over the contact
-    (:math:`\xi\dot\xi` vanishes at both ends): :math:`\langle V\rangle = \tfrac49\cdot\tfrac12 m^{\rm eff}g^2`
-    over :func:`hertz_contact_time`.
+def contact_energy_time(g, material, epsilon=None):
+    r"""The elastic energy of a head-on collision at normal speed ``g``, integrated over its contact [J s]:
+    :math:`\int V\,dt`, :math:`V = \tfrac25\rho_H\xi^{5/2}` (Hertz; not in the paper), for the viscoelastic
+    law, or with ``epsilon`` for LIGGGHTS's ``model hertz`` asked for that constant restitution
+    (:func:`hertz_model_damping`).  A gas of collision rate :math:`\nu` per particle holds
+    :math:`\tfrac\nu2\langle\int V dt\rangle` per particle in its contacts.  Elastic limit, by the virial
+    theorem of the :math:`\xi^{5/2}` potential over the contact (:math:`\xi\dot\xi` vanishes at both ends):
+    :math:`\langle V\rangle = \tfrac49\cdot\tfrac12 m^{\rm eff}g^2` over :func:`hertz_contact_time`.
 
     >>> m = Material(1e9, 0.3, 2500.0, 0.01)
     >>> ratio = contact_energy_time(1.0, m) / (4 / 9 * 0.5 * m.effective_mass * hertz_contact_time(1.0, m))
@@ -264,7 +294,11 @@ def contact_energy_time(g, material):
     """
     g = np.asarray(positive("g", g), dtype=float)
     scale = (material.effective_mass / material.rho_hertz) ** 0.4 * g**-0.2  # t* = xi*/g
-    return 0.4 * material.effective_mass * g**2 * scale * _head_on(g, material, 2)
+    if epsilon is None:
+        reduced = _head_on(g, material, 2)
+    else:  # the same reduced collision at every speed
+        reduced = _epsilon_reduced(hertz_model_damping(epsilon), hertz_model=True)[2]
+    return 0.4 * material.effective_mass * g**2 * scale * reduced
 
 
 def _head_on(g, material, which):
@@ -277,12 +311,12 @@ def _head_on(g, material, which):
     return float(out[0]) if np.ndim(g) == 0 else out.reshape(np.shape(g))
 
 
-def oblique_restitution(g_n, g_t, material):
+def oblique_restitution(g_n, g_t, material, epsilon=None):
     r"""Normal restitution of a frictionless oblique collision of finite duration.
 
     The pair's relative motion in a central force: with angular momentum :math:`\ell = \sigma g_t`
     conserved, the overlap obeys :math:`\ddot\xi = -F(\xi,\dot\xi)/m^{\rm eff} - \ell^2/(\sigma-\xi)^3`,
-    the viscoelastic force of :func:`epsilon_exact` and the centrifugal push of the turning normal, from
+    the contact force and the centrifugal push of the turning normal, from
     :math:`\xi = 0, \dot\xi = g_n` until :math:`\xi` returns to 0.  Since the tangential speed is the same at
     both ends (:math:`\ell` at distance :math:`\sigma`), the collision removes
     :math:`(m/4)g_n^2(1-\varepsilon^2)`.  The push lowers the compression and so the damping: ε rises above
@@ -294,34 +328,41 @@ def oblique_restitution(g_n, g_t, material):
     g_n, g_t : float
         Normal and tangential relative speed at contact [m/s], g_n > 0.
     material : Material
+    epsilon : float, optional
+        The force: the viscoelastic law of :func:`epsilon_exact` (default), or LIGGGHTS's ``model hertz`` asked
+        for this constant restitution (:func:`hertz_model_damping`; the material's A is then not used).
     """
     g_n, g_t = positive("g_n", g_n), non_negative("g_t", g_t)
-    b = float(_checked_damping(material, g_n)[0])
+    hertz_model = epsilon is not None
+    b = hertz_model_damping(epsilon) if hertz_model else float(_checked_damping(material, g_n)[0])
     scale = (material.effective_mass * g_n**2 / material.rho_hertz) ** 0.4  # xi* of the reduced units
-    return _epsilon_reduced(b, (g_t / g_n) ** 2 * scale / material.diameter, scale / material.diameter)[0]
+    s = scale / material.diameter
+    return _epsilon_reduced(b, (g_t / g_n) ** 2 * s, s, hertz_model)[0]
 
 
-def oblique_loss_ratio(T, material, dim=3, nodes=8):
+def oblique_loss_ratio(T, material, dim=3, nodes=8, epsilon=None):
     r"""The energy frictionless collisions of finite duration remove at temperature T [J], over what head-on
     collisions at the same normal speeds remove, averaged over molecular chaos's collisions: Maxwell
     velocities, the relative speed v weighted by :math:`v^{d}e^{-mv^2/4T}` (its distribution times the flux),
     the impact parameter uniform in :math:`(b/\sigma)^{d-1}`, :math:`g_n = v\sqrt{1-b^2/\sigma^2}`.  Gauss
     quadrature with ``nodes`` points in each (8 agree with 16 to 4e-6 at the default study's delta = 0.3).
-    ``dim`` = 2: spheres confined to a plane (the paper's Section VI)."""
-    if material.A == 0:
+    ``dim`` = 2: spheres confined to a plane (the paper's Section VI).  ``epsilon``: LIGGGHTS's constant-
+    restitution contact instead of the viscoelastic one (:func:`oblique_restitution`)."""
+    if epsilon is None and material.A == 0:
         raise ValueError("oblique_loss_ratio: the material is elastic (A = 0): its collisions remove no energy")
     x, wx = scipy.special.roots_genlaguerre(nodes, (dimension(dim) - 1) / 2)  # x = m v^2 / (4 T)
     u, wu = scipy.special.roots_legendre(nodes)
     u, wu = (u + 1) / 2, wu / 2  # (b / sigma)^(d - 1) on [0, 1]
     b2 = u ** (2 / (dim - 1))
     v = np.sqrt(4 * positive("T", T) / material.mass * x)
+    constant = hertz_model_restitution(epsilon) if epsilon is not None else None  # head-on, at every g_n
     oblique = head_on = 0.0
     for v_k, w_k in zip(v, wx, strict=True):
         for b2_j, w_j in zip(b2, wu, strict=True):
             g_n, g_t = v_k * np.sqrt(1 - b2_j), v_k * np.sqrt(b2_j)
             weight = w_k * w_j * g_n**2
-            oblique += weight * (1 - oblique_restitution(g_n, g_t, material) ** 2)
-            head_on += weight * (1 - epsilon_exact(g_n, material) ** 2)
+            oblique += weight * (1 - oblique_restitution(g_n, g_t, material, epsilon) ** 2)
+            head_on += weight * (1 - (epsilon_exact(g_n, material) if constant is None else constant) ** 2)
     return float(oblique / head_on)
 
 

@@ -19,7 +19,7 @@ from theory import (
     thermal_speed,
 )
 from theory.coefficients import C1
-from theory.collision import contact_energy_time, oblique_loss_ratio, oblique_restitution
+from theory.collision import contact_energy_time, hertz_model_restitution, oblique_loss_ratio, oblique_restitution
 
 GLASS = Material(63e9, 0.23, 2500.0, 1e-3, 2e-8)
 
@@ -164,6 +164,33 @@ def test_the_oblique_loss_deficit_vanishes_like_the_overlap_in_the_hard_sphere_l
     assert 0 < 1 - oblique_loss_ratio(T, soft, dim=2) < deficits[0]  # in a plane fewer grazing impacts
 
 
+def test_liggghts_hertz_model_restitutes_head_on_exactly_as_asked_at_every_speed_and_material():
+    # Tsuji's damping ~ xi^(1/4) makes the Hertz contact's restitution the linear spring's formula exactly
+    for e in (0.3, 0.7, 0.9, 0.99):
+        assert hertz_model_restitution(e) == pytest.approx(e, abs=1e-9)
+    for m in (GLASS, Material(1e9, 0.3, 2500.0, 1e-3)):
+        for g in (0.01, 1.0):
+            assert oblique_restitution(g, 0.0, m, epsilon=0.9) == pytest.approx(0.9, abs=1e-9)
+
+
+def test_an_oblique_hertz_model_collision_rebounds_more_and_its_loss_deficit_vanishes_like_the_overlap():
+    soft, hard = Material(1e9, 0.3, 2500.0, 1e-3), Material(32e9, 0.3, 2500.0, 1e-3)
+    rebounds = [oblique_restitution(0.7, 0.7 * ratio, soft, epsilon=0.9) for ratio in (0.5, 1.0, 2.0)]
+    assert 0.9 < rebounds[0] < rebounds[1] < rebounds[2] < 1
+    T = temperature_from_thermal_speed(1.0, soft.mass)
+    deficits = [1 - oblique_loss_ratio(T, m, epsilon=0.9) for m in (soft, hard)]
+    assert deficits[0] > 1e-3  # measured 8.3e-3
+    assert deficits[1] / deficits[0] == pytest.approx(32**-0.4, rel=0.03)  # xi_max / sigma ~ Y^(-2/5)
+    assert 0 < 1 - oblique_loss_ratio(T, soft, dim=2, epsilon=0.9) < deficits[0]
+
+
+@pytest.mark.fault("theory input")
+@pytest.mark.parametrize("epsilon", [0.0, 1.0, 1.2, -0.5])
+def test_a_hertz_model_restitution_outside_zero_to_one_is_refused(epsilon):
+    with pytest.raises(ValueError, match=f"epsilon must lie in \\(0.0, 1.0\\), got {re.escape(repr(epsilon))}"):
+        oblique_restitution(1.0, 0.5, GLASS, epsilon=epsilon)
+
+
 @pytest.mark.fault("theory input")
 def test_the_oblique_loss_ratio_of_an_elastic_material_is_refused():
     with pytest.raises(ValueError, match="A = 0"):
@@ -181,3 +208,8 @@ def test_the_energy_a_contact_stores_is_four_ninths_of_its_kinetic_energy_when_e
     damped = elastic.with_A(dissipation_for_delta(0.3, elastic, temperature_from_thermal_speed(1.0, elastic.mass)))
     ratio = contact_energy_time(g, damped) / contact_energy_time(g, elastic)
     assert np.all(ratio < 1) and np.all(np.diff(ratio) < 0)
+    # LIGGGHTS's constant-restitution contact (model hertz): one reduced collision, so the same ratio at every
+    # speed; it tends to the elastic one as epsilon -> 1
+    constant = contact_energy_time(g, elastic, epsilon=0.9) / contact_energy_time(g, elastic)
+    assert np.all(constant < 1) and np.ptp(constant) < 1e-12
+    assert contact_energy_time(1.0, elastic, epsilon=0.999) / contact_energy_time(1.0, elastic) > 0.999

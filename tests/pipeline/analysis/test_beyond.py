@@ -127,7 +127,12 @@ def test_the_contact_loss_share_is_predicted_from_isolated_collisions_without_th
     assert row["contact_loss_beyond"] == pytest.approx(row["contact_loss"] - share[-1])
     control = {**config["cases"][0], "restitution": "constant", "epsilon": 0.9}
     control.pop("delta")
-    assert np.isnan(predicted_contact_loss(ensemble, setup_of(case_settings(config, control)))).all()
+    control_setup = setup_of(case_settings(config, control))
+    zeta, beta = chaos_cooling_rate(flat, 0 * flat, 0 * flat, 3, control_setup.restitution.law(), control_setup.delta)
+    control_defect = oblique_loss_ratio(control_setup.T0, control_setup.material, nodes=6, epsilon=0.9) - 1
+    assert control_defect < -1e-3  # LIGGGHTS's constant-restitution contact spares energy when oblique too
+    expected = propagate(TIMES, zeta, beta, np.full(3, control_defect))
+    assert predicted_contact_loss(ensemble, control_setup) == pytest.approx(expected, rel=1e-9)
 
 
 def test_the_collision_rate_share_is_predicted_from_the_approaching_pairs_contact_value():
@@ -276,7 +281,10 @@ def test_the_stored_energy_share_is_predicted_from_head_on_contacts_at_chaos_rat
     assert rows[1]["stored_energy_beyond"] - rows[0]["stored_energy_beyond"] == pytest.approx(0.0005)
     control = {**config["cases"][0], "restitution": "constant", "epsilon": 0.9}
     control.pop("delta")
-    assert np.isnan(predicted_stored_energy(ensemble, setup_of(case_settings(config, control)))[1]).all()
+    control_setup = setup_of(case_settings(config, control))
+    held, _ = quad(lambda g: g * np.exp(-g * g / 2) * contact_energy_time(g * v_T, setup.material, 0.9), 0, 12)
+    u_control = predicted_stored_energy(ensemble, control_setup)[0]
+    assert u_control == pytest.approx(np.full(len(TIMES), held / setup.tauc0 / (3 * setup.T0)), rel=1e-4)
 
 
 def test_the_theory_variant_predicts_the_dem_t_from_the_box_gas_and_the_predicted_shares_alone():
@@ -315,4 +323,4 @@ def test_the_theory_variant_predicts_the_dem_t_from_the_box_gas_and_the_predicte
     control = {**config["cases"][0], "restitution": "constant", "epsilon": 0.9}
     control.pop("delta")
     constant = row(ensemble, setup=setup_of(case_settings(config, control)))
-    assert np.isnan(constant["contact_loss_predicted"]) and np.isfinite(constant["unexplained"])
+    assert constant["contact_loss_predicted"] > 1e-3 and np.isfinite(constant["unexplained"])

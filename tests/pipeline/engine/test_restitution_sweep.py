@@ -138,7 +138,8 @@ def test_an_mpi_launch_failure_quotes_mpirun(tmp_path):
 @pytest.mark.liggghts
 def test_constant_restitution_contact_is_constant(tmp_path):
     # LIGGGHTS model hertz with coefficientRestitution: one epsilon at every impact speed (to the 1e-3 of
-    # the viscoelastic check), close to the requested value (it realises slightly more, measured 6e-4)
+    # the viscoelastic check), close to the requested value (at 50 steps per collision 6e-4 more: the time
+    # step's bias, see the next test)
     from hcs_pipeline.engine.restitution_sweep import constant_restitution_sweep
 
     m = Material(1e9, 0.3, 2500.0, 1e-3)
@@ -158,3 +159,19 @@ def test_liggghts_oblique_impacts_converge_to_the_theorys_finite_duration_collis
         expected = oblique_restitution(1.0, b / math.sqrt(1 - b * b), m)
         assert found == pytest.approx(expected, rel=1e-4)
         assert expected > epsilon_exact(1.0, m) * (1 + 5e-4)  # the effect (8e-4 at b = 0.5) is 5-30 times that
+
+
+@pytest.mark.liggghts
+def test_liggghts_constant_restitution_impacts_converge_to_the_theorys_finite_duration_collision(tmp_path):
+    # theory.collision.oblique_restitution with epsilon (model hertz's Tsuji damping and the turning normal)
+    # is LIGGGHTS's dt -> 0 limit: at 800 steps per collision, measured 3.0e-5 (0.9) and -1.4e-5 (0.7) off
+    # head-on, 6e-6 and 1.3e-5 at b = 0.5 and 0.8; at the studies' 50 steps head-on 6.1e-4 and 3.4e-3 above
+    m = Material(1e9, 0.3, 2500.0, 1e-3)
+    for e in (0.9, 0.7):
+        found = run_binary(IN_BINARY, m, 1.0, tmp_path / f"e{e}", steps_per_collision=800, epsilon=e)[0]
+        assert found == pytest.approx(e, rel=5e-5)
+    for b in (0.5, 0.8):
+        found = run_binary(IN_BINARY, m, 1.0, tmp_path / f"b{b}", offset=b, steps_per_collision=800, epsilon=0.9)[0]
+        expected = oblique_restitution(1.0, b / math.sqrt(1 - b * b), m, epsilon=0.9)
+        assert found == pytest.approx(expected, rel=5e-5)
+        assert expected > 0.9 * (1 + 2.5e-4)  # the effect (2.8e-4 at b = 0.5, 1.5e-3 at 0.8) beyond the tolerance

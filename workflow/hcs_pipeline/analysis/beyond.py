@@ -197,8 +197,8 @@ VARIANT_SHARES = ("contact_loss", "stored_energy", "uncounted_loss")
 
 def _unexplained(out, dem, dem_err, sized, sized_err):
     """The theory variant "Boltzmann in the box + predicted shares": T_P = T of the Boltzmann gas of the DEM's N
-    in the DEM's box (its flow share) times exp of the :data:`VARIANT_SHARES`' predictions (one missing, as the
-    constant law's contact loss, counts as 0); ``unexplained`` = T_DEM / T_P - 1 with its standard error (the
+    in the DEM's box (its flow share) times exp of the :data:`VARIANT_SHARES`' predictions (one missing counts
+    as 0); ``unexplained`` = T_DEM / T_P - 1 with its standard error (the
     DEM's, the two DSMC's and the predictions'), and ``unexplained_structure``, the same with the collision-rate
     share the DEM's contact value predicts added (molecular_chaos.predicted_collision_rate)."""
     share = out["flow_boltzmann"] + sum(np.nan_to_num(out[PREDICTED[s]]) for s in VARIANT_SHARES)

@@ -255,14 +255,14 @@ def predicted_contact_loss(ensemble, setup):
     head-on ones, averaged over molecular chaos at the ensemble's thermal T(t), propagated through the
     cooling as the measured ``share_realised`` is (:func:`propagate`).  What the DEM's measured share has
     beyond it: contacts with a third sphere, the integration's error per contact, and the velocity
-    correlations of the real gas.  NaN for a constant restitution (the prediction is the viscoelastic law's).
-    Returns the share on the ensemble's grid."""
+    correlations of the real gas.  A constant restitution's collisions are LIGGGHTS's ``model hertz`` at the
+    epsilon it is asked for (whose head-on restitution is that epsilon).  Returns the share on the ensemble's
+    grid."""
     t = ensemble["t_over_tauc0"].to_numpy()
-    if setup.restitution.constant:
-        return np.full(t.size, np.nan)
     thermal = ensemble["T_over_T0"].to_numpy() * (1 - ensemble["flow"].to_numpy())
     grid = np.geomspace(thermal.min(), thermal.max(), _CONTACT_LOSS_NODES)
-    ratio = [oblique_loss_ratio(T * setup.T0, setup.material, setup.dimension, nodes=6) for T in grid]
+    epsilon = setup.restitution.epsilon  # None: the viscoelastic law
+    ratio = [oblique_loss_ratio(T * setup.T0, setup.material, setup.dimension, 6, epsilon) for T in grid]
     defect = np.interp(np.log(_interval_mean(thermal)), np.log(grid), ratio) - 1
     law = setup.restitution.law()
     zeta, beta = chaos_cooling_rate(
@@ -385,21 +385,19 @@ _STORED_ENERGY_NODES = 48
 
 def predicted_stored_energy(ensemble, setup):
     """The energy in contacts, u = U / E_kin, and the stored-energy share, predicted without the DEM's contacts:
-    head-on viscoelastic collisions (theory.collision.contact_energy_time: the elastic energy over a contact)
-    at molecular chaos's collision rate and impact speeds (Enskog's frequency, the ensemble's thermal T(t), a2,
-    a3), u = nu <int V dt> / (d T) (a gas of collision rate nu per particle holds nu/2 <int V dt> per particle),
-    and the share as run_diagnostics makes it of the measured u.  Oblique contacts, shorter and shallower, are
-    taken at their normal speed.  NaN for a constant restitution (the prediction is the viscoelastic law's).
-    Returns (u, share) on the ensemble's grid."""
+    head-on collisions (theory.collision.contact_energy_time: the elastic energy over a contact; a constant
+    restitution's is LIGGGHTS's ``model hertz``) at molecular chaos's collision rate and impact speeds (Enskog's
+    frequency, the ensemble's thermal T(t), a2, a3), u = nu <int V dt> / (d T) (a gas of collision rate nu per
+    particle holds nu/2 <int V dt> per particle), and the share as run_diagnostics makes it of the measured u.
+    Oblique contacts, shorter and shallower, are taken at their normal speed.  Returns (u, share) on the
+    ensemble's grid."""
     t = ensemble["t_over_tauc0"].to_numpy()
-    if setup.restitution.constant:
-        return np.full(t.size, np.nan), np.full(t.size, np.nan)
     T = ensemble["T_over_T0"].to_numpy()
     thermal = T * (1 - ensemble["flow"].to_numpy())
     a2, a3 = ensemble["a2"].to_numpy(), ensemble["a3"].to_numpy()
     v_T0 = float(thermal_speed(setup.T0, setup.material.mass))
     table = np.geomspace(0.01 * v_T0 * np.sqrt(thermal.min()), 11 * v_T0 * np.sqrt(thermal.max()), _STORED_ENERGY_NODES)
-    stored = np.log(contact_energy_time(table, setup.material))
+    stored = np.log(contact_energy_time(table, setup.material, setup.restitution.epsilon))
     u = np.empty(t.size)
     for i, (T_i, a2_i, a3_i) in enumerate(zip(thermal, a2, a3, strict=True)):
         g, rate = impact_density(a2_i, a3_i, setup.dimension)  # g in v_T(T), rate in 1/tau_c(T)
