@@ -2,6 +2,7 @@
 and the DSMC zero check of the comparison with molecular chaos."""
 
 import dataclasses
+import gzip
 import json
 import math
 from functools import partial
@@ -34,6 +35,7 @@ from hcs_pipeline.rundata.rebuilt_collisions import (
     read_sightings,
     sample_sums,
     sighting_records,
+    write_collisions,
 )
 from theory import dsmc, epsilon_exact, thermal_speed
 from theory.collision_quadrature import impact_statistics
@@ -521,3 +523,21 @@ def test_a_liggghts_collision_loses_more_than_the_law_and_its_rebuild_gives_the_
     (coarse, coarse_err), (fine, fine_err) = excess[50], excess[100]
     ratio = fine / coarse
     assert abs(ratio - 0.5) < 2 * ratio * math.hypot(coarse_err / coarse, fine_err / fine)  # first order in dt
+
+
+def test_collisions_are_written_as_pandas_writes_them_and_byte_for_byte_again(tmp_path):
+    # write_collisions formats a row at a time: the text of pandas's to_csv, whatever the magnitudes
+    rng = np.random.default_rng(3)
+    table = pd.DataFrame(
+        {
+            "onset": np.concatenate([[0.0, 1e-7, 0.1, 123456.789012345], rng.exponential(1e-3, 46)]),
+            "impact_speed": rng.lognormal(0.0, 2.0, 50),
+            "sightings": rng.integers(1, 10**12, 50),
+            "multiple": rng.integers(0, 2, 50),
+        }
+    )
+    first, second = tmp_path / "a.csv.gz", tmp_path / "b.csv.gz"
+    write_collisions(table, first)
+    write_collisions(table, second)
+    assert first.read_bytes() == second.read_bytes()
+    assert gzip.decompress(first.read_bytes()).decode() == table.to_csv(index=False, float_format="%.10g")
