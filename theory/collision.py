@@ -206,8 +206,9 @@ def hertz_model_damping(epsilon):
 def hertz_model_restitution(epsilon):
     """The head-on restitution of LIGGGHTS's ``model hertz`` asked for ``epsilon``, integrated as
     :func:`epsilon_exact` is (the force may turn attractive at the end of the contact, as with ``limitForce
-    off``): ``epsilon`` itself, to the integration's 1e-10.  (The 0.90054 LIGGGHTS gives for 0.9 at 50 steps
-    per collision is its time step's: 3e-5 above 0.9 at 800 steps.)
+    off``): ``epsilon`` itself, to the integration's 1e-10.  (LIGGGHTS converges to it as dt -> 0; at 50 steps
+    per collision a contact that begins on a step gives 0.90054 for 0.9, and the mean over where in a step it
+    begins is 3e-5 above 0.9.)
 
     >>> round(float(hertz_model_restitution(0.9)), 9)
     0.9

@@ -136,16 +136,18 @@ def test_an_mpi_launch_failure_quotes_mpirun(tmp_path):
 
 
 @pytest.mark.liggghts
-def test_constant_restitution_contact_is_constant(tmp_path):
-    # LIGGGHTS model hertz with coefficientRestitution: one epsilon at every impact speed (to the 1e-3 of
-    # the viscoelastic check), close to the requested value (at 50 steps per collision 6e-4 more: the time
-    # step's bias, see the next test)
+def test_constant_restitution_contact_is_constant_and_as_asked_over_the_contacts_phases(tmp_path):
+    # LIGGGHTS model hertz with coefficientRestitution: one epsilon at every impact speed (to the 1e-3 of the
+    # viscoelastic check); averaged over the phase in a step at which the contact begins, 2.9e-5 above the
+    # requested 0.9 at 50 steps per collision (measured), while a contact that begins on a step is 6.1e-4 above
     from hcs_pipeline.engine.restitution_sweep import constant_restitution_sweep
 
     m = Material(1e9, 0.3, 2500.0, 1e-3)
     df = constant_restitution_sweep(IN_BINARY, m, 0.9, [0.05, 0.5, 5.0], tmp_path)
-    assert df["spread"].abs().max() <= RESTITUTION_TOLERANCE
-    assert df["eps_liggghts"].mean() == pytest.approx(0.9, abs=2e-3)
+    assert df["spread"].abs().max() <= 1e-5
+    assert df["eps_liggghts"].mean() == pytest.approx(0.9, rel=1e-4)
+    on_a_step = run_binary(IN_BINARY, m, 0.5, tmp_path / "on_a_step", epsilon=0.9)[0]
+    assert on_a_step > 0.9 * (1 + 4e-4)
 
 
 @pytest.mark.liggghts

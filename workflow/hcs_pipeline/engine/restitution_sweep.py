@@ -25,26 +25,35 @@ __all__ = [
     "realised_epsilon",
     "engine_pairs",
     "RESTITUTION_TOLERANCE",
+    "CONTACT_PHASES",
 ]
 
 #: LIGGGHTS's restitution must match the exact force law to this relative error over the speed range.
 RESTITUTION_TOLERANCE = 1e-3
 
 _GAP_STEPS = 5  # steps of free flight before contact
+#: Where in a time step the control's sweep starts its contacts: k/8 of a step after a step's start.  The
+#: integration's error of one contact depends on that phase (at 50 steps per collision, epsilon = 0.9: +6e-4
+#: starting on a step, -8e-4 at 3/4 of one), and a gas's contacts begin at every phase; over these 8 the mean
+#: is 3e-5 from the force law's exact epsilon.
+CONTACT_PHASES = tuple(k / 8 for k in range(8))
 _AFTER_CONTACT = 2.0  # run this many collision durations past first contact
 
 
-def binary_variables(material: Material, g, offset=0.0, steps_per_collision=50, dim=3, epsilon=None):
+def binary_variables(material: Material, g, offset=0.0, steps_per_collision=50, dim=3, epsilon=None, phase=0.0):
     """-var values of in.binary for normal impact speed g [m/s] at lateral offset (fraction of the diameter).
 
     ``dim`` = 2: the same spheres confined to a plane (quasi-2D, as in the paper's Section VI);
-    ``epsilon``: the constant-restitution contact instead of the viscoelastic one.
+    ``epsilon``: the constant-restitution contact instead of the viscoelastic one; ``phase``: the contact
+    begins this fraction of a time step after a step's start (see :data:`CONTACT_PHASES`).
     """
     if not 0.0 <= offset < 0.9:
         raise ValueError(f"offset must lie in [0, 0.9), got {offset!r}")
+    if not 0.0 <= phase < 1.0:
+        raise ValueError(f"phase must lie in [0, 1), got {phase!r}")
     dt = time_step(material, g, steps_per_collision)
     speed = g / math.sqrt(1 - offset**2)
-    gap = _GAP_STEPS * speed * dt
+    gap = (_GAP_STEPS + phase) * speed * dt
     steps = _GAP_STEPS + math.ceil(_AFTER_CONTACT * collision_duration_exact(g, material) / dt) + 10
     return {
         **contact_variables(material, dim, Restitution(epsilon)),
@@ -78,9 +87,14 @@ def restitution_from_final_state(values, diameter, g):
     return float(v @ normal) / g
 
 
-def run_binary(script, material, g, workdir, offset=0.0, steps_per_collision=50, dim=3, epsilon=None, engine=LIGGGHTS):
+def run_binary(
+    script, material, g, workdir, offset=0.0, steps_per_collision=50, dim=3, epsilon=None, engine=LIGGGHTS, phase=0.0
+):
     """Run one collision with ``engine``'s input ``script`` (in.binary); returns (epsilon, its wall time [s])."""
-    variables = {**binary_variables(material, g, offset, steps_per_collision, dim, epsilon), "mass": material.mass}
+    variables = {
+        **binary_variables(material, g, offset, steps_per_collision, dim, epsilon, phase),
+        "mass": material.mass,
+    }
     workdir = Path(workdir)
     (workdir / "binary_result.txt").unlink(missing_ok=True)
     text = run_engine(script, variables, workdir, engine=engine)
@@ -117,16 +131,23 @@ def timestep_summary(sweeps):
 def constant_restitution_sweep(script, material, epsilon, speeds, workdir, steps_per_collision=50, engine=LIGGGHTS):
     """The control contact over impact speeds: g, eps_<engine>, eps_requested, spread, wall_s.
 
-    ``spread`` is eps(g) / mean - 1: the contact must give one restitution coefficient at every speed, to
-    :data:`RESTITUTION_TOLERANCE`.  The mean is the value the engine realises (not exactly the requested
-    one, see liggghts_inputs/contact_constant.in); the theory of the control case uses it.  Raises
-    EngineError when the spread exceeds the tolerance.
+    Each speed's eps_<engine> is the mean over contacts that begin at the :data:`CONTACT_PHASES` of a time
+    step, as a gas's do (a contact that begins on a step, as in.binary's otherwise does, is 6e-4 off at 50 steps
+    per collision); wall_s is their sum.  ``spread`` is eps(g) / mean - 1: the contact must give one restitution
+    coefficient at every speed, to :data:`RESTITUTION_TOLERANCE`.  The mean is the value the engine realises;
+    the theory of the control case uses it.  Raises EngineError when the spread exceeds the tolerance.
     """
     column = f"eps_{engine.name}"
     rows = []
     for i, g in enumerate(speeds):
         folder = Path(workdir) / f"g{i:02d}"
-        eps, wall = run_binary(script, material, float(g), folder, 0.0, steps_per_collision, 3, epsilon, engine)
+        runs = [
+            run_binary(
+                script, material, float(g), folder / f"p{k}", 0.0, steps_per_collision, 3, epsilon, engine, phase
+            )
+            for k, phase in enumerate(CONTACT_PHASES)
+        ]
+        eps, wall = float(np.mean([r[0] for r in runs])), float(np.sum([r[1] for r in runs]))
         rows.append({"g": float(g), column: eps, "eps_requested": float(epsilon), "wall_s": wall})
     df = pd.DataFrame(rows)
     df["spread"] = df[column] / df[column].mean() - 1
