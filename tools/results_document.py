@@ -27,7 +27,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT), str(ROOT / "workflow")]
 
 from hcs_pipeline.analysis.beyond import CONTACT_SPLIT, SHARES  # noqa: E402
-from hcs_pipeline.analysis.engine_check import PHASES  # noqa: E402
+from hcs_pipeline.analysis.engine_check import PHASES, job_costs  # noqa: E402
 from hcs_pipeline.analysis.summary import FAILS_AT  # noqa: E402
 from hcs_pipeline.config.validation import validate_config  # noqa: E402
 from hcs_pipeline.report.builder import (  # noqa: E402
@@ -136,7 +136,8 @@ def _engine_lines(summary, collisions):
         "Each engine's cost (the engine's particle-steps per second and the job's wall time, paired ratios "
         "LAMMPS / LIGGGHTS; the jobs ran two at a time on 2 cores, beside other work), and where a job's time "
         "went: its overhead beyond the engine's loop (job / loop - 1) and the seconds of each phase of the rule "
-        "(the engine's process, reading its contact dump, checkpointing, rebuilding the collisions):",
+        "(the engine's process, reading its contact dump, the snapshots' pairs, checkpointing, rebuilding the "
+        "collisions):",
         "",
         _markdown(table(per_case[cost], 4)),
         "",
@@ -377,8 +378,30 @@ def _cooling_lines(hcs, checked):
         "",
         _markdown(table(_precision(hcs, cases, beyond))),
         "",
+        "### Where a run's job spends its time beyond the engine's loop",
+        "",
+        "Per case, medians over its runs: the engine's loop (run.json), the rule run_hcs's job (Snakemake's "
+        "benchmark), job / loop - 1, the engine's process beyond its loop (start, set-up, snapshots, restart), the "
+        "job's phases (reading the contact dump, the snapshots' pairs, checkpointing, rebuilding and writing the "
+        "collisions), and the rest of the job (the Python process, imports, checks, provenance). Runs made in "
+        "parallel, two at a time on 2 cores.",
+        "",
+        _markdown(table(job_costs(_job_runs(hcs, cases)))),
+        "",
     ]
     return lines
+
+
+def _job_runs(hcs, cases):
+    """(case, run.json, job seconds) of every run of ``cases`` whose job Snakemake benchmarked."""
+    runs = []
+    for case in cases:
+        for seed in case["seeds"]:
+            bench = hcs.parent / "benchmarks" / "run_hcs" / f"{case['name']}_seed{seed}.tsv"
+            if bench.exists():
+                stats = json.loads((hcs / case["name"] / f"seed{seed}" / "run.json").read_text())
+                runs.append((case["name"], stats, float(pd.read_csv(bench, sep="\t")["s"].iloc[0])))
+    return runs
 
 
 def _zeta_lines(hcs):

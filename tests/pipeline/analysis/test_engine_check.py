@@ -5,7 +5,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from hcs_pipeline.analysis.engine_check import QUANTITIES, costs, paired, summary
+from hcs_pipeline.analysis.engine_check import QUANTITIES, costs, job_costs, paired, summary
 
 TIMES = np.arange(0, 60.25, 0.25)
 WINDOWS = {"early": (0.0, 5.0), "late": (20.0, np.inf)}
@@ -54,3 +54,21 @@ def test_costs_are_paired_ratios_and_the_overhead_beyond_the_loop():
     assert cost["job_s_ratio"] == 2.0 and cost["lammps_job_s"] == 30.0
     assert cost["liggghts_overhead"] == pytest.approx(0.875) and cost["lammps_overhead"] == pytest.approx(2.0)
     assert cost["liggghts_contact_dump_s"] == 1.0 and np.isnan(cost["lammps_contact_dump_s"])
+
+
+def test_a_jobs_time_beyond_the_loop_is_split_into_its_phases_and_the_rest_per_case():
+    def stats(loop, engine, dump):
+        phases = {"engine_process": engine, "contact_dump": dump, "pair_distances": 0.5, "checkpoint": 0.0}
+        return {"wall_s": loop, "phase_s": phases | {"collisions": 1.0}}
+
+    runs = [
+        ("a", stats(10.0, 11.0, 1.0), 15.0),
+        ("a", stats(20.0, 21.5, 2.0), 27.0),
+        ("b", stats(40.0, 41.0, 1.0), 44.0),
+    ]
+    table = job_costs(runs).set_index("case")
+    assert table.loc["a", "runs"] == 2 and table.loc["b", "runs"] == 1
+    assert table.loc["a", "overhead"] == pytest.approx(np.median([0.5, 0.35]))
+    assert table.loc["a", "engine_beyond_loop_s"] == pytest.approx(1.25)
+    assert table.loc["b", "rest_s"] == pytest.approx(44.0 - 41.0 - 1.0 - 0.5 - 1.0)  # the job less every phase
+    assert table.loc["b", "contact_dump_s"] == 1.0 and table.loc["a", "pair_distances_s"] == 0.5

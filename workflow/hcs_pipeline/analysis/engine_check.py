@@ -17,7 +17,7 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
-__all__ = ["QUANTITIES", "LEVEL", "PHASES", "paired", "summary", "costs"]
+__all__ = ["QUANTITIES", "LEVEL", "PHASES", "paired", "summary", "costs", "job_costs"]
 
 #: What is compared (timeseries.csv's columns): T relative, the others as differences.  The shares are part
 #: (iv)'s measured shares (analysis.molecular_chaos), in per cent of T.
@@ -106,7 +106,7 @@ def summary(lammps, liggghts, windows):
 
 
 #: The phases of a run's job (run.json's phase_s, engine.hcs_run.Phases) beside the engine's own loop.
-PHASES = ("engine_process", "contact_dump", "checkpoint", "collisions")
+PHASES = ("engine_process", "contact_dump", "pair_distances", "checkpoint", "collisions")
 
 
 def costs(lammps_stats, liggghts_stats, lammps_jobs, liggghts_jobs):
@@ -135,3 +135,23 @@ def costs(lammps_stats, liggghts_stats, lammps_jobs, liggghts_jobs):
         for phase in PHASES:
             out[f"{engine}_{phase}_s"] = float(np.mean([s.get("phase_s", {}).get(phase, np.nan) for s in runs]))
     return out
+
+
+def job_costs(runs):
+    """Where the jobs of a study's runs spend their time beyond the engine's loop, per case, medians over its
+    runs: ``runs`` holds (case, run.json's stats, the job's wall seconds from Snakemake's benchmark).  Columns:
+    ``runs``, ``loop_s`` (the engine's loop), ``job_s``, ``overhead`` (job / loop - 1), ``engine_beyond_loop_s``
+    (the engine's process less its loop: start, set-up, snapshots, restart), each other phase's seconds
+    (:data:`PHASES`), and ``rest_s``, the job less all its phases (the Python process, imports, checks,
+    provenance)."""
+    rows = []
+    for case, run, job in runs:
+        phases = {phase: run["phase_s"].get(phase, 0.0) for phase in PHASES}
+        row = {"case": case, "loop_s": run["wall_s"], "job_s": float(job), "overhead": job / run["wall_s"] - 1}
+        row["engine_beyond_loop_s"] = phases.pop("engine_process") - run["wall_s"]
+        row |= {f"{phase}_s": seconds for phase, seconds in phases.items()}
+        row["rest_s"] = job - run["wall_s"] - row["engine_beyond_loop_s"] - sum(phases.values())
+        rows.append(row)
+    table = pd.DataFrame(rows)
+    medians = table.groupby("case", sort=False).median()
+    return medians.assign(runs=table.groupby("case", sort=False).size()).reset_index()
