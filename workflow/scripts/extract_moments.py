@@ -24,7 +24,7 @@ initial = json.loads(Path(snakemake.input.initial).read_text())
 moments = read_moments(snakemake.input.moments, setup, initial)
 collisions = read_collisions(snakemake.input.collisions, setup)
 epsilon = realised_epsilon(snakemake.input.restitution[0]) if setup.restitution.constant else None
-law = setup.restitution.law(epsilon)
+law = setup.restitution.law(epsilon)  # molecular chaos's, at what the engine's binary contacts realise
 pairs = read_pair_distances(snakemake.input.pairs, setup.samples)
-timeseries(moments, initial, setup, collisions, law, epsilon, pairs).to_csv(snakemake.output.timeseries, index=False)
+timeseries(moments, initial, setup, collisions, law, pairs).to_csv(snakemake.output.timeseries, index=False)
 stamp(snakemake.output.timeseries, run_origin)

@@ -21,15 +21,15 @@ from ..rundata.tables import EXCESS_COLUMNS, QUANTITIES, SIGNALS
 from .molecular_chaos import run_diagnostics
 
 
-def timeseries(moments, initial, setup, collisions=None, law=None, epsilon=None, pairs=None):
+def timeseries(moments, initial, setup, collisions=None, law=None, pairs=None):
     """Per-run table: t, t_over_tauc0, T_over_T0, a2, a3, contact_fraction, contact_energy_fraction
     (elastic energy in contacts / kinetic energy), T_total_over_T0 (T of the kinetic plus elastic
     energy), shear_signal, density_signal (homogeneity.signals), flow and flow_transverse (the share
     of the kinetic energy in collective motion beyond equipartition, fourier_shells, summed over the
     shells), and from the run's ``collisions`` (collisions.csv) the per-sample sums
     (collisions.SUM_COLUMNS) and the comparison with molecular chaos under the restitution ``law``
-    (collision_statistics.DIAGNOSTIC_COLUMNS); without ``collisions`` those columns are NaN.
-    ``epsilon``: the control's realised restitution.  From the run's ``pairs`` (pair_distances.csv), the
+    (collision_statistics.DIAGNOSTIC_COLUMNS); without ``collisions`` those columns are NaN.  From the run's
+    ``pairs`` (pair_distances.csv), the
     contact values of each sample's end (columns.CONTACT_VALUE_COLUMNS; NaN at t = 0, and without ``pairs``).
 
     ``moments``: DataFrame of :func:`read_moments` (verified); ``initial``: dict of the t = 0 sums.
@@ -74,7 +74,7 @@ def timeseries(moments, initial, setup, collisions=None, law=None, epsilon=None,
         nan = np.full(len(ts), np.nan)
         ts = ts.assign(**{c: nan for c in (*COLLISION_SUMS, *DIAGNOSTIC_COLUMNS)})
     else:
-        ts = pd.concat([ts, sample_sums(collisions, setup, epsilon)], axis=1)
+        ts = pd.concat([ts, sample_sums(collisions, setup)], axis=1)
         ts = pd.concat([ts, run_diagnostics(ts, N, dim, law, setup.delta)], axis=1)
     return ts.assign(**_contact_values(pairs, setup, len(ts)))
 

@@ -417,20 +417,23 @@ def _damping_work(s, time_of, force, material, g_in, g_out, first, last, busy):
     return m_eff * (head + seen + tail)
 
 
-def binary_loss(impact_speed, setup, epsilon=None):
-    """(1 - eps^2) g^2 / 4 of an isolated binary collision at each impact speed [m^2/s^2]: the exact
-    viscoelastic law of the case's material, or the control's constant (realised) ``epsilon``."""
+def binary_loss(impact_speed, setup):
+    """(1 - eps^2) g^2 / 4 of an isolated head-on collision of the case's force law at each impact speed
+    [m^2/s^2], integrated exactly (dt -> 0) as the rebuilt collisions are: the viscoelastic law of the case's
+    material, or the control's constant epsilon, which LIGGGHTS's model hertz gives exactly
+    (theory.collision.hertz_model_restitution).  Not the engine's realised epsilon: its time-step bias is
+    in the engine's dynamics, not in the rebuilt collisions, for the control as for the viscoelastic gas."""
     g = np.asarray(impact_speed, dtype=float)
     m = setup.material
-    eps = setup.restitution.law(epsilon).epsilon(m.A * m.alpha**0.4 * g**0.2)
+    eps = setup.restitution.law().epsilon(m.A * m.alpha**0.4 * g**0.2)
     return 0.25 * (1 - eps**2) * g**2
 
 
-def sample_sums(table, setup, epsilon=None):
+def sample_sums(table, setup):
     """Per sample of the run (rows 1 .. samples; row 0, t = 0, holds zeros): the collisions whose
     onset falls in the sample and their sums, in theory.dsmc's units (speeds in v_T(0), energies in
     m v_T(0)^2): :data:`SUM_COLUMNS`.  ``binary_loss`` is what isolated binary collisions at the same
-    impact speeds would remove; ``epsilon`` the control's realised restitution.  The ``_multiple`` sums are
+    impact speeds would remove (:func:`binary_loss`).  The ``_multiple`` sums are
     those of the contacts that touched a third sphere alone."""
     v_T0 = math.sqrt(2 * setup.T0 / setup.material.mass)
     sample = np.ceil(table["onset"].to_numpy() / setup.sample_time - 1e-12).astype(int)
@@ -442,7 +445,7 @@ def sample_sums(table, setup, epsilon=None):
         "sum_g2": g**2,
         "sum_g3": g**3,
         "energy_removed": table["energy_lost"].to_numpy() / (setup.material.mass * v_T0**2),
-        "binary_loss": binary_loss(table["impact_speed"].to_numpy(), setup, epsilon) / v_T0**2,
+        "binary_loss": binary_loss(table["impact_speed"].to_numpy(), setup) / v_T0**2,
         "multiple": table["multiple"].to_numpy(dtype=float),
         "seen_once": (table["sightings"].to_numpy() == 1).astype(float),
     }
