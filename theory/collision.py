@@ -213,7 +213,12 @@ def hertz_model_restitution(epsilon):
     >>> round(float(hertz_model_restitution(0.9)), 9)
     0.9
     """
-    return _epsilon_reduced(hertz_model_damping(epsilon), hertz_model=True)[0]
+    return _hertz_model_collision(epsilon)[0]
+
+
+def _hertz_model_collision(epsilon):
+    """:func:`_epsilon_reduced` of LIGGGHTS's model hertz head-on: one reduced collision for every speed."""
+    return _epsilon_reduced(hertz_model_damping(epsilon), hertz_model=True)
 
 
 #: The largest reduced damping whose head-on collision the model integrates: up to b = 5 (epsilon = 2e-4) the
@@ -298,7 +303,7 @@ def contact_energy_time(g, material, epsilon=None):
     if epsilon is None:
         reduced = _head_on(g, material, 2)
     else:  # the same reduced collision at every speed
-        reduced = _epsilon_reduced(hertz_model_damping(epsilon), hertz_model=True)[2]
+        reduced = _hertz_model_collision(epsilon)[2]
     return 0.4 * material.effective_mass * g**2 * scale * reduced
 
 
